@@ -1,0 +1,18 @@
+// The subcommands of the `riemlab` program. Each lives in its own cmd_*.cpp and receives the
+// arguments after its name. Each returns the process exit code.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace riemlab::app {
+
+using Args = std::span<const std::string_view>;
+
+int run_demo(Args args);      // cmd_demo.cpp: headless engine demo (product, conditioning)
+int run_render(Args args);    // cmd_render.cpp: render a scene file to a PNG
+int run_figures(Args args);   // cmd_figures.cpp: regenerate the paper's figures
+int run_gui(Args args);       // cmd_gui.cpp: the interactive explorer
+int run_crossval(Args args);  // cmd_crossval.cpp: bimanual cross-validation (Fig. 7)
+
+}  // namespace riemlab::app

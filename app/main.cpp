@@ -1,0 +1,65 @@
+// riemlab: one program, several subcommands (`riemlab help` lists them).
+#include <cstdio>
+#include <exception>
+#include <string_view>
+#include <vector>
+
+#include "app/commands.hpp"
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(riemlab::app::Args);
+};
+
+constexpr Command kCommands[] = {
+    {"figures", "regenerate the paper's figures as PNG + JSON (riemlab figures --help)",
+     riemlab::app::run_figures},
+    {"gui", "the interactive explorer (needs a display; see riemlab gui --help)",
+     riemlab::app::run_gui},
+    {"render", "render a scene file to a PNG (riemlab render SCENE.json -o OUT.png)",
+     riemlab::app::run_render},
+    {"crossval", "bimanual pouring cross-validation, 495 splits (Fig. 7)",
+     riemlab::app::run_crossval},
+    {"demo", "print a product of Gaussians and a conditioning on S^2 with their reports",
+     riemlab::app::run_demo},
+};
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: riemlab COMMAND [ARGS...]\n\ncommands:\n");
+  for (const Command& c : kCommands) {
+    std::fprintf(out, "  %-9.*s %.*s\n", static_cast<int>(c.name.size()), c.name.data(),
+                 static_cast<int>(c.summary.size()), c.summary.data());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string_view name = argv[1];
+  if (name == "help" || name == "--help" || name == "-h") {
+    print_usage(stdout);
+    return 0;
+  }
+  std::vector<std::string_view> args(argv + 2, argv + argc);
+  for (const Command& c : kCommands) {
+    if (c.name != name) continue;
+    try {
+      return c.run(args);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "riemlab %.*s: error: %s\n", static_cast<int>(name.size()), name.data(),
+                   e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "riemlab: unknown command '%.*s'\n\n", static_cast<int>(name.size()),
+               name.data());
+  print_usage(stderr);
+  return 2;
+}

@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark): `make bench`. Every bench_*.cpp here joins the one binary, so a
+# layer adds its workloads by adding a file.
+find_package(benchmark REQUIRED)
+file(GLOB RIEMLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(riemlab_bench ${RIEMLAB_BENCH_SOURCES})
+target_link_libraries(riemlab_bench PRIVATE riemlab_engine benchmark::benchmark_main riemlab_warnings)
+if(TARGET riemlab_render)
+  target_link_libraries(riemlab_bench PRIVATE riemlab_render)
+endif()

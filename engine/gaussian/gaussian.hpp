@@ -1,0 +1,111 @@
+// The Riemannian Gaussian (paper eq. 6):
+//   N_M(x; mu, Sigma) = ((2 pi)^d |Sigma|)^(-1/2) exp(-1/2 Log_mu(x)^T Sigma^-1 Log_mu(x)),
+// with mu a point of the manifold and Sigma a covariance in the tangent space at mu.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <string_view>
+
+#include "engine/errors.hpp"
+#include "engine/manifold/manifold.hpp"
+
+namespace riemlab {
+
+// A covariance is accepted as symmetric when |S - S^T| <= kSymmetryTolerance * max(1, |S|_max)
+// entrywise; it is then symmetrised. It must be positive definite (a Cholesky factor exists).
+inline constexpr double kSymmetryTolerance = 1e-9;
+
+// Validates a covariance and returns its symmetric part; throws CovarianceError naming the matrix.
+template <class Mat>
+Mat checked_covariance(const Mat& sigma, std::string_view context) {
+  if (!sigma.allFinite())
+    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
+                          " has non-finite entries");
+  const double scale = std::max(1.0, sigma.cwiseAbs().maxCoeff());
+  const double asym = (sigma - sigma.transpose()).cwiseAbs().maxCoeff();
+  if (asym > kSymmetryTolerance * scale)
+    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
+                          " is not symmetric (largest |S - S^T| entry " + format(asym) + ")");
+  const Mat sym = 0.5 * (sigma + sigma.transpose());
+  Eigen::LLT<Mat> llt(sym);
+  if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0)) {
+    const double lowest = Eigen::SelfAdjointEigenSolver<Mat>(sym).eigenvalues().minCoeff();
+    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
+                          " is not positive definite (smallest eigenvalue " + format(lowest) + ")");
+  }
+  return sym;
+}
+
+template <Manifold M>
+class Gaussian {
+ public:
+  using Manifold = M;
+  using Point = typename M::Point;
+  using Tangent = typename M::Tangent;
+  using Matrix = typename M::Matrix;
+  static constexpr int kDim = M::kDim;
+
+  // Validates both: the mean must be on the manifold (it is then projected exactly onto it), the
+  // covariance symmetric positive definite. Throws DomainError or CovarianceError.
+  Gaussian(const Point& mean, const Matrix& covariance)
+      : mean_(validated_mean(mean)),
+        covariance_(checked_covariance(covariance, "Gaussian on " + M::name())),
+        cholesky_(covariance_) {
+    precision_ = cholesky_.solve(Matrix::Identity());
+    const double log_det = 2.0 * cholesky_.matrixL().toDenseMatrix().diagonal().array().log().sum();
+    log_normalizer_ = -0.5 * (kDim * std::log(2.0 * std::numbers::pi) + log_det);
+  }
+
+  const Point& mean() const { return mean_; }
+  const Matrix& covariance() const { return covariance_; }
+  const Matrix& precision() const { return precision_; }
+
+  // log of ((2 pi)^d |Sigma|)^(-1/2), the constant term of eq. (6).
+  double log_normalizer() const { return log_normalizer_; }
+
+  // Log_mu(x)^T Sigma^-1 Log_mu(x).
+  double mahalanobis_squared(const Point& x) const {
+    const Tangent v = M::log(mean_, x);
+    return v.dot(precision_ * v);
+  }
+
+  double log_density(const Point& x) const {
+    return log_normalizer_ - 0.5 * mahalanobis_squared(x);
+  }
+  double density(const Point& x) const { return std::exp(log_density(x)); }
+
+  // A sample Exp_mu(L z), z ~ N(0, I), Sigma = L L^T.
+  template <class Rng>
+  Point sample(Rng& rng) const {
+    std::normal_distribution<double> normal;
+    Tangent z;
+    for (int i = 0; i < kDim; ++i) z[i] = normal(rng);
+    return M::exp(mean_, Tangent(cholesky_.matrixL() * z));
+  }
+
+  // The same covariance moved by parallel transport to the new mean: R Sigma R^T (eqs. 15, 27).
+  Gaussian transported_to(const Point& new_mean) const {
+    const Matrix r = M::transport(mean_, new_mean);
+    return Gaussian(new_mean, r * covariance_ * r.transpose());
+  }
+
+ private:
+  static Point validated_mean(const Point& mean) {
+    M::check_point(mean, "Gaussian on " + M::name() + ": mean");
+    return M::project(mean);
+  }
+
+  Point mean_;
+  Matrix covariance_;
+  Eigen::LLT<Matrix> cholesky_;
+  Matrix precision_;
+  double log_normalizer_ = 0.0;
+};
+
+}  // namespace riemlab

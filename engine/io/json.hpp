@@ -1,0 +1,147 @@
+// riemlab::json: a small, strict JSON (RFC 8259) reader and writer for scenes, models and the
+// reference data. Numbers are doubles and round trip exactly. A value remembers the path it was
+// reached by ("gaussians[2].mean"), so that a missing or mistyped field is reported by name.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "engine/errors.hpp"
+
+namespace riemlab::json {
+
+// Malformed text. what() is "<source>:<line>:<column>: <message>"; line and column count from 1,
+// the column in characters (UTF-8 code points).
+struct ParseError : Error {
+  ParseError(const std::string& source, std::size_t line, std::size_t column,
+             const std::string& message);
+  std::size_t line;
+  std::size_t column;
+};
+
+// A value of the wrong type or length, or a missing member. what() starts with the value's path.
+struct TypeError : Error {
+  using Error::Error;
+};
+
+// A file that cannot be read or written. what() names the file and the reason given by the OS.
+struct IoError : Error {
+  using Error::Error;
+};
+
+class Value;
+
+// Parses a whole document: strict RFC 8259 (no comments, no trailing commas, no NaN), duplicate
+// keys rejected, nesting limited to 512 levels. Throws ParseError.
+Value parse(std::string_view text, std::string source_name = "<string>");
+
+// A JSON value: null, bool, number, string, array or object. Objects keep insertion order.
+// Every accessor checks the type and throws TypeError naming the path on a mismatch.
+//
+// Paths: the root of a parsed document has the source name as its path ("<root>" for a value
+// built in code); its members are named from there without a prefix ("camera.azimuth",
+// "gaussians[2]", or ["odd key"] for a key that is not a plain word). parse(), set(),
+// push_back() and the Array/Object constructors assign them; elements added by editing
+// as_array()/as_object() directly keep the path they had.
+class Value {
+ public:
+  enum class Type { Null, Bool, Number, String, Array, Object };
+  using Array = std::vector<Value>;
+  using Object = std::vector<std::pair<std::string, Value>>;
+
+  Value() = default;
+  Value(std::nullptr_t) {}
+  Value(bool b) : data_(b) {}
+  Value(double x) : data_(x) {}
+  Value(int n) : data_(static_cast<double>(n)) {}
+  // Other integer types (std::size_t, long, ...), which would otherwise be ambiguous.
+  template <std::integral T>
+    requires(!std::same_as<T, bool> && !std::same_as<T, int>)
+  Value(T n) : data_(static_cast<double>(n)) {}
+  Value(std::string s) : data_(std::move(s)) {}
+  Value(const char* s) : data_(std::string(s)) {}
+  Value(Array a);
+  Value(Object o);
+
+  Type type() const { return static_cast<Type>(data_.index()); }
+  bool is_null() const { return type() == Type::Null; }
+  bool is_bool() const { return type() == Type::Bool; }
+  bool is_number() const { return type() == Type::Number; }
+  bool is_string() const { return type() == Type::String; }
+  bool is_array() const { return type() == Type::Array; }
+  bool is_object() const { return type() == Type::Object; }
+
+  bool as_bool() const;
+  double as_number() const;
+  const std::string& as_string() const;
+  const Array& as_array() const;
+  const Object& as_object() const;
+  Array& as_array();
+  Object& as_object();
+
+  // Members and elements. operator[] throws "<path>: missing key 'key'" if the key is absent;
+  // at() throws if the index is out of range. Both throw if this is not an object / array.
+  const Value& operator[](std::string_view key) const;
+  Value& operator[](std::string_view key);
+  const Value& at(std::size_t i) const;
+  Value& at(std::size_t i);
+  const Value* find(std::string_view key) const;  // nullptr if absent
+  bool contains(std::string_view key) const { return find(key) != nullptr; }
+  std::size_t size() const;  // elements of an array or members of an object
+  const std::string& path() const { return path_; }
+
+  // Building. A null value becomes an empty object (set) or array (push_back) first.
+  Value& set(std::string key, Value v);  // insert, or replace keeping the position
+  Value& push_back(Value v);
+
+  // Convenience readers; each throws TypeError naming the path on a wrong type or length.
+  double number() const;
+  int integer() const;  // the number must be integral and fit an int
+  std::string string() const;
+  std::vector<double> numbers() const;
+  std::vector<double> numbers(std::size_t expected_size) const;
+  std::vector<std::vector<double>> matrix() const;  // rows of equal length
+  double number_or(std::string_view key, double fallback) const;
+  std::string string_or(std::string_view key, std::string fallback) const;
+  bool bool_or(std::string_view key, bool fallback) const;
+
+  // Structural equality: same types and contents, object members in the same order. Paths are
+  // ignored; numbers compare as doubles (so 0.0 == -0.0).
+  friend bool operator==(const Value& a, const Value& b);
+
+ private:
+  friend Value parse(std::string_view text, std::string source_name);
+
+  template <class T>
+  const T& get(const char* expected) const;
+  [[noreturn]] void type_error(const std::string& expected) const;
+  void assign_paths(std::string path, bool is_root);
+  std::string child_path(std::string_view key) const;
+  std::string child_path(std::size_t index) const;
+
+  std::variant<std::nullptr_t, bool, double, std::string, Array, Object> data_;
+  std::string path_ = "<root>";
+  bool is_root_ = true;
+};
+
+// Reads and parses a file; ParseError messages use the path as the source name.
+Value parse_file(const std::string& path);
+
+// Formats a value: indent >= 0 spaces per level, one member per line; indent < 0 gives one
+// compact line. Numbers are written in the shortest form that reads back to the same double.
+// Throws std::domain_error naming the path for a NaN or an infinity, which JSON cannot hold.
+std::string dump(const Value& v, int indent = 2);
+
+// Writes path + ".tmp", flushes it to disk and renames it over path, so that the file under the
+// final name is either the old one or the complete new one. Throws IoError.
+void write_file_atomically(const std::string& path, std::string_view contents);
+
+// The whole contents of a file. Throws IoError.
+std::string read_text_file(const std::string& path);
+
+}  // namespace riemlab::json

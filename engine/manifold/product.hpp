@@ -1,0 +1,222 @@
+// Cartesian products of manifolds, composed at compile time (paper Sec. II-A, end).
+//
+// Product<R1, S2> is R^1 x S^2: a point is the concatenation of the factors' points, (t, x, y, z),
+// a tangent vector the concatenation of their tangent vectors, (dt, v1, v2), and every map of
+// Table I works factor by factor; transport is block diagonal. Factors may themselves be products.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
+
+#include "engine/manifold/manifold.hpp"
+
+namespace riemlab {
+
+template <Manifold... Ms>
+struct Product {
+  static_assert(sizeof...(Ms) >= 1, "a product needs at least one factor");
+  static constexpr std::size_t kFactors = sizeof...(Ms);
+  static constexpr int kDim = (Ms::kDim + ...);
+  static constexpr int kAmbientDim = (Ms::kAmbientDim + ...);
+  using Point = Eigen::Matrix<double, kAmbientDim, 1>;
+  using Tangent = Eigen::Matrix<double, kDim, 1>;
+  using Matrix = Eigen::Matrix<double, kDim, kDim>;
+
+  template <std::size_t I>
+  using Factor = std::tuple_element_t<I, std::tuple<Ms...>>;
+
+  // Where factor i starts in a point (kPointOffset[i]) and in a tangent vector (kTangentOffset[I]).
+  static constexpr std::array<int, kFactors + 1> kPointOffset = [] {
+    std::array<int, kFactors + 1> o{};
+    const int sizes[] = {Ms::kAmbientDim...};
+    for (std::size_t i = 0; i < kFactors; ++i) o[i + 1] = o[i] + sizes[i];
+    return o;
+  }();
+  static constexpr std::array<int, kFactors + 1> kTangentOffset = [] {
+    std::array<int, kFactors + 1> o{};
+    const int sizes[] = {Ms::kDim...};
+    for (std::size_t i = 0; i < kFactors; ++i) o[i + 1] = o[i] + sizes[i];
+    return o;
+  }();
+
+  static std::string name() {
+    std::string n;
+    ((n += (n.empty() ? "" : " x ") + Ms::name()), ...);
+    return n;
+  }
+
+  // The factor I part of a point or a tangent vector (read-only or writable).
+  template <std::size_t I, class V>
+  static auto point(V&& x) {
+    return x.template segment<Factor<I>::kAmbientDim>(kPointOffset[I]);
+  }
+  template <std::size_t I, class V>
+  static auto tangent(V&& v) {
+    return v.template segment<Factor<I>::kDim>(kTangentOffset[I]);
+  }
+
+  // Calls f(std::integral_constant<std::size_t, I>{}) for every factor I, in order.
+  template <class F>
+  static void for_each_factor(F&& f) {
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (f(std::integral_constant<std::size_t, I>{}), ...);
+    }(std::make_index_sequence<kFactors>{});
+  }
+
+  static Point origin() {
+    Point e;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value; point<I>(e) = Factor<I>::origin(); });
+    return e;
+  }
+
+  static Point exp(const Point& g, const Tangent& v) {
+    Point x;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      point<I>(x) = F::exp(typename F::Point(point<I>(g)), typename F::Tangent(tangent<I>(v)));
+    });
+    return x;
+  }
+
+  static Tangent log(const Point& g, const Point& x) {
+    Tangent v;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      tangent<I>(v) = F::log(typename F::Point(point<I>(g)), typename F::Point(point<I>(x)));
+    });
+    return v;
+  }
+
+  static Point action(const Point& g, const Point& h, const Point& p) {
+    Point out;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      point<I>(out) = F::action(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)),
+                                typename F::Point(point<I>(p)));
+    });
+    return out;
+  }
+
+  // Block diagonal: each factor's transport in its own block.
+  static Matrix transport(const Point& g, const Point& h) {
+    Matrix r = Matrix::Zero();
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      r.template block<F::kDim, F::kDim>(kTangentOffset[I], kTangentOffset[I]) =
+          F::transport(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)));
+    });
+    return r;
+  }
+
+  // The product metric: sqrt of the sum of the factors' squared distances.
+  static double distance(const Point& g, const Point& h) {
+    double d2 = 0.0;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      const double d = F::distance(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)));
+      d2 += d * d;
+    });
+    return std::sqrt(d2);
+  }
+
+  static Point project(const Point& x) {
+    Point out;
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      point<I>(out) = F::project(typename F::Point(point<I>(x)));
+    });
+    return out;
+  }
+
+  static void check_point(const Point& x, std::string_view context) {
+    for_each_factor([&](auto i) {
+      constexpr std::size_t I = decltype(i)::value;
+      using F = Factor<I>;
+      F::check_point(typename F::Point(point<I>(x)),
+                     std::string(context) + " (factor " + std::to_string(I) + ", " + F::name() +
+                         ", of " + name() + ")");
+    });
+  }
+};
+
+// ---- Sub-products: the factors of a product selected by index --------------------------------
+
+namespace detail {
+
+template <class P, class Seq>
+struct SelectFactors;
+
+template <class P, std::size_t... I>
+struct SelectFactors<P, std::index_sequence<I...>> {
+  // One factor stands for itself (the output of R1 x S2 given time is S2, not Product<S2>).
+  using type = std::conditional_t<sizeof...(I) == 1,
+                                  typename P::template Factor<(I + ... + 0)>,
+                                  Product<typename P::template Factor<I>...>>;
+};
+
+template <std::size_t N, std::size_t... In>
+constexpr auto complement_of() {
+  std::array<std::size_t, N - sizeof...(In)> out{};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < N; ++i)
+    if (!((i == In) || ...)) out[k++] = i;
+  return out;
+}
+
+template <auto Array, class Seq = std::make_index_sequence<Array.size()>>
+struct ArrayToSequence;
+template <auto Array, std::size_t... K>
+struct ArrayToSequence<Array, std::index_sequence<K...>> {
+  using type = std::index_sequence<Array[K]...>;
+};
+
+template <std::size_t... I>
+constexpr bool strictly_increasing() {
+  constexpr std::size_t v[] = {I...};
+  for (std::size_t k = 1; k < sizeof...(I); ++k)
+    if (v[k] <= v[k - 1]) return false;
+  return true;
+}
+
+}  // namespace detail
+
+// The tangent coordinates (kind = Tangent) or point coordinates (Point) of the factors Fs... of P,
+// in order: the rows and columns a marginal or a conditioning takes.
+enum class Coordinates { Tangent, Point };
+template <class P, Coordinates kind, std::size_t... Fs>
+constexpr auto coordinates_of() {
+  constexpr int size =
+      ((kind == Coordinates::Tangent ? P::template Factor<Fs>::kDim
+                                     : P::template Factor<Fs>::kAmbientDim) + ... + 0);
+  std::array<int, size> out{};
+  int k = 0;
+  for (std::size_t f : {Fs...}) {
+    const auto& offset = kind == Coordinates::Tangent ? P::kTangentOffset : P::kPointOffset;
+    for (int j = offset[f]; j < offset[f + 1]; ++j) out[k++] = j;
+  }
+  return out;
+}
+
+// The factors In... of the product P, as a manifold (a single factor stands for itself).
+template <class P, std::size_t... In>
+using SubProduct = typename detail::SelectFactors<P, std::index_sequence<In...>>::type;
+
+// The index sequence of the factors of P that are not among In...
+template <class P, std::size_t... In>
+using ComplementFactors =
+    typename detail::ArrayToSequence<detail::complement_of<P::kFactors, In...>()>::type;
+
+}  // namespace riemlab

@@ -1,0 +1,65 @@
+#include "render/image.hpp"
+
+#include <stb_image_write.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace riemlab::render {
+namespace {
+constexpr int kPngCompressionLevel = 2;
+
+void append_bytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw std::invalid_argument("encode_png: image size does not match its pixels");
+  }
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(image.rgba.size() / 4);
+  stbi_write_png_compression_level = kPngCompressionLevel;
+  if (stbi_write_png_to_func(&append_bytes, &bytes, image.width, image.height, 4,
+                             image.rgba.data(), image.width * 4) == 0) {
+    throw std::runtime_error("encode_png: stb_image_write failed");
+  }
+  return bytes;
+}
+
+void write_png(const std::filesystem::path& path, const Image& image) {
+  const std::vector<std::uint8_t> bytes = encode_png(image);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("error while writing " + tmp.string());
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(tmp, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                             error.message());
+  }
+}
+
+}  // namespace riemlab::render

@@ -1,0 +1,38 @@
+// Pixels read back from a framebuffer, and PNG files written from them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace riemlab::render {
+
+// 8-bit RGBA, rows top-down (row 0 is the top of the picture, unlike GL's bottom-up order).
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4
+
+  const std::uint8_t* pixel(int x, int y) const {
+    return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+  }
+};
+
+// One float per pixel, rows top-down.
+struct FloatImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;
+
+  float at(int x, int y) const { return values[static_cast<std::size_t>(y) * width + x]; }
+};
+
+// PNG bytes of `image` (stb_image_write at zlib level 2: ~4x faster than stb's default 8 for a
+// few percent more bytes, so 1024x1024 encodes well under 100 ms).
+std::vector<std::uint8_t> encode_png(const Image& image);
+
+// Writes `image` as PNG to `path` atomically: into a temporary file beside it, then renamed, so a
+// file at `path` is always complete. Throws std::runtime_error naming the path on failure.
+void write_png(const std::filesystem::path& path, const Image& image);
+
+}  // namespace riemlab::render

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages riemlab needs that are not yet installed.
+# Uses apt-get directly as root, through sudo otherwise. Does nothing when all are present.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config     # toolchain
+  libeigen3-dev                        # engine
+  libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
+  catch2 libbenchmark-dev              # tests, benchmarks
+  xvfb xauth                           # GUI tests under a virtual display
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "riemlab: installing missing Debian packages: ${missing[*]}"
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,28 @@
+# The test suite: Catch2 v2 through ctest. One folder per layer; each registers its own binaries
+# with riemlab_add_test(). Reference numbers are read at test time from ../shared/reference/.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+set(RIEMLAB_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Folder holding the independent reference numbers (manifold_maps.json, statistics.json)")
+
+add_library(riemlab_test_support STATIC support/reference.cpp)
+target_link_libraries(riemlab_test_support PUBLIC riemlab_engine Catch2::Catch2 PRIVATE riemlab_warnings)
+target_compile_definitions(riemlab_test_support PUBLIC
+  RIEMLAB_REFERENCE_DIR="${RIEMLAB_REFERENCE_DIR}"
+  RIEMLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# riemlab_add_test(NAME SOURCES... [LIBS libs...]): a Catch2 binary whose test cases each become a
+# ctest test.
+function(riemlab_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE riemlab_test_support Catch2::Catch2WithMain riemlab_warnings ${ARG_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+foreach(area engine mixture render figures gui bimanual app)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
+    add_subdirectory(${area})
+  endif()
+endforeach()
