@@ -1,13 +1,149 @@
-// Placeholder until this command is built (see its issue). Replaced, never shipped as is.
+// `riemlab crossval [--data CSV] [--out JSON] [--threads N]`: the bimanual cross-validation of
+// Sec. IV (Fig. 7). 2 demonstrations at each of the 6 locations, all C(12, 8) = 495 splits into 8
+// for training and 4 for validation; per split, a Gaussian on R3 x S3 x R3 x S3 (MLE) and the
+// error (1/N) sum_i ||Log_{q_hat_i}(q_i)|| of P(q_R | x_R, q_L, x_L) over the validation samples.
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
 
 #include "app/commands.hpp"
+#include "engine/bimanual/bimanual_json.hpp"
+#include "engine/bimanual/crossval.hpp"
+#include "engine/bimanual/pouring_csv.hpp"
+#include "engine/io/json.hpp"
 
 namespace riemlab::app {
 
-int run_crossval(Args) {
-  std::fprintf(stderr, "riemlab crossval: not built yet\n");
-  return 2;
+namespace {
+
+constexpr const char* kUsage =
+    "usage: riemlab crossval [--data CSV] [--out JSON] [--threads N]\n"
+    "\n"
+    "Cross-validation of the bimanual pouring model (Sec. IV, Fig. 7): 2 demonstrations at each\n"
+    "of the 6 locations, every split of these 12 into 8 for training and 4 for validation\n"
+    "(495 splits). Prints the median, the quartiles and the outlying splits.\n"
+    "\n"
+    "  --data CSV    demonstrations (default: assets/bimanual/pouring.csv); format in\n"
+    "                docs/bimanual.md: demo,location,t,xL1..3,qLw,qLx,qLy,qLz,xR1..3,qRw..qRz\n"
+    "  --out JSON    also write every split's error and the box statistics as JSON\n"
+    "  --threads N   worker threads (default: the number of cores)\n";
+
+std::string default_data_path() {
+  const std::string local = "assets/bimanual/pouring.csv";
+  if (std::filesystem::exists(local)) return local;
+  return bimanual::bundled_pouring_csv_path();
+}
+
+int parse_threads(std::string_view text) {
+  int n = 0;
+  try {
+    std::size_t used = 0;
+    n = std::stoi(std::string(text), &used);
+    if (used != text.size()) n = 0;
+  } catch (const std::exception&) {
+    n = 0;
+  }
+  if (n < 1 || n > 256)
+    throw Error("--threads: '" + std::string(text) + "' is not a thread count in [1, 256]");
+  return n;
+}
+
+std::string join_ids(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  return s;
+}
+
+}  // namespace
+
+int run_crossval(Args args) {
+  std::string data_path, out_path;
+  bimanual::CrossvalOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    auto value = [&]() -> std::string_view {
+      if (i + 1 >= args.size()) throw Error(std::string(a) + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--data") {
+      data_path = value();
+    } else if (a == "--out") {
+      out_path = value();
+    } else if (a == "--threads") {
+      options.threads = parse_threads(value());
+    } else {
+      std::fprintf(stderr, "riemlab crossval: unknown argument '%.*s'\n\n%s",
+                   static_cast<int>(a.size()), a.data(), kUsage);
+      return 2;
+    }
+  }
+  if (data_path.empty()) data_path = default_data_path();
+
+  const std::vector<bimanual::Demonstration> demos = bimanual::read_pouring_csv(data_path);
+  std::size_t samples = 0;
+  std::set<int> locations;
+  for (const auto& d : demos) {
+    samples += d.poses.size();
+    locations.insert(d.location);
+  }
+  std::printf("data: %s: %zu demonstrations at %zu locations, %zu samples\n", data_path.c_str(),
+              demos.size(), locations.size(), samples);
+
+  const auto start = std::chrono::steady_clock::now();
+  const bimanual::CrossvalResult result = bimanual::run_crossval(demos, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const auto& design = result.design;
+  const std::size_t n = result.demonstration_ids.size();
+  std::printf("design: %d demonstrations per location (%zu: ids %s), %d for training, %zu for "
+              "validation\n",
+              design.demonstrations_per_location, n, join_ids(result.demonstration_ids).c_str(),
+              design.training_size, n - static_cast<std::size_t>(design.training_size));
+  std::printf("splits: %zu\n", result.splits.size());
+  std::printf("error: mean over the validation samples of ||Log_{q_hat}(q_R)|| (rad, S3 tangent "
+              "norm = half the rotation angle)\n");
+  const auto& box = result.box;
+  std::printf("  median %.4f   quartiles %.4f .. %.4f (IQR %.4f)   whiskers %.4f .. %.4f   "
+              "range %.4f .. %.4f\n",
+              box.median, box.lower_quartile, box.upper_quartile, box.interquartile_range(),
+              box.lower_whisker, box.upper_whisker, box.minimum, box.maximum);
+
+  std::size_t far = 0;
+  for (const auto& o : box.outliers) far += o.far;
+  std::printf("outlying splits (beyond %.1f IQR; far: beyond %.1f IQR): %zu (far: %zu)\n",
+              bimanual::kWhiskerReach, bimanual::kFarOutlierReach, box.outliers.size(), far);
+  for (auto it = box.outliers.rbegin(); it != box.outliers.rend(); ++it) {
+    const bimanual::SplitResult& s = result.splits[it->index];
+    std::printf("  split %3zu  error %.4f%s  validation ids %s%s\n", it->index, it->value,
+                it->far ? " (far)" : "      ", join_ids(s.validation_ids).c_str(),
+                s.disjoint_locations ? "  [validation locations not in training]" : "");
+  }
+  std::vector<double> disjoint, shared;
+  for (const auto& s : result.splits) (s.disjoint_locations ? disjoint : shared).push_back(s.error);
+  if (!disjoint.empty()) {
+    const auto d = bimanual::box_statistics(disjoint);
+    const auto o = bimanual::box_statistics(shared);
+    std::printf("splits whose validation locations are all absent from training: %zu, median "
+                "error %.4f (range %.4f .. %.4f); the other %zu: median %.4f\n",
+                disjoint.size(), d.median, d.minimum, d.maximum, shared.size(), o.median);
+  }
+  std::printf("time: %.3f s for %zu splits on %d thread(s)\n", seconds, result.splits.size(),
+              result.threads);
+
+  if (!out_path.empty()) {
+    json::Value doc = bimanual::to_json(result);
+    doc.set("data", data_path);
+    doc.set("seconds", seconds);
+    json::write_file_atomically(out_path, json::dump(doc) + "\n");
+    std::printf("wrote %s\n", out_path.c_str());
+  }
+  return 0;
 }
 
 }  // namespace riemlab::app

@@ -1,13 +1,146 @@
-// Placeholder until this command is built (see its issue). Replaced, never shipped as is.
+// `riemlab render SCENE.json -o OUT.png [--size WxH] [--bench N]`: draws a scene file offscreen
+// (OSMesa, no display needed) into a 4x multisampled framebuffer and writes a PNG.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
+#include "app/scenes/scene_file.hpp"
+#include "render/image.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/renderer.hpp"
 
 namespace riemlab::app {
+namespace {
 
-int run_render(Args) {
-  std::fprintf(stderr, "riemlab render: not built yet\n");
-  return 2;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+constexpr const char* kUsage =
+    "usage: riemlab render SCENE.json -o OUT.png [--size WxH] [--bench N]\n"
+    "\n"
+    "Draws a scene file (format: docs/scene-format.md) offscreen and writes a PNG.\n"
+    "  -o, --output OUT.png  the image to write (written atomically)\n"
+    "  --size WxH            image size in pixels (default: the file's \"size\", or 1024x1024)\n"
+    "  --bench N             also draw the scene N more times and print the time per frame\n";
+
+struct Options {
+  std::string scene;
+  std::string output;
+  std::optional<render::Viewport> size;
+  int bench_frames = 0;
+};
+
+render::Viewport parse_size(std::string_view text) {
+  const std::size_t x = text.find('x');
+  const auto number = [&](std::string_view s) {
+    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string_view::npos) {
+      throw std::invalid_argument("--size: expected WxH (e.g. 1024x768), got '" + std::string(text) + "'");
+    }
+    const int n = std::stoi(std::string(s));
+    if (n < 1 || n > 8192) throw std::invalid_argument("--size: sides must lie in [1, 8192]");
+    return n;
+  };
+  if (x == std::string_view::npos) number("");
+  return {number(text.substr(0, x)), number(text.substr(x + 1))};
+}
+
+// Returns nothing if help was asked for.
+std::optional<Options> parse(Args args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    const auto value = [&]() -> std::string_view {
+      if (i + 1 >= args.size()) throw std::invalid_argument(std::string(a) + " needs a value");
+      return args[++i];
+    };
+    if (a == "-h" || a == "--help") return std::nullopt;
+    if (a == "-o" || a == "--output") {
+      o.output = value();
+    } else if (a == "--size") {
+      o.size = parse_size(value());
+    } else if (a == "--bench") {
+      const std::string n(value());
+      if (n.empty() || n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos) {
+        throw std::invalid_argument("--bench: expected a number of frames, got '" + n + "'");
+      }
+      o.bench_frames = std::stoi(n);
+    } else if (!a.empty() && a[0] == '-') {
+      throw std::invalid_argument("unknown option '" + std::string(a) + "'\n" + kUsage);
+    } else if (o.scene.empty()) {
+      o.scene = a;
+    } else {
+      throw std::invalid_argument("more than one scene file given ('" + o.scene + "', '" +
+                                  std::string(a) + "')");
+    }
+  }
+  if (o.scene.empty()) throw std::invalid_argument(std::string("no scene file given\n") + kUsage);
+  if (o.output.empty()) throw std::invalid_argument(std::string("no output given (-o OUT.png)\n") + kUsage);
+  return o;
+}
+
+void bench(render::Renderer& renderer, const render::GlFunctions& gl, const render::Scene& scene,
+           const render::Viewport& viewport, int frames) {
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = Clock::now();
+    renderer.draw(scene, scene.camera, viewport);
+    gl.Finish();
+    times.push_back(ms_since(start));
+  }
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  double total = 0.0;
+  for (double t : times) total += t;
+  std::printf("bench: %d frames at %dx%d: mean %.2f ms, median %.2f ms, min %.2f ms, max %.2f ms "
+              "(%.1f frames per second at the median)\n",
+              frames, viewport.width, viewport.height, total / frames, sorted[sorted.size() / 2],
+              sorted.front(), sorted.back(), 1000.0 / sorted[sorted.size() / 2]);
+}
+
+}  // namespace
+
+int run_render(Args args) {
+  const auto start = Clock::now();
+  const std::optional<Options> options = parse(args);
+  if (!options) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const scenes::SceneFile file = scenes::load_scene_file(options->scene);
+  const double t_scene = ms_since(start);
+  const render::Viewport viewport = options->size.value_or(file.size);
+
+  render::OsmesaContext context;
+  const double t_context = ms_since(start);
+  render::Renderer renderer(context.gl());
+  render::OffscreenTarget target(context.gl(), {viewport.width, viewport.height, 4});
+  renderer.draw(file.scene, file.scene.camera, viewport);
+  const render::Image image = target.read_rgba();
+  const double t_drawn = ms_since(start);
+  render::write_png(options->output, image);
+  const double t_written = ms_since(start);
+  std::printf("wrote %s (%dx%d) in %.0f ms: scene %.0f, context %.0f, first frame %.0f, png %.0f\n",
+              options->output.c_str(), viewport.width, viewport.height, t_written, t_scene,
+              t_context - t_scene, t_drawn - t_context, t_written - t_drawn);
+
+  if (options->bench_frames > 0) {
+    bench(renderer, context.gl(), file.scene, viewport, options->bench_frames);
+    const auto png_start = Clock::now();
+    const int repeats = 5;
+    for (int i = 0; i < repeats; ++i) (void)render::encode_png(image);
+    std::printf("bench: PNG encoding %dx%d: %.1f ms\n", viewport.width, viewport.height,
+                ms_since(png_start) / repeats);
+  }
+  return 0;
 }
 
 }  // namespace riemlab::app

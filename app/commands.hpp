@@ -14,5 +14,6 @@ int run_render(Args args);    // cmd_render.cpp: render a scene file to a PNG
 int run_figures(Args args);   // cmd_figures.cpp: regenerate the paper's figures
 int run_gui(Args args);       // cmd_gui.cpp: the interactive explorer
 int run_crossval(Args args);  // cmd_crossval.cpp: bimanual cross-validation (Fig. 7)
+int run_bimanual_data(Args args);  // cmd_bimanual_data.cpp: (re)write the bimanual pouring CSV
 
 }  // namespace riemlab::app

@@ -23,6 +23,8 @@ constexpr Command kCommands[] = {
      riemlab::app::run_render},
     {"crossval", "bimanual pouring cross-validation, 495 splits (Fig. 7)",
      riemlab::app::run_crossval},
+    {"bimanual-data", "write synthetic bimanual pouring demonstrations as CSV (--help)",
+     riemlab::app::run_bimanual_data},
     {"demo", "print a product of Gaussians and a conditioning on S^2 with their reports",
      riemlab::app::run_demo},
 };

@@ -43,9 +43,10 @@ add_library(riemlab_render STATIC
   gl_functions.cpp
   image.cpp
   offscreen_target.cpp
+  osmesa_api.cpp
   osmesa_context.cpp
   overlay.cpp
-  polyline_mesh.cpp
+  flat_batch.cpp
   renderer.cpp
   shader.cpp
   ${RIEMLAB_EMBEDDED_SHADERS}

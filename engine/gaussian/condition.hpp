@@ -5,8 +5,8 @@
 //   eps = Log_x(mu),   Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18),   J = [0; -I],
 //   Delta = Log_xO(mu_O) + (Lambda||_OO)^-1 Lambda||_OI Log_xI(mu_I),   x_O <- Exp_xO(Delta),
 // and after convergence Sigma_O|I = (Lambda||_OO)^-1. Without transport (Lambda in place of
-// Lambda||, as in previous work; Fig. 9) the conditioned means leave the geodesic, and the loop may
-// not converge.
+// Lambda||, as in previous work; Fig. 9; the input deviation measured at mu_I, see precision_at)
+// the conditioned means leave the geodesic, and the loop may not converge.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -110,9 +110,18 @@ class Conditioner {
       Outputs::put_point(x, Output::project(*initial));
     }
 
+    // Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18). Without transport the output
+    // blocks of R are the identity (Lambda used as is for the output), while the input deviation
+    // is still measured at mu_I, as the reference does: Lambda_OI R_I^T Log_xI(mu_I) =
+    // -Lambda_OI Log_muI(x_I). For a Euclidean input (Fig. 9) R_I = I: this is plain Lambda.
     auto precision_at = [&](const typename P::Point& at) {
-      if (!options_.parallel_transport) return joint_.precision();
-      const typename P::Matrix r = P::transport(joint_.mean(), at);
+      typename P::Matrix r = P::transport(joint_.mean(), at);
+      if (!options_.parallel_transport)
+        for (const int k : Outputs::tangent) {
+          r.row(k).setZero();
+          r.col(k).setZero();
+          r(k, k) = 1.0;
+        }
       return typename P::Matrix(r * joint_.precision() * r.transpose());
     };
 

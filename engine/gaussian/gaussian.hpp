@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
+#include "engine/manifold/batch.hpp"
 #include "engine/manifold/manifold.hpp"
 
 namespace riemlab {
@@ -55,6 +56,7 @@ class Gaussian {
   // covariance symmetric positive definite. Throws DomainError or CovarianceError.
   Gaussian(const Point& mean, const Matrix& covariance)
       : mean_(validated_mean(mean)),
+        at_mean_(mean_),
         covariance_(checked_covariance(covariance, "Gaussian on " + M::name())),
         cholesky_(covariance_) {
     precision_ = cholesky_.solve(Matrix::Identity());
@@ -71,7 +73,7 @@ class Gaussian {
 
   // Log_mu(x)^T Sigma^-1 Log_mu(x).
   double mahalanobis_squared(const Point& x) const {
-    const Tangent v = M::log(mean_, x);
+    const Tangent v = at_mean_.log(x);  // M::log(mean_, x), with R_e^mu etc. computed once
     return v.dot(precision_ * v);
   }
 
@@ -86,7 +88,7 @@ class Gaussian {
     std::normal_distribution<double> normal;
     Tangent z;
     for (int i = 0; i < kDim; ++i) z[i] = normal(rng);
-    return M::exp(mean_, Tangent(cholesky_.matrixL() * z));
+    return at_mean_.exp(Tangent(cholesky_.matrixL() * z));
   }
 
   // The same covariance moved by parallel transport to the new mean: R Sigma R^T (eqs. 15, 27).
@@ -102,6 +104,7 @@ class Gaussian {
   }
 
   Point mean_;
+  MapsAt<M> at_mean_;  // Log and Exp at the mean
   Matrix covariance_;
   Eigen::LLT<Matrix> cholesky_;
   Matrix precision_;

@@ -97,20 +97,24 @@ Estimate<M> mle(std::span<const typename M::Point> points, std::span<const doubl
     mu = x[first];
   }
 
+  // The x_i were checked above: Log_mu is taken without re-checking them (MapsAt::log_unchecked),
+  // and with what depends on mu alone (R_e^mu on S^2) computed once per iteration.
   ConvergenceReport report;
   for (;;) {
+    const MapsAt<M> at(mu);
     Tangent delta = Tangent::Zero();
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (h[i] != 0.0) delta += h[i] * M::log(mu, x[i]);
-    mu = M::exp(mu, delta);
+      if (h[i] != 0.0) delta += h[i] * at.log_unchecked(x[i]);
+    mu = at.exp(delta);
     if (detail::record_step(report, delta.norm(), options.gauss_newton, op)) break;
   }
   detail::finish(report, options.gauss_newton, op);
 
   Matrix sigma = Matrix::Zero();
+  const MapsAt<M> at(mu);
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (h[i] == 0.0) continue;
-    const Tangent v = M::log(mu, x[i]);
+    const Tangent v = at.log_unchecked(x[i]);
     sigma += h[i] * v * v.transpose();
   }
   sigma = options.regularization.apply(sigma);

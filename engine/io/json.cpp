@@ -6,6 +6,7 @@
 #include "engine/io/json.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -96,19 +97,13 @@ bool is_plain_key(std::string_view key) {
 void append_utf8(std::string& out, char32_t cp) {
   if (cp < 0x80) {
     out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
+    return;
   }
+  const int continuation_bytes = cp < 0x800 ? 1 : cp < 0x10000 ? 2 : 3;
+  constexpr unsigned char lead[] = {0x00, 0xC0, 0xE0, 0xF0};
+  out += static_cast<char>(lead[continuation_bytes] | (cp >> (6 * continuation_bytes)));
+  for (int k = continuation_bytes - 1; k >= 0; --k)
+    out += static_cast<char>(0x80 | ((cp >> (6 * k)) & 0x3F));
 }
 
 // Length of the well-formed UTF-8 sequence starting at s[i] (a byte >= 0x80), or 0 if it is
@@ -137,34 +132,6 @@ std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
     if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return 0;
   }
   return length;
-}
-
-// from_chars reports overflow and underflow alike as out of range. Tell them apart by the
-// decimal exponent of the first significant digit: the number overflowed iff that is >= 0.
-bool at_least_one(std::string_view literal) {
-  if (literal.front() == '-') literal.remove_prefix(1);
-  const std::size_t e = literal.find_first_of("eE");
-  const std::string_view mantissa = literal.substr(0, e);
-  const std::size_t point = mantissa.find('.');
-  const std::string_view integer_part = mantissa.substr(0, point);
-  long long exponent = 0;
-  if (integer_part != "0") {
-    exponent = static_cast<long long>(integer_part.size()) - 1;
-  } else {
-    const std::string_view fraction = point == std::string_view::npos ? "" : mantissa.substr(point + 1);
-    const std::size_t first = fraction.find_first_not_of('0');
-    if (first == std::string_view::npos) return false;  // zero
-    exponent = -1 - static_cast<long long>(first);
-  }
-  if (e != std::string_view::npos) {
-    std::string_view digits = literal.substr(e + 1);
-    const bool negative = digits.front() == '-';
-    if (digits.front() == '-' || digits.front() == '+') digits.remove_prefix(1);
-    long long written = 0;  // saturated: only its sign relative to `exponent` matters
-    for (char c : digits) written = std::min(written * 10 + (c - '0'), 1'000'000'000'000LL);
-    exponent += negative ? -written : written;
-  }
-  return exponent >= 0;
 }
 
 class Parser {
@@ -226,11 +193,6 @@ class Parser {
     throw ParseError(source_, line, column, message);
   }
 
-  void enter() {
-    if (++depth_ > kMaxDepth)
-      fail("nesting deeper than " + std::to_string(kMaxDepth) + " levels of arrays and objects");
-  }
-
   Value parse_value() {
     const char c = peek();
     if (c == '{') return parse_object();
@@ -241,44 +203,56 @@ class Parser {
     fail("expected a value, found " + found());
   }
 
+  // The items of an array or an object: the opening bracket, then nothing or item (',' item)*,
+  // then `close`. Counts the nesting depth, so that deep input fails instead of the stack.
+  template <class ParseItem>
+  void parse_items(char close, const char* item_name, ParseItem parse_item) {
+    if (++depth_ > kMaxDepth)
+      fail("nesting deeper than " + std::to_string(kMaxDepth) + " levels of arrays and objects");
+    ++pos_;
+    skip_whitespace();
+    if (peek() != close) {
+      while (true) {
+        parse_item();
+        skip_whitespace();
+        if (peek() == close) break;
+        if (peek() != ',')
+          fail(std::string("expected ',' or '") + close + "' after " + item_name + ", found " +
+               found());
+        ++pos_;
+        skip_whitespace();
+        if (peek() == close)
+          fail(std::string("expected ") + (close == '}' ? "a string key" : "a value") +
+               ", found '" + close + "' (JSON has no trailing commas)");
+      }
+    }
+    ++pos_;
+    --depth_;
+  }
+
   Value parse_object() {
-    enter();
-    ++pos_;  // '{'
     Value result{Value::Object{}};
     Value::Object& members = result.as_object();
     std::unordered_set<std::string> keys;  // filled only for large objects, see is_duplicate()
-    skip_whitespace();
-    if (peek() == '}') {
+    parse_items('}', "object member", [&] {
+      if (peek() != '"') fail("expected a string key, found " + found());
+      const std::size_t key_start = pos_;
+      std::string key = parse_string();
+      if (is_duplicate(members, key, keys)) fail_at(key_start, "duplicate key '" + key + "'");
+      skip_whitespace();
+      if (peek() != ':') fail("expected ':' after object key, found " + found());
       ++pos_;
-    } else {
-      while (true) {
-        skip_whitespace();
-        if (peek() != '"') {
-          const bool trailing_comma = !members.empty() && peek() == '}';
-          fail("expected a string key, found " + found() +
-               (trailing_comma ? " (JSON has no trailing commas)" : ""));
-        }
-        const std::size_t key_start = pos_;
-        std::string key = parse_string();
-        if (is_duplicate(members, key, keys)) fail_at(key_start, "duplicate key '" + key + "'");
-        skip_whitespace();
-        if (peek() != ':') fail("expected ':' after object key, found " + found());
-        ++pos_;
-        skip_whitespace();
-        Value member = parse_value();
-        members.emplace_back(std::move(key), std::move(member));
-        skip_whitespace();
-        if (peek() == ',') {
-          ++pos_;
-        } else if (peek() == '}') {
-          ++pos_;
-          break;
-        } else {
-          fail("expected ',' or '}' after object member, found " + found());
-        }
-      }
-    }
-    --depth_;
+      skip_whitespace();
+      Value member = parse_value();
+      members.emplace_back(std::move(key), std::move(member));
+    });
+    return result;
+  }
+
+  Value parse_array() {
+    Value result{Value::Array{}};
+    Value::Array& items = result.as_array();
+    parse_items(']', "array element", [&] { items.push_back(parse_value()); });
     return result;
   }
 
@@ -293,35 +267,6 @@ class Parser {
     if (keys.empty())
       for (const auto& member : members) keys.insert(member.first);
     return !keys.insert(key).second;
-  }
-
-  Value parse_array() {
-    enter();
-    ++pos_;  // '['
-    Value result{Value::Array{}};
-    Value::Array& items = result.as_array();
-    skip_whitespace();
-    if (peek() == ']') {
-      ++pos_;
-    } else {
-      while (true) {
-        skip_whitespace();
-        if (peek() == ']' && !items.empty())
-          fail("expected a value, found ']' (JSON has no trailing commas)");
-        items.push_back(parse_value());
-        skip_whitespace();
-        if (peek() == ',') {
-          ++pos_;
-        } else if (peek() == ']') {
-          ++pos_;
-          break;
-        } else {
-          fail("expected ',' or ']' after array element, found " + found());
-        }
-      }
-    }
-    --depth_;
-    return result;
   }
 
   Value parse_literal() {
@@ -355,11 +300,8 @@ class Parser {
     const char* const end = literal.data() + literal.size();
     double value = 0.0;
     const auto [stop, error] = std::from_chars(literal.data(), end, value);
-    if (error == std::errc::result_out_of_range) {
-      if (at_least_one(literal))
-        fail_at(start, "number out of the range of a double: " + std::string(literal.substr(0, 40)));
-      return literal.front() == '-' ? -0.0 : 0.0;  // underflow rounds to zero, as in arithmetic
-    }
+    if (error == std::errc::result_out_of_range)  // too large, or so small it would become 0
+      fail_at(start, "number out of the range of a double: " + std::string(literal.substr(0, 40)));
     if (error != std::errc() || stop != end) fail_at(start, "invalid number");
     return value;
   }
@@ -428,15 +370,11 @@ class Parser {
 
   char32_t parse_hex4() {
     char32_t value = 0;
-    for (int k = 0; k < 4; ++k) {
-      const char c = peek();
-      int digit = 0;
-      if (is_digit(c)) digit = c - '0';
-      else if (c >= 'a' && c <= 'f') digit = c - 'a' + 10;
-      else if (c >= 'A' && c <= 'F') digit = c - 'A' + 10;
-      else fail("expected 4 hexadecimal digits after \\u, found " + found());
-      value = value * 16 + static_cast<char32_t>(digit);
-      ++pos_;
+    for (int k = 0; k < 4; ++k, ++pos_) {
+      const char c = static_cast<char>(peek() | 0x20);  // lower case, for letters
+      if (!is_digit(peek()) && !(c >= 'a' && c <= 'f'))
+        fail("expected 4 hexadecimal digits after \\u, found " + found());
+      value = value * 16 + static_cast<char32_t>(is_digit(peek()) ? peek() - '0' : c - 'a' + 10);
     }
     return value;
   }
@@ -447,64 +385,47 @@ class Parser {
   int depth_ = 0;
 };
 
-class Writer {
- public:
-  explicit Writer(int indent) : indent_(indent) {}
-
-  void write(const Value& v, int depth) {
-    switch (v.type()) {
-      case Value::Type::Null: out += "null"; break;
-      case Value::Type::Bool: out += v.as_bool() ? "true" : "false"; break;
-      case Value::Type::Number: write_number(v); break;
-      case Value::Type::String: append_quoted(out, v.as_string()); break;
-      case Value::Type::Array: {
-        const Value::Array& items = v.as_array();
-        out += '[';
-        for (std::size_t i = 0; i < items.size(); ++i) {
-          if (i > 0) out += ',';
-          newline(depth + 1);
-          write(items[i], depth + 1);
-        }
-        if (!items.empty()) newline(depth);
-        out += ']';
-        break;
-      }
-      case Value::Type::Object: {
-        const Value::Object& members = v.as_object();
-        out += '{';
-        for (std::size_t i = 0; i < members.size(); ++i) {
-          if (i > 0) out += ',';
-          newline(depth + 1);
-          append_quoted(out, members[i].first);
-          out += indent_ >= 0 ? ": " : ":";
-          write(members[i].second, depth + 1);
-        }
-        if (!members.empty()) newline(depth);
-        out += '}';
-        break;
-      }
-    }
-  }
-
-  std::string out;
-
- private:
-  void write_number(const Value& v) {
-    const double x = v.as_number();
-    if (!std::isfinite(x))
-      throw std::domain_error(v.path() + ": JSON cannot hold the non-finite number " +
-                              format_number(x));
-    out += format_number(x);
-  }
-
-  void newline(int depth) {
-    if (indent_ < 0) return;
+// Appends v as JSON text; `indent` < 0 writes one compact line.
+void write_value(std::string& out, const Value& v, int indent, int depth) {
+  const auto newline = [&](int level) {
+    if (indent < 0) return;
     out += '\n';
-    out.append(static_cast<std::size_t>(depth) * static_cast<std::size_t>(indent_), ' ');
+    out.append(static_cast<std::size_t>(level) * static_cast<std::size_t>(indent), ' ');
+  };
+  switch (v.type()) {
+    case Value::Type::Null: out += "null"; break;
+    case Value::Type::Bool: out += v.as_bool() ? "true" : "false"; break;
+    case Value::Type::String: append_quoted(out, v.as_string()); break;
+    case Value::Type::Number:
+      if (!std::isfinite(v.as_number()))
+        throw std::domain_error(v.path() + ": JSON cannot hold the non-finite number " +
+                                format_number(v.as_number()));
+      out += format_number(v.as_number());
+      break;
+    case Value::Type::Array:
+      out += '[';
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i > 0) out += ',';
+        newline(depth + 1);
+        write_value(out, v.as_array()[i], indent, depth + 1);
+      }
+      if (v.size() > 0) newline(depth);
+      out += ']';
+      break;
+    case Value::Type::Object:
+      out += '{';
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i > 0) out += ',';
+        newline(depth + 1);
+        append_quoted(out, v.as_object()[i].first);
+        out += indent >= 0 ? ": " : ":";
+        write_value(out, v.as_object()[i].second, indent, depth + 1);
+      }
+      if (v.size() > 0) newline(depth);
+      out += '}';
+      break;
   }
-
-  int indent_;
-};
+}
 
 std::string os_reason(int error) { return std::generic_category().message(error); }
 
@@ -543,12 +464,17 @@ void Value::type_error(const std::string& expected) const {
   throw TypeError(path_ + ": expected " + expected + ", found " + type_name(type()));
 }
 
+// Paths are built with one allocation each: a parsed document has one per value.
 std::string Value::child_path(std::string_view key) const {
-  std::string p = is_root_ ? std::string() : path_;
+  const std::string_view parent = is_root_ ? std::string_view() : std::string_view(path_);
+  std::string p;
   if (is_plain_key(key)) {
+    p.reserve(parent.size() + 1 + key.size());
+    p += parent;
     if (!is_root_) p += '.';
     p += key;
   } else {
+    p += parent;
     p += '[';
     append_quoted(p, key);
     p += ']';
@@ -557,7 +483,15 @@ std::string Value::child_path(std::string_view key) const {
 }
 
 std::string Value::child_path(std::size_t index) const {
-  return (is_root_ ? std::string() : path_) + "[" + std::to_string(index) + "]";
+  char digits[24];
+  char* const end = std::to_chars(digits, digits + sizeof digits, index).ptr;
+  std::string p;
+  p.reserve((is_root_ ? 0 : path_.size()) + static_cast<std::size_t>(end - digits) + 2);
+  if (!is_root_) p += path_;
+  p += '[';
+  p.append(digits, static_cast<std::size_t>(end - digits));
+  p += ']';
+  return p;
 }
 
 void Value::assign_paths(std::string path, bool is_root) {
@@ -638,8 +572,9 @@ int Value::integer() const {
   const double x = number();
   constexpr double lowest = std::numeric_limits<int>::min();
   constexpr double highest = std::numeric_limits<int>::max();
-  if (x != std::trunc(x) || x < lowest || x > highest)
-    throw TypeError(path_ + ": expected an integer" + (x == std::trunc(x) ? " that fits an int" : "") +
+  const bool integral = x == std::trunc(x);
+  if (!integral || x < lowest || x > highest)
+    throw TypeError(path_ + ": expected an integer" + (integral ? " that fits an int" : "") +
                     ", found " + format_number(x));
   return static_cast<int>(x);
 }
@@ -703,9 +638,9 @@ Value parse(std::string_view text, std::string source_name) {
 Value parse_file(const std::string& path) { return parse(read_text_file(path), path); }
 
 std::string dump(const Value& v, int indent) {
-  Writer writer(indent);
-  writer.write(v, 0);
-  return std::move(writer.out);
+  std::string out;
+  write_value(out, v, indent, 0);
+  return out;
 }
 
 // ---- Files ----------------------------------------------------------------------------------
@@ -713,12 +648,16 @@ std::string dump(const Value& v, int indent) {
 std::string read_text_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw IoError("cannot open '" + path + "' for reading: " + os_reason(errno));
-  std::string text;
-  char buffer[1 << 16];
+  // Read in chunks into a buffer sized from fstat; the size is only a hint (files can change).
+  struct stat info {};
+  const bool sized = ::fstat(fd, &info) == 0 && info.st_size > 0;
+  std::string text(sized ? static_cast<std::size_t>(info.st_size) + 1 : std::size_t{1} << 16, '\0');
+  std::size_t used = 0;
   while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (used == text.size()) text.resize(2 * text.size());
+    const ssize_t n = ::read(fd, text.data() + used, text.size() - used);
     if (n > 0) {
-      text.append(buffer, static_cast<std::size_t>(n));
+      used += static_cast<std::size_t>(n);
     } else if (n == 0) {
       break;
     } else if (errno != EINTR) {
@@ -728,6 +667,7 @@ std::string read_text_file(const std::string& path) {
     }
   }
   ::close(fd);
+  text.resize(used);
   return text;
 }
 

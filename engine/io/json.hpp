@@ -36,8 +36,10 @@ struct IoError : Error {
 
 class Value;
 
-// Parses a whole document: strict RFC 8259 (no comments, no trailing commas, no NaN), duplicate
-// keys rejected, nesting limited to 512 levels. Throws ParseError.
+// Parses a whole document: strict RFC 8259 (no comments, no trailing commas, no NaN, UTF-8
+// only). Also rejected: duplicate keys, numbers a double cannot hold (1e400, and 1e-400 rather
+// than silently 0), nesting deeper than 512 levels. A leading byte order mark is skipped.
+// Throws ParseError.
 Value parse(std::string_view text, std::string source_name = "<string>");
 
 // A JSON value: null, bool, number, string, array or object. Objects keep insertion order.

@@ -13,6 +13,7 @@
 
 #include "engine/errors.hpp"
 #include "engine/manifold/manifold.hpp"
+#include "engine/manifold/trigonometry.hpp"
 
 namespace riemlab {
 
@@ -26,13 +27,29 @@ struct Sphere2 {
   using Basis = Eigen::Matrix<double, 3, 2>;
 
   static std::string name() { return "S2"; }
+
+  // |(x, y)| = sqrt(x^2 + y^2). std::hypot (about 20 ns in glibc) guards the squares against
+  // overflow and underflow, which cannot matter when the computed x^2 + y^2 lies in
+  // [2^-900, 2^900]: the larger square is then a normal number (rounded to 0.5 ulp), an underflow of
+  // the smaller one changes the sum by at most 2^-1074, far below its last place (2^-953), and
+  // nothing overflows. The plain formula is then within 2 ulp (2.2e-16 relative) of the exact norm.
+  // Outside that range (only within 1e-135 of a pole for a point of S^2, or for points far off the
+  // sphere), and for NaN, std::hypot keeps the exact behaviour of tiny and huge arguments.
+  static double planar_norm(double x, double y) {
+    const double s2 = x * x + y * y;
+    if (s2 >= 0x1p-900 && s2 <= 0x1p900) return std::sqrt(s2);
+    return std::hypot(x, y);
+  }
   static Point origin() { return Point(0.0, 0.0, 1.0); }
 
   // R_e^g: the minimal rotation taking e to g. Its third column is g, its first two columns the
   // tangent basis at g.
   static Rotation rotation_from_origin(const Point& g) {
     const double x = g.x(), y = g.y(), z = g.z();
-    const double s = std::hypot(x, y);  // sin of the angle between e and g
+    // sin of the angle between e and g. std::hypot, not planar_norm: R_e^g enters every map and
+    // near the cut locus Log_g amplifies a 1-ulp change of R by 1/|sin(angle to -g)|; hypot keeps
+    // R bit for bit. Batches compute R once per base point (MapsAt), so its cost does not matter.
+    const double s = std::hypot(x, y);
     Rotation r;
     if (s == 0.0) {
       if (z > 0.0) return Rotation::Identity();
@@ -54,19 +71,21 @@ struct Sphere2 {
   // Exp_e(v) = (sin|v| v/|v|, cos|v|) (Table I).
   static Point exp_e(const Tangent& v) {
     const double n = v.norm();
-    const double sinc = n < 1e-6 ? 1.0 - n * n / 6.0 : std::sin(n) / n;
-    return Point(sinc * v.x(), sinc * v.y(), std::cos(n));
+    const trig::SinCos sc = trig::sin_cos(n);
+    const double sinc = n < 1e-6 ? 1.0 - n * n / 6.0 : sc.sin / n;
+    return Point(sinc * v.x(), sinc * v.y(), sc.cos);
   }
 
-  // Log_e(x) = acos(x_z) (x_x, x_y)/|(x_x, x_y)| (Table I), with the angle as atan2 for accuracy.
+  // Log_e(x) = acos(x_z) (x_x, x_y)/|(x_x, x_y)| (Table I), with the angle as atan2 for accuracy
+  // (trig::upper_angle: atan2 for s >= 0, within 7e-16 relative).
   static Tangent log_e(const Point& x) {
-    const double s = std::hypot(x.x(), x.y());
+    const double s = planar_norm(x.x(), x.y());
     if (s == 0.0 && x.z() > 0.0) return Tangent::Zero();
     if (s <= kCutLocusTolerance && x.z() < 0.0)
       throw DomainError("S2 Log: the point " + format(x) +
                         " is the antipode of the base point (the cut locus), where no unique "
                         "logarithm exists");
-    const double scale = std::atan2(s, x.z()) / s;
+    const double scale = trig::upper_angle(s, x.z()) / s;
     return Tangent(scale * x.x(), scale * x.y());
   }
 
@@ -103,14 +122,15 @@ struct Sphere2 {
     if (m > 0.0) {
       const Point u = rg.leftCols<2>() * (v / m);
       const Eigen::RowVector2d ub = u.transpose() * rg.leftCols<2>();  // u^T R_e^g B2
-      moved += (-std::sin(m) * g + (std::cos(m) - 1.0) * u) * ub;
+      const trig::SinCos sc = trig::sin_cos(m);
+      moved += (-sc.sin * g + (sc.cos - 1.0) * u) * ub;
     }
     return rh.leftCols<2>().transpose() * moved;
   }
 
   // Geodesic distance |Log_g(h)|, defined everywhere (also at the antipode, where it is pi).
   static double distance(const Point& g, const Point& h) {
-    return std::atan2(g.cross(h).norm(), g.dot(h));
+    return trig::upper_angle(g.cross(h).norm(), g.dot(h));
   }
 
   static Point project(const Point& x) { return x.normalized(); }

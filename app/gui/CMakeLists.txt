@@ -1,0 +1,29 @@
+# The interactive explorer behind `riemlab gui`: a GLFW window, the renderer's scene drawn into the
+# 3-D view, Dear ImGui panels, input (live or replayed), picking on the sphere, teaching mode.
+add_library(riemlab_gui STATIC
+  camera_controller.cpp
+  camera_text.cpp
+  conditioning_lens.cpp
+  contours.cpp
+  covariance_2d.cpp
+  display_settings.cpp
+  explorer.cpp
+  figure_model.cpp
+  frame_times.cpp
+  glfw_input.cpp
+  gui_app.cpp
+  gui_options.cpp
+  imgui_platform.cpp
+  input_event.cpp
+  json_path.cpp
+  panels.cpp
+  plain_scene_model.cpp
+  scene_registry.cpp
+  sphere_picking.cpp
+  teaching.cpp
+)
+target_include_directories(riemlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(riemlab_gui PRIVATE RIEMLAB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(riemlab_gui
+  PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_scenes
+  PRIVATE riemlab_warnings)

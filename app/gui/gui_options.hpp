@@ -1,0 +1,30 @@
+// The command line of `riemlab gui`.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace riemlab::gui {
+
+struct GuiOptions {
+  std::optional<std::string> scene;       // --scene FILE (default: the product-heatmap figure)
+  int width = 1280, height = 800;         // --size WxH: the window
+  std::optional<int> frames;              // --frames N: run N frames, then exit (headless driving)
+  std::optional<std::string> events;      // --events FILE: replay a recorded list of input events
+  std::optional<std::string> record;      // --record-events FILE: write live input as such a list
+  std::optional<std::string> screenshot;  // --screenshot FILE: the 3-D view (no UI) at the end
+  std::optional<std::string> window_shot; // --window-screenshot FILE: the whole window with UI
+  std::optional<std::string> save_scene;  // --save-scene FILE: the edited scene file at the end
+  std::optional<std::string> state;       // --state FILE: the live numbers as JSON at the end
+  bool report_frame_times = false;        // --report-frame-times: print mean / p95 / max
+  bool help = false;
+};
+
+// Throws std::invalid_argument naming the bad argument.
+GuiOptions parse_gui_options(app::Args args);
+
+const char* gui_usage();
+
+}  // namespace riemlab::gui

@@ -1,0 +1,85 @@
+// What the explorer shows and edits: one scene model per kind of scene (the paper's figures, or a
+// plain scene file). A model keeps its parameters (the scene file's configuration), rebuilds its
+// render::Scene from them through the same builder the figures use, and lists what the mouse
+// can grab. The explorer (explorer.hpp) owns the camera, the display settings and the input.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/gui/sphere_picking.hpp"
+#include "app/gui/teaching.hpp"
+#include "engine/io/json.hpp"
+#include "render/scene.hpp"
+
+namespace riemlab::gui {
+
+// A switch the model understands, shown as a checkbox and settable by a replayed `toggle` event.
+struct Toggle {
+  std::string name;   // e.g. "parallel_transport"
+  std::string label;  // e.g. "parallel transport"
+  bool value = false;
+};
+
+class SceneModel {
+ public:
+  virtual ~SceneModel() = default;
+
+  // A short title, e.g. "Product of Gaussians (Fig. 3)".
+  virtual std::string title() const = 0;
+  // The scene for the current parameters. Throws riemlab::Error (or json::TypeError) if the
+  // parameters cannot be built; the explorer then restores the last parameters that could.
+  virtual render::Scene build() = 0;
+
+  // Points the mouse can drag along the sphere, and what dragging one does.
+  virtual std::vector<Handle> handles() const { return {}; }
+  virtual void drag_handle(const std::string& id, const Eigen::Vector3d& to) {
+    (void)id;
+    (void)to;
+  }
+
+  // Named switches (parallel transport, data shown, ...).
+  virtual std::vector<Toggle> toggles() const { return {}; }
+  // Sets (or flips, without a value) a switch; false if the model has no switch of that name.
+  virtual bool set_toggle(std::string_view name, std::optional<bool> value) {
+    (void)name;
+    (void)value;
+    return false;
+  }
+
+  // ImGui widgets editing the parameters (means, covariances, choices); true if any changed.
+  virtual bool edit_parameters() { return false; }
+  // The live numbers: means, covariances, iterations, final |Delta|, converged (for the panel and
+  // for --state). Valid after build().
+  virtual json::Value numbers() const { return json::Value::Object{}; }
+
+  // Sets the value at a path of the scene file ("parameters.gaussians[0].covariance") from a
+  // replayed `edit` event; a covariance may also be given as {"sigma1", "sigma2", "angle"}.
+  // Returns a note for the user (e.g. a clamped value), or throws json::TypeError for an unknown
+  // path. The explorer rebuilds afterwards, and undoes the edit if the scene cannot be built.
+  virtual std::string edit(const std::string& path, const json::Value& value) {
+    (void)value;
+    throw json::TypeError("this scene has no parameter '" + path + "' to edit");
+  }
+
+  // Sizes in pixels as drawn in a view `height` pixels tall (figures are designed for 1024).
+  virtual render::Scene for_view(render::Scene scene, int height) const {
+    (void)height;
+    return scene;
+  }
+
+  // The scene file as edited, in the format it was read from.
+  virtual json::Value to_json() const = 0;
+
+  // Gauss-Newton stepping for the teaching mode, if the scene has an iteration to show.
+  virtual TeachingStepper* teaching() { return nullptr; }
+  const TeachingStepper* teaching() const { return const_cast<SceneModel*>(this)->teaching(); }
+
+  // Copies, for undoing an edit that cannot be built.
+  virtual std::unique_ptr<SceneModel> clone() const = 0;
+};
+
+}  // namespace riemlab::gui

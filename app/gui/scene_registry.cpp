@@ -1,0 +1,52 @@
+#include "app/gui/scene_registry.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "app/figures/figure_config.hpp"
+#include "app/figures/figures.hpp"
+#include "app/gui/figure_model.hpp"
+#include "app/gui/plain_scene_model.hpp"
+
+namespace riemlab::gui {
+namespace {
+
+// The assets folder: beside the working directory if there is one, else the source tree's.
+std::filesystem::path assets_dir() {
+  const std::filesystem::path here = std::filesystem::current_path() / "assets" / "figures";
+  if (std::filesystem::is_directory(here)) return here.parent_path();
+  return RIEMLAB_ASSETS_DIR;
+}
+
+}  // namespace
+
+std::unique_ptr<SceneModel> open_scene_model(const std::string& path) {
+  json::Value config = json::parse_file(path);
+  if (!config.is_object()) throw json::TypeError(path + ": a scene file is a JSON object");
+  const std::string kind = config.string_or("kind", "");
+  if (kind == "figure" || (kind.empty() && config.contains("figure"))) {
+    const std::string name = config["figure"].string();
+    const figures::FigureEntry* entry = figures::find_figure(name);
+    if (entry == nullptr) {
+      throw json::TypeError(config["figure"].path() + ": no figure named '" + name +
+                            "' (riemlab figures --help lists them)");
+    }
+    figures::check_figure_config(config, name, path);
+    return std::make_unique<FigureModel>(std::move(config), *entry);
+  }
+  return std::make_unique<PlainSceneModel>(std::move(config), path);
+}
+
+std::string default_scene_path() { return (assets_dir() / "figures" / "fig3a.json").string(); }
+
+std::vector<std::filesystem::path> known_scene_files() {
+  std::vector<std::filesystem::path> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(assets_dir() / "figures", error)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace riemlab::gui

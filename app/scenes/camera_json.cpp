@@ -1,0 +1,41 @@
+#include "app/scenes/camera_json.hpp"
+
+#include "app/scenes/json_fields.hpp"
+
+namespace riemlab::scenes {
+
+json::Value camera_to_json(const render::Camera& c) {
+  json::Value v;
+  v.set("azimuth_deg", c.azimuth_deg);
+  v.set("elevation_deg", c.elevation_deg);
+  v.set("distance", c.distance);
+  v.set("target", json::Value::Array{c.target.x(), c.target.y(), c.target.z()});
+  v.set("projection", c.orthographic ? "orthographic" : "perspective");
+  v.set("fov_deg", c.fov_deg);
+  v.set("ortho_height", c.ortho_height);
+  return v;
+}
+
+render::Camera camera_from_json(const json::Value& v) {
+  check_members(v, {"azimuth_deg", "elevation_deg", "distance", "target", "projection", "fov_deg",
+                    "ortho_height"});
+  render::Camera c;
+  if (const auto* x = v.find("azimuth_deg")) c.azimuth_deg = x->number();
+  if (const auto* x = v.find("elevation_deg")) {
+    c.elevation_deg = x->number();
+    if (!(c.elevation_deg >= -90.0 && c.elevation_deg <= 90.0)) fail(*x, "must lie in [-90, 90]");
+  }
+  if (const auto* x = v.find("distance")) c.distance = read_positive(*x);
+  if (const auto* x = v.find("target")) c.target = read_vec3(*x);
+  if (const auto* x = v.find("projection")) {
+    c.orthographic = read_choice(*x, {"perspective", "orthographic"}) == 1;
+  }
+  if (const auto* x = v.find("fov_deg")) {
+    c.fov_deg = x->number();
+    if (!(c.fov_deg > 0.0 && c.fov_deg < 180.0)) fail(*x, "must lie in (0, 180)");
+  }
+  if (const auto* x = v.find("ortho_height")) c.ortho_height = read_positive(*x);
+  return c;
+}
+
+}  // namespace riemlab::scenes

@@ -1,0 +1,511 @@
+#include "app/scenes/scene_file.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "app/scenes/camera_json.hpp"
+#include "app/scenes/sphere_curves.hpp"
+#include "engine/errors.hpp"
+#include "engine/gaussian/product.hpp"
+#include "engine/manifold/euclidean.hpp"
+
+namespace riemlab::scenes {
+namespace {
+
+using render::rgba;
+
+// Default colours of Gaussians, by their index in the file: dark tones that stay visible on both
+// colour maps.
+const std::array<render::Color, 6> kPalette = {rgba(0.05f, 0.05f, 0.05f), rgba(0.55f, 0.0f, 0.55f),
+                                               rgba(0.0f, 0.4f, 0.15f),   rgba(0.45f, 0.25f, 0.0f),
+                                               rgba(0.0f, 0.25f, 0.55f),  rgba(0.5f, 0.5f, 0.5f)};
+
+// Runs `body`; an engine error (invalid mean, covariance, ...) is re-thrown with the path of the
+// member it came from.
+template <class F>
+auto with_path(const json::Value& at, F&& body) {
+  try {
+    return body();
+  } catch (const riemlab::Error& e) {
+    if (dynamic_cast<const json::ParseError*>(&e) != nullptr) throw;
+    fail(at, e.what());
+  }
+}
+
+class Builder {
+ public:
+  SceneFile build(const json::Value& doc) {
+    check_members(doc, {"description", "size", "camera", "background", "sphere", "gaussians",
+                        "geodesics", "points", "polylines", "frames", "ellipsoids", "labels",
+                        "charts"});
+    if (const auto* v = doc.find("size")) {
+      const auto s = v->numbers(2);
+      const auto ok = [](double x) { return x >= 1 && x <= 8192 && std::floor(x) == x; };
+      if (!ok(s[0]) || !ok(s[1])) fail(*v, "expected [width, height], integers in [1, 8192]");
+      out_.size = {static_cast<int>(s[0]), static_cast<int>(s[1])};
+    }
+    if (const auto* v = doc.find("camera")) scene().camera = camera_from_json(*v);
+    if (const auto* v = doc.find("background")) scene().background = read_color(*v);
+    if (const auto* v = doc.find("gaussians")) {
+      for (const json::Value& g : v->as_array()) gaussian(g, gaussian_index_++);
+    }
+    if (const auto* v = doc.find("sphere")) sphere(*v);
+    if (const auto* v = doc.find("geodesics")) for (const auto& g : v->as_array()) geodesic_arc(g);
+    if (const auto* v = doc.find("points")) for (const auto& p : v->as_array()) point(p);
+    if (const auto* v = doc.find("polylines")) for (const auto& p : v->as_array()) polyline(p);
+    if (const auto* v = doc.find("frames")) for (const auto& f : v->as_array()) frame(f);
+    if (const auto* v = doc.find("ellipsoids")) for (const auto& e : v->as_array()) ellipsoid(e);
+    if (const auto* v = doc.find("labels")) for (const auto& l : v->as_array()) label(l);
+    if (const auto* v = doc.find("charts")) for (const auto& c : v->as_array()) chart(c);
+    return std::move(out_);
+  }
+
+ private:
+  render::Scene& scene() { return out_.scene; }
+
+  const Gaussian<Sphere2>& named(const json::Value& name) {
+    const std::string n = name.string();
+    const auto it = out_.gaussians.find(n);
+    if (it == out_.gaussians.end()) fail(name, "no Gaussian named '" + n + "' is defined above");
+    return it->second;
+  }
+
+  // A point of S^2 given as [x, y, z] or as the name of a Gaussian (its mean).
+  Eigen::Vector3d sphere_point(const json::Value& v) {
+    if (v.is_string()) return named(v).mean();
+    return read_unit_vector(v);
+  }
+
+  // A point of R^3 given as [x, y, z] or as the name of a Gaussian (its mean).
+  Eigen::Vector3d any_point(const json::Value& v) {
+    if (v.is_string()) return named(v).mean();
+    return read_vec3(v);
+  }
+
+  void gaussian(const json::Value& g, int index) {
+    check_members(g, {"name", "mean", "covariance", "product_of", "parallel_transport", "visible",
+                      "color", "width", "contours", "on_sphere", "tangent_plane", "marker",
+                      "label"});
+    const std::string name = g["name"].string();
+    if (out_.gaussians.contains(name)) fail(g["name"], "a Gaussian named '" + name + "' exists");
+    std::optional<Gaussian<Sphere2>> made;
+    if (const auto* p = g.find("product_of")) {
+      if (g.contains("mean") || g.contains("covariance")) {
+        fail(g, "give either product_of or mean and covariance, not both");
+      }
+      std::vector<Gaussian<Sphere2>> factors;
+      for (const json::Value& n : p->as_array()) factors.push_back(named(n));
+      if (factors.empty()) fail(*p, "expected the names of at least one Gaussian");
+      ProductOptions<Sphere2> options;
+      options.parallel_transport = g.bool_or("parallel_transport", true);
+      made = with_path(*p, [&] { return riemlab::product(factors, options).gaussian; });
+    } else {
+      const Eigen::Vector3d mean = read_unit_vector(g["mean"]);
+      const Eigen::Matrix2d cov = read_square<2>(g["covariance"]);
+      made = with_path(g["covariance"], [&] { return Gaussian<Sphere2>(mean, cov); });
+    }
+    out_.gaussians.emplace(name, *made);
+    if (!g.bool_or("visible", true)) return;
+    draw_gaussian(g, *made, index);
+  }
+
+  void draw_gaussian(const json::Value& g, const Gaussian<Sphere2>& gaussian, int index) {
+    const render::Color color = g.contains("color")
+                                    ? read_color(g["color"])
+                                    : kPalette[static_cast<std::size_t>(index) % kPalette.size()];
+    const float width = static_cast<float>(g.contains("width") ? read_positive(g["width"]) : 2.5);
+    std::vector<double> contours = {1.0, 2.0};
+    if (const auto* c = g.find("contours")) {
+      contours = c->numbers();
+      for (double k : contours) {
+        if (!(k > 0.0)) fail(*c, "contour levels (standard deviations) must be positive");
+      }
+    }
+    const Eigen::Vector3d mu = gaussian.mean();
+    // The tangent plane at the mean with the contours on it (paper Fig. 1a, 3).
+    bool plane = false;
+    double half_size = 0.0;
+    float plane_alpha = 0.3f;
+    if (const auto* t = g.find("tangent_plane")) {
+      if (t->is_bool()) {
+        plane = t->as_bool();
+      } else {
+        check_members(*t, {"half_size", "opacity"});
+        plane = true;
+        if (const auto* h = t->find("half_size")) half_size = read_positive(*h);
+        if (const auto* o = t->find("opacity")) {
+          plane_alpha = static_cast<float>(o->number());
+          if (!(plane_alpha >= 0.0f && plane_alpha <= 1.0f)) fail(*o, "must lie in [0, 1]");
+        }
+      }
+    }
+    if (plane) {
+      const double largest_sd =
+          std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(gaussian.covariance())
+                        .eigenvalues()
+                        .maxCoeff());
+      const double k_max = *std::max_element(contours.begin(), contours.end());
+      if (half_size == 0.0) half_size = std::clamp(1.3 * k_max * largest_sd, 0.2, 1.2);
+      render::TangentPlane p;
+      p.center = mu.cast<float>();
+      p.basis = Sphere2::tangent_basis(mu).cast<float>();
+      p.half_size = static_cast<float>(half_size);
+      p.fill = rgba(0.75f, 0.75f, 0.8f, plane_alpha);
+      p.border = rgba(0.35f, 0.35f, 0.4f, std::min(1.0f, plane_alpha + 0.4f));
+      scene().tangent_planes.push_back(p);
+      for (double k : contours) {
+        render::Polyline line;
+        line.points = tangent_contour(gaussian, k);
+        line.closed = true;
+        line.color = color;
+        line.width = width;
+        scene().polylines.push_back(std::move(line));
+      }
+    }
+    if (g.bool_or("on_sphere", true)) {
+      for (double k : contours) {
+        render::Polyline line;
+        line.points = sphere_contour(gaussian, k);
+        line.closed = true;
+        line.color = color;
+        line.width = width;
+        line.dashed = plane;  // on the sphere, dashed when the plane shows the solid one
+        line.dash_length = 0.04f;
+        line.gap_length = 0.03f;
+        scene().polylines.push_back(std::move(line));
+      }
+    }
+    if (g.bool_or("marker", true)) {
+      render::Marker m;
+      m.position = mu.cast<float>();
+      m.color = color;
+      m.size = 3.5f * width;
+      scene().markers.push_back(m);
+    }
+    if (const auto* l = g.find("label")) {
+      render::Label label;
+      label.text = l->string();
+      label.anchor_world = mu.cast<float>();
+      label.color = color;
+      scene().labels.push_back(label);
+    }
+  }
+
+  void sphere(const json::Value& s) {
+    check_members(s, {"visible", "color", "opacity", "heatmap"});
+    render::SphereSurface& out = scene().sphere;
+    out.visible = s.bool_or("visible", true);
+    if (const auto* c = s.find("color")) out.color = read_color(*c);
+    if (const auto* o = s.find("opacity")) {
+      const double a = o->number();
+      if (!(a >= 0.0 && a <= 1.0)) fail(*o, "must lie in [0, 1]");
+      out.color[3] = static_cast<float>(a);
+    }
+    if (const auto* h = s.find("heatmap")) heatmap(*h);
+  }
+
+  void heatmap(const json::Value& h) {
+    check_members(h, {"field", "gaussians", "weights", "colormap", "range", "colorbar", "label"});
+    SphereFieldModel model;
+    model.kind = static_cast<FieldKind>(read_choice(h["field"], {"gaussian", "product", "mixture"}));
+    const json::Value& names = h["gaussians"];
+    for (const json::Value& n : names.as_array()) model.gaussians.push_back(named(n));
+    if (model.gaussians.empty()) fail(names, "expected the names of at least one Gaussian");
+    if (model.gaussians.size() > static_cast<std::size_t>(render::kMaxFieldTerms)) {
+      fail(names, "at most " + std::to_string(render::kMaxFieldTerms) + " Gaussians");
+    }
+    if (model.kind == FieldKind::gaussian && model.gaussians.size() != 1) {
+      fail(names, "field \"gaussian\" takes exactly one Gaussian");
+    }
+    if (model.kind == FieldKind::mixture) {
+      const json::Value& w = h["weights"];
+      model.weights = w.numbers(model.gaussians.size());
+      double total = 0.0;
+      for (double x : model.weights) {
+        if (!(x > 0.0)) fail(w, "mixture weights must be positive");
+        total += x;
+      }
+      for (double& x : model.weights) x /= total;
+    } else if (h.contains("weights")) {
+      fail(h["weights"], "weights belong to a \"mixture\" field only");
+    }
+    render::Heatmap out;
+    out.field = model.to_render();
+    if (const auto* c = h.find("colormap")) {
+      out.colormap = read_choice(*c, {"paper", "viridis"}) == 1 ? render::Colormap::viridis
+                                                                : render::Colormap::paper;
+    }
+    const json::Value* range = h.find("range");
+    if (range == nullptr || range->is_string()) {
+      if (range != nullptr && range->as_string() != "auto") {
+        fail(*range, "expected \"auto\" or [low, high]");
+      }
+      const auto [lo, hi] = model.range();
+      out.low = static_cast<float>(lo);
+      out.high = static_cast<float>(hi);
+    } else {
+      const Eigen::Vector2d r = read_vec2(*range);
+      if (!(r[1] > r[0])) fail(*range, "expected [low, high] with low < high");
+      out.low = static_cast<float>(r[0]);
+      out.high = static_cast<float>(r[1]);
+    }
+    out.colorbar = h.bool_or("colorbar", true);
+    out.colorbar_label = h.string_or("label", "");
+    scene().sphere.heatmap = std::move(out);
+    out_.field = std::move(model);
+  }
+
+  void geodesic_arc(const json::Value& g) {
+    check_members(g, {"from", "to", "color", "width", "dashed", "samples"});
+    const Eigen::Vector3d a = sphere_point(g["from"]);
+    const Eigen::Vector3d b = sphere_point(g["to"]);
+    const int samples = g.contains("samples") ? g["samples"].integer() : 64;
+    if (samples < 2 || samples > 4096) fail(g["samples"], "must lie in [2, 4096]");
+    render::Polyline line;
+    line.points = with_path(g, [&] { return geodesic(a, b, samples); });
+    line.color = g.contains("color") ? read_color(g["color"]) : rgba(0.1f, 0.1f, 0.1f);
+    line.width = static_cast<float>(g.contains("width") ? read_positive(g["width"]) : 3.0);
+    line.dashed = g.bool_or("dashed", false);
+    scene().polylines.push_back(std::move(line));
+  }
+
+  void point(const json::Value& p) {
+    check_members(p, {"position", "color", "size", "shape", "outline", "label"});
+    render::Marker m;
+    m.position = any_point(p["position"]).cast<float>();
+    if (const auto* c = p.find("color")) m.color = read_color(*c);
+    if (const auto* s = p.find("size")) m.size = static_cast<float>(read_positive(*s));
+    if (const auto* s = p.find("shape")) {
+      m.shape = static_cast<render::MarkerShape>(
+          read_choice(*s, {"disc", "square", "diamond", "cross", "ring"}));
+    }
+    if (const auto* o = p.find("outline")) m.outline = read_color(*o);
+    scene().markers.push_back(m);
+    if (const auto* l = p.find("label")) {
+      render::Label label;
+      label.text = l->string();
+      label.anchor_world = m.position;
+      label.color = m.color;
+      label.color[3] = 1.0f;
+      scene().labels.push_back(label);
+    }
+  }
+
+  void polyline(const json::Value& p) {
+    check_members(p, {"points", "color", "width", "width_unit", "dashed", "dash", "closed",
+                      "geodesic"});
+    render::Polyline line;
+    const json::Value& pts = p["points"];
+    std::vector<Eigen::Vector3d> points;
+    const bool on_sphere = p.bool_or("geodesic", false);
+    for (const json::Value& x : pts.as_array()) {
+      points.push_back(on_sphere ? read_unit_vector(x) : read_vec3(x));
+    }
+    if (points.size() < 2) fail(pts, "expected at least two points");
+    line.closed = p.bool_or("closed", false);
+    if (on_sphere) {
+      // Consecutive points joined by geodesic arcs.
+      const std::size_t n = points.size();
+      const std::size_t arcs = line.closed ? n : n - 1;
+      for (std::size_t i = 0; i < arcs; ++i) {
+        auto arc = with_path(pts, [&] { return geodesic(points[i], points[(i + 1) % n], 24); });
+        if (!line.points.empty()) arc.erase(arc.begin());
+        line.points.insert(line.points.end(), arc.begin(), arc.end());
+      }
+      if (line.closed) line.points.pop_back();
+    } else {
+      for (const auto& x : points) line.points.push_back(x.cast<float>());
+    }
+    if (const auto* c = p.find("color")) line.color = read_color(*c);
+    if (const auto* w = p.find("width")) line.width = static_cast<float>(read_positive(*w));
+    if (const auto* u = p.find("width_unit")) {
+      line.width_unit = read_choice(*u, {"pixels", "world"}) == 1 ? render::WidthUnit::world
+                                                                  : render::WidthUnit::pixels;
+    }
+    line.dashed = p.bool_or("dashed", false);
+    if (const auto* d = p.find("dash")) {
+      const Eigen::Vector2d dg = read_vec2(*d);
+      if (!(dg[0] > 0.0 && dg[1] > 0.0)) fail(*d, "expected [dash, gap], both positive");
+      line.dash_length = static_cast<float>(dg[0]);
+      line.gap_length = static_cast<float>(dg[1]);
+    }
+    scene().polylines.push_back(std::move(line));
+  }
+
+  void frame(const json::Value& f) {
+    check_members(f, {"origin", "rotation", "quaternion", "length", "width"});
+    render::Frame out;
+    out.origin = read_vec3(f["origin"]).cast<float>();
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    if (f.contains("rotation") && f.contains("quaternion")) {
+      fail(f, "give either rotation or quaternion, not both");
+    }
+    if (const auto* m = f.find("rotation")) {
+      r = read_square<3>(*m);
+      if (!((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() < 1e-6 && r.determinant() > 0)) {
+        fail(*m, "expected a rotation matrix (orthonormal, determinant 1)");
+      }
+    }
+    if (const auto* q = f.find("quaternion")) {
+      const auto w = q->numbers(4);  // (w, x, y, z), w first (NOTES.md)
+      const Eigen::Quaterniond quat(w[0], w[1], w[2], w[3]);
+      if (!(std::abs(quat.norm() - 1.0) < 1e-6)) fail(*q, "expected a unit quaternion [w, x, y, z]");
+      r = quat.normalized().toRotationMatrix();
+    }
+    const double length = f.contains("length") ? read_positive(f["length"]) : 0.3;
+    out.axes = (r * length).cast<float>();
+    if (const auto* w = f.find("width")) out.width = static_cast<float>(read_positive(*w));
+    scene().frames.push_back(out);
+  }
+
+  void ellipsoid(const json::Value& e) {
+    check_members(e, {"center", "covariance", "sigma", "color"});
+    render::Ellipsoid out;
+    out.center = read_vec3(e["center"]).cast<float>();
+    const Eigen::Matrix3d cov = read_square<3>(e["covariance"]);
+    const Eigen::Matrix3d checked =
+        with_path(e["covariance"], [&] { return checked_covariance(cov, "ellipsoid"); });
+    const double sigma = e.contains("sigma") ? read_positive(e["sigma"]) : 1.0;
+    const Eigen::Matrix3d l = Eigen::LLT<Eigen::Matrix3d>(checked).matrixL();
+    out.transform = (sigma * l).cast<float>();  // unit sphere -> {x : x^T Sigma^-1 x = sigma^2}
+    if (const auto* c = e.find("color")) out.color = read_color(*c);
+    scene().ellipsoids.push_back(out);
+  }
+
+  void label(const json::Value& l) {
+    check_members(l, {"text", "at", "pixel", "color", "size", "offset"});
+    render::Label out;
+    out.text = l["text"].string();
+    if (l.contains("at") == l.contains("pixel")) fail(l, "give exactly one of at and pixel");
+    if (const auto* a = l.find("at")) out.anchor_world = any_point(*a).cast<float>();
+    if (const auto* p = l.find("pixel")) out.pixel = read_vec2(*p).cast<float>();
+    if (const auto* c = l.find("color")) out.color = read_color(*c);
+    if (const auto* s = l.find("size")) out.size = static_cast<float>(read_positive(*s));
+    if (const auto* o = l.find("offset")) out.offset = read_vec2(*o).cast<float>();
+    scene().labels.push_back(out);
+  }
+
+  void chart(const json::Value& c) {
+    check_members(c, {"origin", "size", "title", "x_label", "y_label", "x_range", "y_range",
+                      "x_ticks", "y_ticks", "x_tick_labels", "lines", "boxes", "matrix",
+                      "font_size", "background"});
+    render::Chart out;
+    if (const auto* v = c.find("origin")) out.origin = read_vec2(*v).cast<float>();
+    if (const auto* v = c.find("size")) out.size = read_vec2(*v).cast<float>();
+    out.title = c.string_or("title", "");
+    out.x_label = c.string_or("x_label", "");
+    out.y_label = c.string_or("y_label", "");
+    const auto range = [](const json::Value& v) {
+      const Eigen::Vector2d r = read_vec2(v);
+      if (!(r[1] > r[0])) fail(v, "expected [low, high] with low < high");
+      return Eigen::Vector2f(r.cast<float>());
+    };
+    if (const auto* v = c.find("x_range")) out.x_range = range(*v);
+    if (const auto* v = c.find("y_range")) out.y_range = range(*v);
+    if (const auto* v = c.find("x_ticks")) out.x_ticks = v->integer();
+    if (const auto* v = c.find("y_ticks")) out.y_ticks = v->integer();
+    if (const auto* v = c.find("x_tick_labels")) {
+      for (const auto& s : v->as_array()) out.x_tick_labels.push_back(s.string());
+    }
+    if (const auto* v = c.find("font_size")) out.font_size = static_cast<float>(read_positive(*v));
+    if (const auto* v = c.find("background")) out.background = read_color(*v);
+    if (const auto* v = c.find("lines")) {
+      for (const auto& l : v->as_array()) {
+        check_members(l, {"points", "color", "width"});
+        render::ChartLine line;
+        for (const auto& p : l["points"].as_array()) line.points.push_back(read_vec2(p).cast<float>());
+        if (const auto* x = l.find("color")) line.color = read_color(*x);
+        if (const auto* x = l.find("width")) line.width = static_cast<float>(read_positive(*x));
+        out.lines.push_back(std::move(line));
+      }
+    }
+    if (const auto* v = c.find("boxes")) {
+      for (const auto& b : v->as_array()) {
+        check_members(b, {"x", "half_width", "whisker_low", "q1", "median", "q3", "whisker_high",
+                          "outliers", "fill"});
+        render::ChartBox box;
+        box.x = static_cast<float>(b["x"].number());
+        box.half_width = static_cast<float>(b.number_or("half_width", 0.3));
+        box.whisker_low = static_cast<float>(b["whisker_low"].number());
+        box.q1 = static_cast<float>(b["q1"].number());
+        box.median = static_cast<float>(b["median"].number());
+        box.q3 = static_cast<float>(b["q3"].number());
+        box.whisker_high = static_cast<float>(b["whisker_high"].number());
+        if (!(box.whisker_low <= box.q1 && box.q1 <= box.median && box.median <= box.q3 &&
+              box.q3 <= box.whisker_high)) {
+          fail(b, "expected whisker_low <= q1 <= median <= q3 <= whisker_high");
+        }
+        if (const auto* o = b.find("outliers")) {
+          for (double x : o->numbers()) box.outliers.push_back(static_cast<float>(x));
+        }
+        if (const auto* f = b.find("fill")) box.fill = read_color(*f);
+        out.boxes.push_back(std::move(box));
+      }
+    }
+    if (const auto* v = c.find("matrix")) {
+      check_members(*v, {"values", "colormap", "range", "row_labels", "col_labels", "show_values"});
+      render::ChartMatrix m;
+      const auto rows = (*v)["values"].matrix();
+      m.rows = static_cast<int>(rows.size());
+      m.cols = rows.empty() ? 0 : static_cast<int>(rows[0].size());
+      for (const auto& row : rows)
+        for (double x : row) m.values.push_back(static_cast<float>(x));
+      if (const auto* x = v->find("colormap")) {
+        m.colormap = read_choice(*x, {"paper", "viridis"}) == 1 ? render::Colormap::viridis
+                                                                : render::Colormap::paper;
+      }
+      if (const auto* x = v->find("range")) {
+        const Eigen::Vector2f r = range(*x);
+        m.low = r[0];
+        m.high = r[1];
+      }
+      if (const auto* x = v->find("row_labels")) for (const auto& s : x->as_array()) m.row_labels.push_back(s.string());
+      if (const auto* x = v->find("col_labels")) for (const auto& s : x->as_array()) m.col_labels.push_back(s.string());
+      m.show_values = v->bool_or("show_values", false);
+      out.matrix = std::move(m);
+    }
+    scene().charts.push_back(std::move(out));
+  }
+
+  SceneFile out_;
+  int gaussian_index_ = 0;
+};
+
+// "<source>: <message>" unless the message already starts with the source (parse errors do).
+std::string located(const std::string& source, const std::string& message) {
+  if (message.rfind(source + ":", 0) == 0) return message;
+  return source + ": " + message;
+}
+
+}  // namespace
+
+SceneFile build_scene(const json::Value& document) { return Builder().build(document); }
+
+SceneFile parse_scene(std::string_view text, const std::string& source_name) {
+  try {
+    return build_scene(json::parse(text, source_name));
+  } catch (const SceneFileError& e) {
+    throw SceneFileError(located(source_name, e.what()));
+  } catch (const std::exception& e) {
+    throw SceneFileError(located(source_name, e.what()));
+  }
+}
+
+SceneFile load_scene_file(const std::string& path) {
+  std::string text;
+  try {
+    text = json::read_text_file(path);
+  } catch (const std::exception& e) {
+    throw SceneFileError(located(path, e.what()));
+  }
+  return parse_scene(text, path);
+}
+
+}  // namespace riemlab::scenes

@@ -1,0 +1,67 @@
+#include "app/scenes/sphere_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "render/sphere_mesh.hpp"
+
+namespace riemlab::scenes {
+namespace {
+constexpr int kRangeMeshLevels = 5;
+}
+
+double SphereFieldModel::value(const Eigen::Vector3d& x) const {
+  if (gaussians.empty()) throw std::logic_error("SphereFieldModel: no Gaussians");
+  if (kind != FieldKind::mixture) {
+    double sum = 0.0;  // eq. (12): sum_p log N(x; mu_p, Sigma_p); one term for a single Gaussian
+    for (const auto& g : gaussians) sum += g.log_density(x);
+    return sum;
+  }
+  // log sum_k pi_k N_k(x), shifted by the largest term so that nothing underflows.
+  std::vector<double> terms;
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < gaussians.size(); ++k) {
+    terms.push_back(std::log(weights.at(k)) + gaussians[k].log_density(x));
+    top = std::max(top, terms.back());
+  }
+  double sum = 0.0;
+  for (double t : terms) sum += std::exp(t - top);
+  return top + std::log(sum);
+}
+
+std::pair<double, double> SphereFieldModel::range() const {
+  const render::SphereMesh& mesh = render::cached_sphere_mesh(kRangeMeshLevels);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    const double v = value(p.cast<double>().normalized());
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
+render::SphereField SphereFieldModel::to_render() const {
+  if (gaussians.size() > static_cast<std::size_t>(render::kMaxFieldTerms)) {
+    throw std::invalid_argument("a heatmap field has at most " +
+                                std::to_string(render::kMaxFieldTerms) + " Gaussians, got " +
+                                std::to_string(gaussians.size()));
+  }
+  render::SphereField field;
+  field.combine = kind == FieldKind::mixture ? render::FieldCombine::log_sum_exp
+                                             : render::FieldCombine::sum;
+  for (std::size_t k = 0; k < gaussians.size(); ++k) {
+    const auto& g = gaussians[k];
+    render::FieldTerm term;
+    term.rotation = Sphere2::rotation_from_origin(g.mean()).cast<float>();
+    term.precision = g.precision().cast<float>();
+    double constant = g.log_normalizer();
+    if (kind == FieldKind::mixture) constant += std::log(weights.at(k));
+    term.constant = static_cast<float>(constant);
+    field.terms.push_back(term);
+  }
+  return field;
+}
+
+}  // namespace riemlab::scenes

@@ -1,0 +1,35 @@
+// A scalar field on S^2 made of Riemannian Gaussians, held as engine objects: evaluated here in
+// double with the engine, and turned into the renderer's per-fragment form (render::SphereField).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/gaussian/gaussian.hpp"
+#include "engine/manifold/sphere2.hpp"
+#include "render/scene.hpp"
+
+namespace riemlab::scenes {
+
+enum class FieldKind {
+  gaussian,  // log N(x; mu, Sigma) of one Gaussian (eq. 6)
+  product,   // the true log-likelihood of a product, sum_p log N(x; mu_p, Sigma_p) (eq. 12)
+  mixture,   // log sum_k pi_k N(x; mu_k, Sigma_k)
+};
+
+struct SphereFieldModel {
+  FieldKind kind = FieldKind::product;
+  std::vector<Gaussian<Sphere2>> gaussians;
+  std::vector<double> weights;  // mixture only: pi_k, summing to 1
+
+  // The field at a point of S^2, with the engine (log_density).
+  double value(const Eigen::Vector3d& x) const;
+  // Smallest and largest value over the vertices of a sphere mesh (10,242 vertices).
+  std::pair<double, double> range() const;
+  // The per-fragment form: per Gaussian R_e^mu, Sigma^-1, and log_normalizer (+ log pi_k).
+  render::SphereField to_render() const;
+};
+
+}  // namespace riemlab::scenes

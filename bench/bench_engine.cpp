@@ -1,0 +1,256 @@
+// Engine workloads on S^2 and R^1 x S^2, timed against the Python reference library.
+//
+// Each benchmark does the full work a user would time, on fixed-seed random data, every iteration
+// (nothing is cached across iterations). Counters:
+//   items_per_second  points (or inputs, or operations) per second of wall time
+//   x_reference       the reference library's time for the same workload divided by ours: the
+//                     speedup (goal: >= 50)
+// Reference times (Python, 2 cores): log-likelihood of 100,000 points 60 ms, Log_g of 100,000
+// points 43 ms, Exp_g of 100,000 tangent vectors 33 ms, weighted MLE of 1,000 points 5.5 ms,
+// product of 2 Gaussians 0.7 ms, conditioning on R1 x S2 at 100 inputs 35 ms.
+//
+//   ./build-bench/bench/riemlab_bench --benchmark_filter=Engine
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "engine/gaussian/batch.hpp"
+#include "engine/gaussian/condition.hpp"
+#include "engine/gaussian/mle.hpp"
+#include "engine/gaussian/product.hpp"
+#include "engine/manifold/batch.hpp"
+#include "engine/manifold/euclidean.hpp"
+#include "engine/manifold/product.hpp"
+#include "engine/manifold/sphere2.hpp"
+
+namespace {
+
+using riemlab::S2;
+using Point = S2::Point;
+using Tangent = S2::Tangent;
+using R1xS2 = riemlab::Product<riemlab::R1, riemlab::S2>;
+
+constexpr std::size_t kManyPoints = 100'000;
+constexpr unsigned kSeed = 20170101;
+
+// Marks the benchmark with its item count and its speedup over the reference time.
+void report(benchmark::State& state, std::size_t items_per_iteration, double reference_seconds) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * items_per_iteration));
+  state.counters["x_reference"] =
+      benchmark::Counter(reference_seconds, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// Uniformly distributed points of S^2 (normalised standard normal vectors).
+std::vector<Point> uniform_points(std::size_t n, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  std::vector<Point> points(n);
+  for (Point& p : points) {
+    do p = Point(normal(rng), normal(rng), normal(rng));
+    while (p.norm() < 1e-3);
+    p.normalize();
+  }
+  return points;
+}
+
+// A generic Gaussian on S^2: mean away from the poles, correlated, about 0.3 rad wide.
+riemlab::Gaussian<S2> test_gaussian() {
+  Eigen::Matrix2d sigma;
+  sigma << 0.09, 0.024, 0.024, 0.04;
+  return {Point(0.3, -0.5, 0.8).normalized(), sigma};
+}
+
+std::vector<Tangent> normal_tangents(std::size_t n, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);  // |v| up to ~4 rad: beyond the antipode too
+  std::vector<Tangent> v(n);
+  for (Tangent& t : v) t = Tangent(normal(rng), normal(rng));
+  return v;
+}
+
+// ---- log-likelihood of one Gaussian at 100,000 points (reference 60 ms) ------------------------
+
+void BM_Engine_S2_LogLikelihood100k_PerPoint(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const auto gaussian = test_gaussian();
+  const auto points = uniform_points(kManyPoints, rng);
+  std::vector<double> out(points.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = gaussian.log_density(points[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, points.size(), 60e-3);
+}
+BENCHMARK(BM_Engine_S2_LogLikelihood100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Engine_S2_LogLikelihood100k_Batch(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const auto gaussian = test_gaussian();
+  const auto points = uniform_points(kManyPoints, rng);
+  std::vector<double> out(points.size());
+  const riemlab::BatchOptions options{static_cast<int>(state.range(0))};
+  for (auto _ : state) {
+    riemlab::log_density_many<S2>(gaussian, points, out, options);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, points.size(), 60e-3);
+}
+BENCHMARK(BM_Engine_S2_LogLikelihood100k_Batch)
+    ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- Log_g of 100,000 points (reference 43 ms) -------------------------------------------------
+
+void BM_Engine_S2_Log100k_PerPoint(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const auto points = uniform_points(kManyPoints, rng);
+  std::vector<Tangent> out(points.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = S2::log(g, points[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, points.size(), 43e-3);
+}
+BENCHMARK(BM_Engine_S2_Log100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Engine_S2_Log100k_Batch(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const auto points = uniform_points(kManyPoints, rng);
+  std::vector<Tangent> out(points.size());
+  const riemlab::BatchOptions options{static_cast<int>(state.range(0))};
+  for (auto _ : state) {
+    riemlab::log_many<S2>(g, points, out, options);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, points.size(), 43e-3);
+}
+BENCHMARK(BM_Engine_S2_Log100k_Batch)
+    ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- Exp_g of 100,000 tangent vectors (reference 33 ms) ----------------------------------------
+
+void BM_Engine_S2_Exp100k_PerPoint(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const auto tangents = normal_tangents(kManyPoints, rng);
+  std::vector<Point> out(tangents.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < tangents.size(); ++i) out[i] = S2::exp(g, tangents[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, tangents.size(), 33e-3);
+}
+BENCHMARK(BM_Engine_S2_Exp100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Engine_S2_Exp100k_Batch(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const auto tangents = normal_tangents(kManyPoints, rng);
+  std::vector<Point> out(tangents.size());
+  const riemlab::BatchOptions options{static_cast<int>(state.range(0))};
+  for (auto _ : state) {
+    riemlab::exp_many<S2>(g, tangents, out, options);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  report(state, tangents.size(), 33e-3);
+}
+BENCHMARK(BM_Engine_S2_Exp100k_Batch)
+    ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- weighted MLE of 1,000 points (reference 5.5 ms) -------------------------------------------
+
+void BM_Engine_S2_WeightedMle1000(benchmark::State& state) {
+  std::mt19937_64 rng(kSeed);
+  const auto source = test_gaussian();
+  std::vector<Point> points(1000);
+  for (Point& p : points) p = source.sample(rng);
+  std::uniform_real_distribution<double> uniform(0.05, 1.0);
+  std::vector<double> weights(points.size());
+  for (double& w : weights) w = uniform(rng);
+  int iterations = 0;
+  for (auto _ : state) {
+    auto estimate = riemlab::mle<S2>(points, weights);
+    iterations = estimate.report.iterations;
+    benchmark::DoNotOptimize(estimate);
+  }
+  report(state, 1, 5.5e-3);
+  state.counters["gn_iterations"] = iterations;
+}
+BENCHMARK(BM_Engine_S2_WeightedMle1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// ---- product of 2 Gaussians to convergence (reference 0.7 ms) ----------------------------------
+
+void BM_Engine_S2_Product2(benchmark::State& state) {
+  Eigen::Matrix2d sigma_a, sigma_b;
+  sigma_a << 0.05, 0.01, 0.01, 0.02;
+  sigma_b << 0.03, -0.012, -0.012, 0.06;
+  const std::vector<riemlab::Gaussian<S2>> factors = {
+      {Point(0.2, 0.3, 0.9).normalized(), sigma_a},
+      {Point(0.7, -0.2, 0.6).normalized(), sigma_b}};
+  int iterations = 0;
+  for (auto _ : state) {
+    auto estimate = riemlab::product<S2>(factors);
+    iterations = estimate.report.iterations;
+    benchmark::DoNotOptimize(estimate);
+  }
+  report(state, 1, 0.7e-3);
+  state.counters["gn_iterations"] = iterations;
+}
+BENCHMARK(BM_Engine_S2_Product2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// ---- conditioning on R1 x S2 at 100 time inputs (reference 35 ms) ------------------------------
+
+riemlab::Gaussian<R1xS2> test_joint() {
+  R1xS2::Point mean;
+  mean << 0.5, Point(0.1, 0.6, 0.7).normalized();
+  Eigen::Matrix3d sigma;  // time correlated with both sphere directions
+  sigma << 0.25, 0.06, -0.04,  //
+      0.06, 0.05, 0.004,       //
+      -0.04, 0.004, 0.03;
+  return {mean, sigma};
+}
+
+std::vector<riemlab::R1::Point> time_inputs() {
+  std::vector<riemlab::R1::Point> t(100);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    t[i] = riemlab::R1::Point(-0.5 + 2.0 * static_cast<double>(i) / (t.size() - 1));
+  return t;
+}
+
+void BM_Engine_R1xS2_Condition100_ConditionerOnce(benchmark::State& state) {
+  const auto joint = test_joint();
+  const auto inputs = time_inputs();
+  for (auto _ : state) {
+    const riemlab::Conditioner<R1xS2, 0> conditioner(joint);  // once per 100 inputs, as a user
+    for (const auto& t : inputs) {
+      auto estimate = conditioner(t);
+      benchmark::DoNotOptimize(estimate);
+    }
+  }
+  report(state, inputs.size(), 35e-3);
+}
+BENCHMARK(BM_Engine_R1xS2_Condition100_ConditionerOnce)
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+void BM_Engine_R1xS2_Condition100_ConditionerPerCall(benchmark::State& state) {
+  const auto joint = test_joint();
+  const auto inputs = time_inputs();
+  for (auto _ : state) {
+    for (const auto& t : inputs) {
+      auto estimate = riemlab::condition<0>(joint, t);  // builds a Conditioner for every input
+      benchmark::DoNotOptimize(estimate);
+    }
+  }
+  report(state, inputs.size(), 35e-3);
+}
+BENCHMARK(BM_Engine_R1xS2_Condition100_ConditionerPerCall)
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,179 @@
+// Expectation-Maximisation for a GMM on a Riemannian manifold (paper Sec. III-C; ref. [10]).
+//
+// Step s, from the model theta_s:
+//   E step   log(pi_k N(x_n; mu_k, Sigma_k)) with the Riemannian Gaussian (6), normalised over k
+//            by log-sum-exp into the responsibilities gamma_nk; the average log-likelihood
+//            L_s = (1/N) sum_n log P(x_n | theta_s) comes with it.
+//   M step   pi_k = (1/N) sum_n gamma_nk, and (mu_k, Sigma_k) the weighted MLE of the data with
+//            weights gamma_nk (Table II row 1: Gauss-Newton from the current mu_k), regularised.
+// The trace L_0, L_1, ... is kept in the report; L_s is the likelihood of the model theta_s, and
+// the last entry is that of the model returned.
+//
+// Stopping: converged when s > min_steps and |L_s - L_{s-1}| < tolerance; at most max_steps M
+// steps. EM does not decrease L with exact M steps (R^d, no regularisation); a regularised or
+// curved M step is not exactly the maximiser, so the loop checks: if L_s < L_{s-1}, the step is
+// rejected, theta_{s-1} is returned, and the stop is Converged if the decrease is round-off
+// (<= kLikelihoodRoundoff (1 + |L|)), else LikelihoodDecreased. The trace is thus never decreasing.
+//
+// A component whose total responsibility sum_n gamma_nk falls below min_component_weight (in
+// points) has lost its data: EM raises DataError naming the component and the step (use fewer
+// components or another initialisation); it never divides by ~0 into a NaN.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/errors.hpp"
+#include "engine/gaussian/mle.hpp"
+#include "engine/mixture/gmm.hpp"
+
+namespace riemlab {
+
+inline constexpr double kLikelihoodRoundoff = 1e-12;
+
+struct EmOptions {
+  double tolerance = 1e-5;  // on |L_s - L_{s-1}|, the change of the average log-likelihood
+  int max_steps = 100;      // M steps cap
+  int min_steps = 5;        // no convergence test before step min_steps + 1
+  Regularization regularization = Regularization::shrinkage(1e-3);
+  GaussNewtonOptions mle{};           // the Gauss-Newton of every M step's weighted MLE
+  double min_component_weight = 1e-6;  // in points: below it a component has lost its data
+};
+
+enum class EmStop { Converged, StepCap, LikelihoodDecreased };
+
+struct EmReport {
+  std::vector<double> average_log_likelihood;  // L_0 (initial model) ... L of the returned model
+  int steps = 0;                               // M steps in the returned model
+  EmStop stop = EmStop::StepCap;
+  double rejected_decrease = 0.0;  // L_{s-1} - L_s of a rejected step (0 if none)
+
+  bool converged() const { return stop == EmStop::Converged; }
+  std::string to_string() const {
+    const char* why = stop == EmStop::Converged ? "converged"
+                      : stop == EmStop::StepCap ? "reached the step cap"
+                                                : "stopped: a step decreased the likelihood";
+    return std::string("EM ") + why + " after " + std::to_string(steps) +
+           " steps, average log-likelihood " +
+           (average_log_likelihood.empty() ? std::string("?") : format(average_log_likelihood.back()));
+  }
+};
+
+template <Manifold M>
+struct EmFit {
+  Gmm<M> gmm;
+  EmReport report;
+};
+
+namespace detail {
+
+// E step: gamma[k][n] and the average log-likelihood.
+template <Manifold M>
+double expectation(const Gmm<M>& gmm, std::span<const typename M::Point> x,
+                   std::vector<std::vector<double>>& gamma) {
+  const std::size_t k = gmm.size();
+  gamma.assign(k, std::vector<double>(x.size()));
+  std::vector<double> terms(k);
+  double sum = 0.0;
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    const double total = gmm.log_joint(x[n], terms);
+    if (!std::isfinite(total))
+      throw DataError("EM: data point " + std::to_string(n) + " " + format(x[n]) +
+                      " has log-likelihood " + format(total) + " under every component");
+    sum += total;
+    for (std::size_t c = 0; c < k; ++c) gamma[c][n] = std::exp(terms[c] - total);
+  }
+  return sum / static_cast<double>(x.size());
+}
+
+// M step: new priors and weighted MLEs.
+template <Manifold M>
+Gmm<M> maximization(const Gmm<M>& gmm, std::span<const typename M::Point> x,
+                    const std::vector<std::vector<double>>& gamma, const EmOptions& options,
+                    int step) {
+  std::vector<double> priors;
+  std::vector<Gaussian<M>> components;
+  for (std::size_t c = 0; c < gmm.size(); ++c) {
+    double weight = 0.0;
+    for (double g : gamma[c]) weight += g;
+    if (!(weight >= options.min_component_weight))
+      throw DataError("EM step " + std::to_string(step) + ": component " + std::to_string(c) +
+                      " has lost its data (total responsibility " + format(weight) +
+                      " points, below " + format(options.min_component_weight) +
+                      "); use fewer components or another initialisation");
+    priors.push_back(weight / static_cast<double>(x.size()));
+    MleOptions<M> mle_options{options.mle, options.regularization, gmm.component(c).mean()};
+    try {
+      components.push_back(mle<M>(x, std::span<const double>(gamma[c]), mle_options).gaussian);
+    } catch (const CovarianceError& e) {
+      throw CovarianceError("EM step " + std::to_string(step) + ", component " +
+                            std::to_string(c) + " (total responsibility " + format(weight) +
+                            " points): " + e.what());
+    }
+  }
+  return Gmm<M>(std::move(priors), std::move(components));
+}
+
+}  // namespace detail
+
+template <Manifold M>
+EmFit<M> fit_em(std::span<const typename M::Point> data, const Gmm<M>& initial,
+                const EmOptions& options = {}) {
+  using Point = typename M::Point;
+  if (data.empty()) throw DataError("EM: no data points");
+  if (data.size() < initial.size())
+    throw DataError("EM: " + std::to_string(data.size()) + " data points for " +
+                    std::to_string(initial.size()) + " components");
+  if (!(options.tolerance >= 0.0) || options.max_steps < 0 || options.min_steps < 0 ||
+      !(options.min_component_weight > 0.0))
+    throw Error("EM: needs tolerance >= 0, max_steps >= 0, min_steps >= 0 and "
+                "min_component_weight > 0 (got " + format(options.tolerance) + ", " +
+                std::to_string(options.max_steps) + ", " + std::to_string(options.min_steps) +
+                ", " + format(options.min_component_weight) + ")");
+  std::vector<Point> x(data.size());
+  for (std::size_t n = 0; n < data.size(); ++n) {
+    M::check_point(data[n], "EM: data point " + std::to_string(n));
+    x[n] = M::project(data[n]);
+  }
+
+  EmFit<M> fit{initial, {}};
+  EmReport& report = fit.report;
+  std::vector<std::vector<double>> gamma;
+  std::optional<Gmm<M>> before;  // theta_{s-1}, to return if step s is rejected
+  for (int s = 0;; ++s) {
+    const double l = detail::expectation<M>(fit.gmm, x, gamma);
+    if (before) {
+      const double l_prev = report.average_log_likelihood.back();
+      if (l < l_prev) {  // reject the step: return theta_{s-1}
+        fit.gmm = std::move(*before);
+        report.rejected_decrease = l_prev - l;
+        report.stop = l_prev - l <= kLikelihoodRoundoff * (1.0 + std::abs(l))
+                          ? EmStop::Converged : EmStop::LikelihoodDecreased;
+        return fit;
+      }
+    }
+    report.average_log_likelihood.push_back(l);
+    report.steps = s;
+    if (s > options.min_steps && std::abs(l - report.average_log_likelihood[s - 1]) < options.tolerance) {
+      report.stop = EmStop::Converged;
+      return fit;
+    }
+    if (s == options.max_steps) {
+      report.stop = EmStop::StepCap;
+      return fit;
+    }
+    before = fit.gmm;
+    fit.gmm = detail::maximization<M>(fit.gmm, x, gamma, options, s + 1);
+  }
+}
+
+template <Manifold M>
+EmFit<M> fit_em(const std::vector<typename M::Point>& data, const Gmm<M>& initial,
+                const EmOptions& options = {}) {
+  return fit_em<M>(std::span<const typename M::Point>(data), initial, options);
+}
+
+}  // namespace riemlab

@@ -1,0 +1,44 @@
+// The 2-D part of a scene (text labels, the heatmap's colour bar, charts), drawn with Dear ImGui's
+// draw lists through its OpenGL3 backend into the bound framebuffer. The overlay owns a private
+// ImGui context (and restores whichever context was current), so it works the same offscreen and
+// inside the GUI's own ImGui frame.
+#pragma once
+
+#include "render/camera.hpp"
+#include "render/gl_functions.hpp"
+#include "render/scene.hpp"
+
+struct ImGuiContext;
+struct ImFont;
+struct ImDrawList;
+
+namespace riemlab::render {
+
+class Overlay {
+ public:
+  explicit Overlay(const GlFunctions& gl);  // needs a current context
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  // True if the scene has anything for the overlay to draw.
+  static bool needed(const Scene& scene);
+
+  void draw(const Scene& scene, const Camera& camera, const Viewport& viewport);
+
+ private:
+  ImFont* font_for(float size) const;
+  void draw_label(ImDrawList& list, const Scene& scene, const Label& label, const Camera& camera,
+                  const Viewport& viewport) const;
+  void draw_colorbar(ImDrawList& list, const Heatmap& heatmap, const Viewport& viewport) const;
+  void draw_chart(ImDrawList& list, const Chart& chart) const;
+  void draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& matrix) const;
+  void text(ImDrawList& list, float size, float x, float y, const Color& color,
+            const char* text, float align_x = 0.0f, float align_y = 0.0f) const;
+
+  const GlFunctions& gl_;
+  ImGuiContext* context_ = nullptr;
+  ImFont* fonts_[3] = {nullptr, nullptr, nullptr};  // rasterised at kFontSizes
+};
+
+}  // namespace riemlab::render

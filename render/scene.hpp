@@ -1,0 +1,189 @@
+// A scene is plain data: what to draw, with which colour and size. It is built from engine
+// results (app/scenes/ builds one from a scene file) and drawn by a Renderer into whatever
+// framebuffer is bound. Nothing here knows of GL, of the engine or of files.
+//
+// Colours are RGBA in [0, 1]; alpha < 1 makes a primitive translucent. Positions are world
+// coordinates (the unit sphere S^2 is centred at the origin). Sizes in pixels are at the
+// framebuffer's resolution.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "render/camera.hpp"
+#include "render/colormap.hpp"
+
+namespace riemlab::render {
+
+using Color = Eigen::Vector4f;
+
+inline Color rgba(float r, float g, float b, float a = 1.0f) { return {r, g, b, a}; }
+
+// ---- the field on the sphere (evaluated per fragment, shaders/sphere.frag) ----
+
+// One quadratic form of a logarithm on S^2: term(x) = constant - 1/2 u^T precision u with
+// u = Log_mu(x) = Log_e(rotation^T x) (NOTES.md), `rotation` = R_e^mu.
+struct FieldTerm {
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
+  Eigen::Matrix2f precision = Eigen::Matrix2f::Identity();
+  float constant = 0.0f;
+};
+
+enum class FieldCombine {
+  sum,            // sum_p term_p(x): a single Gaussian's log density (one term), or the true
+                  // log-likelihood of a product of Gaussians (paper eq. 12)
+  log_sum_exp,    // log sum_k exp(term_k(x)): a mixture's log density, constant_k = log pi_k + c_k
+};
+
+constexpr int kMaxFieldTerms = 16;
+
+struct SphereField {
+  FieldCombine combine = FieldCombine::sum;
+  std::vector<FieldTerm> terms;  // at most kMaxFieldTerms
+};
+
+struct Heatmap {
+  SphereField field;
+  Colormap colormap = Colormap::paper;
+  float low = 0.0f;   // value shown as the map's first colour (blue / dark purple)
+  float high = 1.0f;  // value shown as the map's last colour (red / yellow)
+  bool colorbar = true;
+  std::string colorbar_label;
+};
+
+// The unit sphere S^2, shaded (Lambert + a little specular), opaque or translucent, plain or
+// carrying a heatmap. Drawn exactly (ray-sphere per fragment), not as a mesh.
+struct SphereSurface {
+  bool visible = true;
+  Color color = rgba(0.82f, 0.84f, 0.88f, 1.0f);  // alpha is the opacity (also of the heatmap)
+  std::optional<Heatmap> heatmap;
+};
+
+// ---- geometry ----
+
+enum class WidthUnit { pixels, world };
+
+// A polyline drawn as a triangle strip of real width (never glLineWidth), solid or dashed.
+struct Polyline {
+  std::vector<Eigen::Vector3f> points;
+  Color color = rgba(0.1f, 0.1f, 0.1f);
+  float width = 2.0f;
+  WidthUnit width_unit = WidthUnit::pixels;
+  bool closed = false;
+  bool dashed = false;
+  float dash_length = 0.06f;  // world arc length of a dash
+  float gap_length = 0.04f;   // world arc length of a gap
+};
+
+enum class MarkerShape { disc, square, diamond, cross, ring };
+
+// A marker of fixed pixel size at a 3-D point.
+struct Marker {
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();
+  Color color = rgba(0.1f, 0.1f, 0.1f);
+  float size = 10.0f;  // diameter in pixels
+  MarkerShape shape = MarkerShape::disc;
+  Color outline = rgba(0.0f, 0.0f, 0.0f, 0.0f);  // alpha 0: no outline
+};
+
+// A translucent square patch of a plane: center + basis * [-half_size, half_size]^2.
+struct TangentPlane {
+  Eigen::Vector3f center = Eigen::Vector3f::UnitZ();
+  Eigen::Matrix<float, 3, 2> basis = Eigen::Matrix<float, 3, 2>::Identity();  // orthonormal columns
+  float half_size = 0.5f;
+  Color fill = rgba(0.6f, 0.6f, 0.65f, 0.35f);
+  Color border = rgba(0.3f, 0.3f, 0.35f, 0.8f);  // alpha 0: no border
+  float border_width = 1.5f;                     // pixels
+};
+
+// Three axes from `origin` along the columns of `axes` (lengths included), red/green/blue.
+struct Frame {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f axes = Eigen::Matrix3f::Identity() * 0.3f;
+  float width = 3.0f;  // pixels
+  std::array<Color, 3> colors = {rgba(0.85f, 0.15f, 0.15f), rgba(0.15f, 0.65f, 0.15f),
+                                 rgba(0.15f, 0.25f, 0.85f)};
+};
+
+// The image of the unit sphere under x -> center + transform x (a position covariance at k
+// standard deviations is transform = k * L with L L^T = Sigma).
+struct Ellipsoid {
+  Eigen::Vector3f center = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f transform = Eigen::Matrix3f::Identity();
+  Color color = rgba(0.9f, 0.6f, 0.2f, 0.5f);
+};
+
+// ---- 2-D overlay (drawn with Dear ImGui's draw lists, in both contexts) ----
+
+// Text at a 3-D point (projected) or at a pixel position.
+struct Label {
+  std::string text;
+  std::optional<Eigen::Vector3f> anchor_world;  // if set, the label follows this point
+  Eigen::Vector2f pixel = Eigen::Vector2f::Zero();  // anchor in pixels if anchor_world is unset
+  Eigen::Vector2f offset = Eigen::Vector2f(6.0f, -6.0f);  // pixels added to the anchor
+  Color color = rgba(0.05f, 0.05f, 0.05f);
+  float size = 18.0f;         // font height in pixels
+  bool hide_behind_sphere = true;  // world-anchored labels hidden when the opaque sphere covers them
+};
+
+struct ChartLine {
+  std::vector<Eigen::Vector2f> points;  // data coordinates
+  Color color = rgba(0.1f, 0.3f, 0.8f);
+  float width = 2.0f;
+};
+
+// One box of a boxplot at x (data coordinates): whiskers, quartiles, median, outliers.
+struct ChartBox {
+  float x = 0.0f;
+  float half_width = 0.3f;
+  float whisker_low = 0.0f, q1 = 0.0f, median = 0.0f, q3 = 0.0f, whisker_high = 0.0f;
+  std::vector<float> outliers;
+  Color fill = rgba(0.55f, 0.7f, 0.9f);
+  Color stroke = rgba(0.1f, 0.1f, 0.1f);
+};
+
+// A matrix of coloured cells (e.g. a correlation matrix), row 0 at the top.
+struct ChartMatrix {
+  int rows = 0, cols = 0;
+  std::vector<float> values;  // row-major, rows * cols
+  Colormap colormap = Colormap::paper;
+  float low = -1.0f, high = 1.0f;
+  std::vector<std::string> row_labels, col_labels;
+  bool show_values = false;
+};
+
+// A plain 2-D chart in a pixel rectangle: axes with ticks, lines, boxes, or a coloured matrix.
+struct Chart {
+  Eigen::Vector2f origin = Eigen::Vector2f(60.0f, 40.0f);  // top-left corner, pixels
+  Eigen::Vector2f size = Eigen::Vector2f(400.0f, 300.0f);  // pixels
+  std::string title, x_label, y_label;
+  Eigen::Vector2f x_range = Eigen::Vector2f(0.0f, 1.0f);
+  Eigen::Vector2f y_range = Eigen::Vector2f(0.0f, 1.0f);
+  int x_ticks = 5, y_ticks = 5;
+  std::vector<std::string> x_tick_labels;  // if set: categorical ticks at x = 1, 2, ...
+  std::vector<ChartLine> lines;
+  std::vector<ChartBox> boxes;
+  std::optional<ChartMatrix> matrix;  // if set, the chart is the matrix (axes are not drawn)
+  Color background = rgba(1.0f, 1.0f, 1.0f, 1.0f);
+  Color axis_color = rgba(0.1f, 0.1f, 0.1f);
+  float font_size = 16.0f;
+};
+
+struct Scene {
+  Color background = rgba(1.0f, 1.0f, 1.0f, 1.0f);
+  Camera camera;
+  SphereSurface sphere;
+  std::vector<Polyline> polylines;
+  std::vector<Marker> markers;
+  std::vector<TangentPlane> tangent_planes;
+  std::vector<Frame> frames;
+  std::vector<Ellipsoid> ellipsoids;
+  std::vector<Label> labels;
+  std::vector<Chart> charts;
+};
+
+}  // namespace riemlab::render

@@ -1,0 +1,128 @@
+#version 330 core
+// The unit sphere S^2, per fragment: ray-sphere intersection, the scalar field at the hit point x,
+// a colour map, Lambert + Blinn shading, exact depth, and an analytic anti-aliased silhouette.
+//
+// Field (paper eq. 12 and the Gaussian of eq. 6 on S^2, see NOTES.md): each term is
+//   term_k(x) = c_k - 1/2 u_k^T Lambda_k u_k,   u_k = Log_{mu_k}(x) = Log_e(R_k^T x),
+//   Log_e(y) = atan2(|y_xy|, y_z) y_xy / |y_xy|,
+// combined as a sum (a Gaussian, or the true log-likelihood of a product of Gaussians) or as a
+// log-sum-exp (a mixture, c_k including log pi_k).
+
+const int kMaxTerms = 16;
+
+uniform vec2 u_viewport;        // pixels
+uniform vec3 u_eye;
+uniform vec3 u_forward;
+uniform vec3 u_right;
+uniform vec3 u_up;
+uniform vec2 u_half_extent;     // perspective: tan(fov/2) * (aspect, 1); ortho: half width/height
+uniform int u_orthographic;
+uniform mat4 u_view_proj;
+uniform float u_pixel_angle;    // perspective: world size of a pixel per unit distance
+uniform float u_pixel_size;     // orthographic: world size of a pixel
+
+uniform int u_term_count;       // 0: no field, plain colour
+uniform int u_log_sum_exp;
+uniform mat3 u_rotation_t[kMaxTerms];  // R_e^mu transposed
+uniform mat2 u_precision[kMaxTerms];   // Lambda = Sigma^-1
+uniform float u_constant[kMaxTerms];
+uniform int u_colormap;         // 0 paper (blue to red), 1 viridis
+uniform vec2 u_range;           // (low, high) of the colour map
+uniform int u_output_value;     // 1: write the raw field value (float target), no shading
+
+uniform vec4 u_color;           // plain colour; its alpha is the opacity of the sphere
+uniform vec3 u_light_dir;       // towards the light, world
+
+out vec4 frag_color;
+
+float field_term(int k, vec3 x) {
+  vec3 y = u_rotation_t[k] * x;
+  float s = length(y.xy);
+  float angle = atan(s, y.z);   // |Log_e(y)|, safe near both poles (unlike acos)
+  vec2 dir = s > 1e-20 ? y.xy / s : vec2(1.0, 0.0);
+  float q = angle * angle * dot(dir, u_precision[k] * dir);
+  return u_constant[k] - 0.5 * q;
+}
+
+float field(vec3 x) {
+  if (u_log_sum_exp == 0) {
+    float sum = 0.0;
+    for (int k = 0; k < u_term_count; ++k) sum += field_term(k, x);
+    return sum;
+  }
+  float terms[kMaxTerms];
+  float top = -3.4e38;
+  for (int k = 0; k < u_term_count; ++k) {
+    terms[k] = field_term(k, x);
+    top = max(top, terms[k]);
+  }
+  float sum = 0.0;
+  for (int k = 0; k < u_term_count; ++k) sum += exp(terms[k] - top);
+  return top + log(sum);
+}
+
+// MATLAB-jet-like: low blue, high red.
+vec3 paper_map(float t) {
+  return clamp(vec3(1.5) - abs(4.0 * t - vec3(3.0, 2.0, 1.0)), 0.0, 1.0);
+}
+
+// Viridis, 9 samples at t = 0, 1/8, ..., 1, linearly interpolated (same table as colormap.cpp).
+vec3 viridis_map(float t) {
+  const vec3 stops[9] = vec3[9](vec3(0.267, 0.005, 0.329), vec3(0.283, 0.141, 0.458),
+                                vec3(0.230, 0.322, 0.546), vec3(0.164, 0.471, 0.558),
+                                vec3(0.128, 0.567, 0.551), vec3(0.135, 0.659, 0.518),
+                                vec3(0.369, 0.789, 0.383), vec3(0.678, 0.864, 0.190),
+                                vec3(0.993, 0.906, 0.144));
+  float x = t * 8.0;
+  int i = min(int(x), 7);
+  return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+void main() {
+  vec2 ndc = 2.0 * gl_FragCoord.xy / u_viewport - 1.0;
+  vec3 origin, dir;
+  if (u_orthographic == 1) {
+    origin = u_eye + u_right * (ndc.x * u_half_extent.x) + u_up * (ndc.y * u_half_extent.y);
+    dir = u_forward;
+  } else {
+    origin = u_eye;
+    dir = normalize(u_forward + u_right * (ndc.x * u_half_extent.x) + u_up * (ndc.y * u_half_extent.y));
+  }
+  // Closest approach of the ray to the centre, and the hit point.
+  float b = dot(origin, dir);
+  vec3 closest = origin - b * dir;
+  float d2 = dot(closest, closest);
+  vec3 x;
+  float coverage = 1.0;
+  if (d2 <= 1.0) {
+    x = origin + (-b - sqrt(1.0 - d2)) * dir;
+  } else {
+    if (u_output_value == 1) discard;
+    x = closest / sqrt(d2);  // the silhouette point nearest to this ray
+  }
+  if (u_output_value == 0) {
+    // Anti-aliased silhouette: cover by the ray's distance inside the rim, in pixels.
+    float footprint = u_orthographic == 1 ? u_pixel_size : u_pixel_angle * length(x - u_eye);
+    coverage = clamp(0.5 + (1.0 - sqrt(d2)) / footprint, 0.0, 1.0);
+    if (coverage <= 0.0) discard;
+  }
+  vec4 clip = u_view_proj * vec4(x, 1.0);
+  gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+
+  float value = u_term_count > 0 ? field(x) : 0.0;
+  if (u_output_value == 1) {
+    frag_color = vec4(value, 0.0, 0.0, 1.0);
+    return;
+  }
+  vec3 base = u_color.rgb;
+  if (u_term_count > 0) {
+    float t = clamp((value - u_range.x) / max(u_range.y - u_range.x, 1e-30), 0.0, 1.0);
+    base = u_colormap == 1 ? viridis_map(t) : paper_map(t);
+  }
+  vec3 n = x;
+  vec3 view = normalize(u_eye - x);
+  float diffuse = max(dot(n, u_light_dir), 0.0);
+  float specular = pow(max(dot(n, normalize(u_light_dir + view)), 0.0), 48.0);
+  vec3 lit = base * (0.55 + 0.45 * diffuse) + vec3(0.12 * specular);
+  frag_color = vec4(lit, u_color.a * coverage);
+}

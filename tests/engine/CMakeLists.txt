@@ -1,0 +1,8 @@
+riemlab_add_test(test_json test_json.cpp)
+
+# The engine's math, one binary per topic (each well under 10 s in Release).
+riemlab_add_test(test_reference_maps test_reference_maps.cpp)
+riemlab_add_test(test_reference_statistics test_reference_statistics.cpp)
+riemlab_add_test(test_manifold_properties test_manifold_properties.cpp)
+riemlab_add_test(test_paper_properties test_paper_properties.cpp)
+riemlab_add_test(test_errors test_errors.cpp)
