@@ -4,6 +4,7 @@
 add_library(riemlab_engine STATIC
   io/csv.cpp
   io/json.cpp
+  mixture/toy_example.cpp
 )
 target_include_directories(riemlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen PRIVATE riemlab_warnings)

@@ -19,3 +19,4 @@
 #include "engine/mixture/task_parameters.hpp"
 #include "engine/mixture/time_based_init.hpp"
 #include "engine/mixture/tpgmm.hpp"
+#include "engine/mixture/toy_example.hpp"

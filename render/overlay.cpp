@@ -15,6 +15,9 @@ namespace riemlab::render {
 namespace {
 
 constexpr float kFontSizes[3] = {16.0f, 24.0f, 36.0f};
+// Basic Latin + Latin-1, Greek, general punctuation, super- and subscripts, arrows, math operators.
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
+                                    0x2190, 0x21FF, 0x2200, 0x22FF, 0};
 constexpr const char* kFontFiles[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
                                       "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf"};
 
@@ -66,7 +69,7 @@ Overlay::Overlay(const GlFunctions& gl) : gl_(gl) {
     }
     for (int i = 0; i < 3; ++i) {
       if (font_file != nullptr) {
-        fonts_[i] = io.Fonts->AddFontFromFileTTF(font_file, kFontSizes[i]);
+        fonts_[i] = io.Fonts->AddFontFromFileTTF(font_file, kFontSizes[i], nullptr, kGlyphRanges);
       } else {
         ImFontConfig config;
         config.SizePixels = kFontSizes[i];

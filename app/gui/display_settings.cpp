@@ -1,6 +1,8 @@
 #include "app/gui/display_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 

@@ -275,15 +275,16 @@ void Explorer::handle_command(const InputEvent& e) {
   }
 }
 
-render::Scene Explorer::scene_to_draw() const {
-  render::Scene scene = apply_display_settings(built_, display_);
+render::Scene Explorer::scene_to_draw(int view_height, bool decorations) const {
+  render::Scene scene = model_->for_view(apply_display_settings(built_, display_), view_height);
   scene.camera = camera_;
   if (teaching_on_) {
     if (const TeachingStepper* stepper = std::as_const(*model_).teaching()) {
       draw_teaching_steps(*stepper, scene);
     }
   }
-  // Handles: a ring around every draggable point, filled while it is dragged.
+  if (!decorations) return scene;
+  // Handles: a ring around every draggable point, yellow while it is dragged.
   for (const Handle& h : all_handles()) {
     render::Marker ring;
     ring.position = h.position.cast<float>();

@@ -44,8 +44,10 @@ class Explorer {
   // Between ImGui::NewFrame and ImGui::Render: draws the panels and handles the frame's events.
   void frame(const std::vector<InputEvent>& events, const ViewRect& view);
 
-  // The scene to draw now: the built scene with display settings, teaching steps and handles.
-  render::Scene scene_to_draw() const;
+  // The scene to draw now in a view `view_height` pixels tall: the built scene with the display
+  // settings and the teaching steps, and with `decorations` the rings of the draggable handles
+  // (left out of screenshots, which show the scene as the headless renderer draws it).
+  render::Scene scene_to_draw(int view_height, bool decorations = true) const;
   const render::Camera& camera() const { return camera_; }
   OutputRequests take_output_requests();
   bool quit_requested() const { return quit_; }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 #include "app/figures/config_reader.hpp"
@@ -343,8 +344,14 @@ bool FigureModel::set_toggle(std::string_view name, std::optional<bool> value) {
     lens_transport_ = value.value_or(!lens_transport_);
     return true;
   }
-  if (name == "heatmap=true") return view_ = 0, true;
-  if (name == "heatmap=approximate" && views >= 2) return view_ = 1, true;
+  if (name == "heatmap=true") {
+    view_ = 0;
+    return true;
+  }
+  if (name == "heatmap=approximate" && views >= 2) {
+    view_ = 1;
+    return true;
+  }
   if (name == "heatmap=difference" && has_difference()) {
     view_ = static_cast<int>(figure_.panels.size());
     return true;

@@ -206,14 +206,16 @@ int run_explorer(const GuiOptions& options) {
       if (!target || target->width() != view.width || target->height() != view.height) {
         target = std::make_unique<render::OffscreenTarget>(gl, render::TargetSpec{view.width, view.height});
       }
-      target->bind();
-      renderer.draw(explorer.scene_to_draw(), explorer.camera(), view.viewport());
       const OutputRequests requests = explorer.take_output_requests();
       const bool last = options.frames && frame + 1 >= *options.frames;
+      target->bind();
       if (!requests.view_screenshots.empty() || (last && options.screenshot)) {
+        // The scene without the handles' rings: what `riemlab figures` draws.
+        renderer.draw(explorer.scene_to_draw(view.height, false), explorer.camera(), view.viewport());
         last_view = target->read_rgba();
         for (const std::string& path : requests.view_screenshots) write_screenshot(path, last_view, explorer);
       }
+      renderer.draw(explorer.scene_to_draw(view.height), explorer.camera(), view.viewport());
       GLint view_fbo = 0;
       target->bind();
       gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &view_fbo);
@@ -239,7 +241,11 @@ int run_explorer(const GuiOptions& options) {
 
       if (last || window.should_close() || explorer.quit_requested()) {
         if (options.screenshot) {
-          if (last_view.rgba.empty()) last_view = target->read_rgba();
+          if (last_view.rgba.empty()) {
+            target->bind();
+            renderer.draw(explorer.scene_to_draw(view.height, false), explorer.camera(), view.viewport());
+            last_view = target->read_rgba();
+          }
           write_screenshot(*options.screenshot, last_view, explorer);
         }
         if (!write_exit_files(options, explorer, input)) exit_code = 1;

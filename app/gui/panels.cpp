@@ -2,6 +2,7 @@
 // teaching mode and view. Every button has a key or a replayable command (docs/gui.md).
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>

@@ -1,5 +1,8 @@
 #include "app/gui/teaching.hpp"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <utility>
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/errors.hpp"
 #include "render/sphere_mesh.hpp"
 
 namespace riemlab::scenes {
@@ -35,7 +36,12 @@ std::pair<double, double> SphereFieldModel::range() const {
   const render::SphereMesh& mesh = render::cached_sphere_mesh(kRangeMeshLevels);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Eigen::Vector3f& p : mesh.positions) {
-    const double v = value(p.cast<double>().normalized());
+    double v = 0.0;
+    try {
+      v = value(p.cast<double>().normalized());
+    } catch (const DomainError&) {
+      continue;  // the antipode of a mean (cut locus): Log, hence the field, is undefined there
+    }
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }

@@ -24,9 +24,11 @@ struct SphereFieldModel {
   std::vector<Gaussian<Sphere2>> gaussians;
   std::vector<double> weights;  // mixture only: pi_k, summing to 1
 
-  // The field at a point of S^2, with the engine (log_density).
+  // The field at a point of S^2, with the engine (log_density). Throws DomainError at the
+  // antipode of a mean, where Log is undefined.
   double value(const Eigen::Vector3d& x) const;
-  // Smallest and largest value over the vertices of a sphere mesh (10,242 vertices).
+  // Smallest and largest value over the vertices of a sphere mesh (10,242 vertices; antipodes of
+  // means skipped).
   std::pair<double, double> range() const;
   // The per-fragment form: per Gaussian R_e^mu, Sigma^-1, and log_normalizer (+ log pi_k).
   render::SphereField to_render() const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -84,8 +85,9 @@ std::size_t binomial(int n, int k) {
   for (int i = 1; i <= k; ++i) {
     // c * (n - k + i) / i is exact at every step (it is C(n - k + i, i)).
     const std::size_t factor = static_cast<std::size_t>(n - k + i);
-    if (c > kMaxSplits * 64 / factor) throw DataError("binomial: C(" + std::to_string(n) + ", " +
-                                                      std::to_string(k) + ") is too large");
+    if (c > std::numeric_limits<std::size_t>::max() / factor)
+      throw DataError("binomial: C(" + std::to_string(n) + ", " + std::to_string(k) +
+                      ") overflows");
     c = c * factor / static_cast<std::size_t>(i);
   }
   return c;
@@ -141,6 +143,12 @@ CrossvalResult run_crossval(const std::vector<Demonstration>& all, const Crossva
   }
   const std::vector<Split> splits =
       enumerate_splits(static_cast<int>(demos.size()), options.design.training_size);
+  // Every split's MLE starts from the mean of all the selected demonstrations, which is near each
+  // split's own: fewer Gauss-Newton steps than from a data point, the same fixed point.
+  CrossvalOptions run_options = options;
+  if (!run_options.mle.initial)
+    run_options.mle.initial = fit_pose_model(std::span<const Demonstration>(demos), options.mle)
+                                  .gaussian.mean();
   result.splits.resize(splits.size());
 
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
@@ -157,7 +165,7 @@ CrossvalResult run_crossval(const std::vector<Demonstration>& all, const Crossva
       const std::size_t i = next.fetch_add(1);
       if (i >= splits.size()) return;
       try {
-        result.splits[i] = evaluate_split(demos, splits[i], options);
+        result.splits[i] = evaluate_split(demos, splits[i], run_options);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure || i < failed_split) {

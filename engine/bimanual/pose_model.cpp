@@ -1,6 +1,8 @@
 #include "engine/bimanual/pose_model.hpp"
 
+#include <Eigen/Cholesky>
 #include <string>
+#include <string_view>
 
 namespace riemlab::bimanual {
 
@@ -34,17 +36,53 @@ Estimate<Bimanual> fit_pose_model(std::span<const Demonstration* const> demos,
 
 RightOrientationModel::RightOrientationModel(const Gaussian<Bimanual>& joint,
                                              const ConditionOptions& options)
-    : conditioner_(joint, options) {}
+    : joint_(joint), options_(options) {
+  detail::check_options(options.gauss_newton, "condition");
+  constexpr int o = Bimanual::kTangentOffset[kRightOrientation];  // 9: omega_R, the last block
+  const Eigen::Matrix3d lambda_oo = joint.precision().block<3, 3>(o, o);
+  const Eigen::Matrix<double, 3, 9> lambda_oi = joint.precision().block<3, 9>(o, 0);
+  const Eigen::LLT<Eigen::Matrix3d> llt(lambda_oo);
+  gain_ = llt.solve(lambda_oi);
+  output_covariance_ = llt.solve(Eigen::Matrix3d::Identity());
+  output_covariance_ = 0.5 * (output_covariance_ + output_covariance_.transpose()).eval();
+}
 
 Estimate<S3> RightOrientationModel::condition(const R3::Point& x_left, const S3::Point& q_left,
                                               const R3::Point& x_right) const {
-  Input::Point in;
-  in << x_left, q_left, x_right;
-  return conditioner_(in);
+  constexpr std::string_view op = "condition";
+  R3::check_point(x_left, "condition: input x_L");
+  S3::check_point(q_left, "condition: input q_L");
+  R3::check_point(x_right, "condition: input x_R");
+  const Pose& mu = joint_.mean();
+  const S3::Point mu_out = right_orientation(mu);
+  const S3::Point q_l = S3::project(q_left);
+
+  // R_I^T Log_xI(mu_I): the input part of eps, moved back to T_muI (R_I^T = R_I^-1).
+  Eigen::Matrix<double, 9, 1> eps_in;
+  eps_in << R3::log(x_left, left_position(mu)), S3::log(q_l, left_orientation(mu)),
+      R3::log(x_right, right_position(mu));
+  if (options_.parallel_transport)
+    eps_in.segment<3>(3) = S3::transport(left_orientation(mu), q_l).transpose() * eps_in.segment<3>(3);
+  const Eigen::Vector3d pull = gain_ * eps_in;
+
+  auto transport_to = [&](const S3::Point& x) {
+    return options_.parallel_transport ? S3::transport(mu_out, x) : Eigen::Matrix3d::Identity();
+  };
+  S3::Point x = mu_out;
+  ConvergenceReport report;
+  for (;;) {
+    const Eigen::Vector3d delta = S3::log(x, mu_out) + transport_to(x) * pull;
+    x = S3::exp(x, delta);
+    if (detail::record_step(report, delta.norm(), options_.gauss_newton, op)) break;
+  }
+  detail::finish(report, options_.gauss_newton, op);
+  const Eigen::Matrix3d r = transport_to(x);
+  const Eigen::Matrix3d sigma = r * output_covariance_ * r.transpose();
+  return {Gaussian<S3>(x, 0.5 * (sigma + sigma.transpose())), std::move(report)};
 }
 
 Estimate<S3> RightOrientationModel::condition(const Pose& pose) const {
-  return conditioner_(Input::Point(pose.head<Input::kAmbientDim>()));
+  return condition(left_position(pose), left_orientation(pose), right_position(pose));
 }
 
 double RightOrientationModel::rotation_error(const Pose& pose) const {

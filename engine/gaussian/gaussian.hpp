@@ -57,7 +57,7 @@ class Gaussian {
   Gaussian(const Point& mean, const Matrix& covariance)
       : mean_(validated_mean(mean)),
         at_mean_(mean_),
-        covariance_(checked_covariance(covariance, "Gaussian on " + M::name())),
+        covariance_(checked_covariance(covariance, context())),
         cholesky_(covariance_) {
     precision_ = cholesky_.solve(Matrix::Identity());
     const double log_det = 2.0 * cholesky_.matrixL().toDenseMatrix().diagonal().array().log().sum();
@@ -98,8 +98,14 @@ class Gaussian {
   }
 
  private:
+  // "Gaussian on <M>", built once per manifold type rather than at every construction.
+  static const std::string& context() {
+    static const std::string name = "Gaussian on " + M::name();
+    return name;
+  }
   static Point validated_mean(const Point& mean) {
-    M::check_point(mean, "Gaussian on " + M::name() + ": mean");
+    static const std::string mean_context = context() + ": mean";
+    M::check_point(mean, mean_context);
     return M::project(mean);
   }
 

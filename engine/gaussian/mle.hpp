@@ -83,7 +83,14 @@ Estimate<M> mle(std::span<const typename M::Point> points, std::span<const doubl
   const std::vector<double> h = detail::normalised_weights(weights, points.size(), op);
   std::vector<Point> x(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    M::check_point(points[i], "mle: data point " + std::to_string(i));
+    // The message with the index is built only for a bad point (re-checking it throws the same
+    // DomainError with the full context); building it for every point cost more than the check.
+    try {
+      M::check_point(points[i], "mle: data point");
+    } catch (const DomainError&) {
+      M::check_point(points[i], "mle: data point " + std::to_string(i));
+      throw;
+    }
     x[i] = M::project(points[i]);
   }
 

@@ -104,11 +104,13 @@ class MapsAt<UnitQuaternion> {
   Point inverse_;
 };
 
-// How a batch is split. threads = 0 picks min(hardware threads, n / kMinPointsPerThread), at least
-// 1; threads = 1 runs in the calling thread. Starting a thread costs tens of microseconds, about
-// as much as 5,000 logarithms, hence the minimum share.
+// How a batch is split. threads = 1 (the default) runs in the calling thread; threads = 0 picks
+// min(hardware threads, n / kMinPointsPerThread), at least 1; threads = k uses k threads. Starting
+// a thread costs tens of microseconds (about 2,000 logarithms), hence the minimum share. Threads
+// pay off only on idle cores: on the shared 2-core benchmark machine, 2 threads made a 100,000-point
+// batch 1.3-2.8x slower in wall time (bench/bench_engine.cpp, threads:2), so the default is 1.
 struct BatchOptions {
-  int threads = 0;
+  int threads = 1;
   static constexpr std::size_t kMinPointsPerThread = 16384;
 };
 

@@ -19,7 +19,11 @@ struct Euclidean {
   using Tangent = Eigen::Matrix<double, D, 1>;
   using Matrix = Eigen::Matrix<double, D, D>;
 
-  static std::string name() { return "R" + std::to_string(D); }
+  static std::string name() {
+    std::string n = "R";  // (not "R" + to_string: GCC 12 warns -Wrestrict falsely on that)
+    n += std::to_string(D);
+    return n;
+  }
   static Point origin() { return Point::Zero(); }
 
   static Point exp(const Point& g, const Tangent& v) {

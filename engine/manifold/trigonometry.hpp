@@ -17,6 +17,10 @@
 //                      below 7e-17 relative). Larger arguments, infinities and NaN go to std::sin
 //                      and std::cos.
 //
+// Measured against long double atan2l/sinl/cosl on 2e7 random arguments (including arguments next
+// to k pi/2, tiny and near-axis ones): largest relative error 4.2e-16 for upper_angle and 2.2e-16
+// for sin_cos (glibc: 1.1e-16 for both).
+//
 // Both fall back to the standard library for every input outside their range, so they are total
 // functions with the standard library's behaviour there (NaN in, NaN out). The constants below were
 // computed with 300-bit arithmetic (mpmath) and are correctly rounded.

@@ -8,7 +8,8 @@
 //   mu_i^O|I the conditional mean of component i (eqs. 16-18, the engine's Conditioner);
 //   mu_O     the weighted mean of the mu_i^O|I, iterated: Delta = sum_i h_i Log_mu_O(mu_i^O|I),
 //            mu_O <- Exp_mu_O(Delta) (22-23), from the conditional mean of the most responsible
-//            component, until |Delta| is below the tolerance;
+//            component (the reference library starts from component 0's, so it may take more
+//            iterations to the same point), until |Delta| is below the tolerance;
 //   Sigma_O  = sum_i h_i R_i Sigma_i,O|I R_i^T, R_i = transport mu_i^O|I -> mu_O (24-25).
 // A Gmr is prepared once from a GMM (marginals and conditioners) and then answers one query or a
 // batch of them.
@@ -29,7 +30,19 @@ namespace riemlab {
 struct GmrOptions {
   ConditionOptions condition{};  // each component's conditioning (16-18)
   GaussNewtonOptions mean{};     // the iterated weighted mean (22-23)
+  // A component with 0 < h_i < marginal_below contributes its output marginal N(mu_i,O,
+  // Sigma_i,OO) in place of its conditional, saving the conditioning. 0 (the default) conditions
+  // every contributing component: exact. The reference library does this with 1e-5 (its "tight"
+  // GMR numbers in statistics.json are reproduced to 1e-10 only with it).
+  double marginal_below = 0.0;
 };
+
+namespace detail {
+template <class P, std::size_t... Out>
+auto output_marginal(const Gaussian<P>& g, std::index_sequence<Out...>) {
+  return marginal<Out...>(g);
+}
+}  // namespace detail
 
 template <Manifold Out>
 struct GmrResult {
@@ -50,8 +63,11 @@ class Gmr {
   explicit Gmr(const Gmm<P>& gmm, const GmrOptions& options = {})
       : priors_(gmm.priors()), options_(options) {
     detail::check_options(options.mean, "GMR weighted mean");
+    if (!(options.marginal_below >= 0.0 && options.marginal_below < 1.0))
+      throw Error("GMR: marginal_below must be in [0, 1) (got " + format(options.marginal_below) + ")");
     for (const Gaussian<P>& g : gmm.components()) {
       input_marginals_.push_back(marginal<In...>(g));
+      output_marginals_.push_back(detail::output_marginal<P>(g, ComplementFactors<P, In...>{}));
       conditioners_.emplace_back(g, options.condition);
     }
   }
@@ -84,7 +100,10 @@ class Gmr {
     std::size_t top = 0;
     for (std::size_t i = 0; i < size(); ++i) {
       if (h[i] > h[top]) top = i;
-      if (h[i] > 0.0) conditional[i] = conditioners_[i](x_in).gaussian;
+      if (h[i] >= options_.marginal_below && h[i] > 0.0)
+        conditional[i] = conditioners_[i](x_in).gaussian;
+      else if (h[i] > 0.0)
+        conditional[i] = output_marginals_[i];
     }
 
     // Iterated weighted mean (22)-(23).
@@ -125,6 +144,7 @@ class Gmr {
   std::vector<double> priors_;
   GmrOptions options_;
   std::vector<Gaussian<Input>> input_marginals_;
+  std::vector<Gaussian<Output>> output_marginals_;
   std::vector<ComponentConditioner> conditioners_;
 };
 

@@ -10,7 +10,9 @@
 // are reproduced only with it), offered for comparison.
 #pragma once
 
+#include <optional>
 #include <span>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,10 @@ struct TimeBasedOptions {
   Regularization regularization = Regularization::shrinkage(1e-3);
   TimeBins bins = TimeBins::Closed;
   GaussNewtonOptions mean{};  // the Gauss-Newton of each bin's MLE
+  // Where each bin's MLE starts; default: the bin's first point. (The reference library starts
+  // at the origin e with |Delta| < 1e-4: with both, em_R1xS2.after_init_time_based is
+  // reproduced to 1e-15.)
+  std::optional<typename M::Point> initial_mean;
 };
 
 // The time-based GMM of `data` with the times `t` given separately (one per point).
@@ -72,7 +78,8 @@ Gmm<M> init_time_based(std::span<const typename M::Point> data, std::span<const 
                       " [" + format(lo) + ", " + format(hi) + ")");
     try {
       components.push_back(
-          mle<M>(data, w, MleOptions<M>{options.mean, options.regularization, {}}).gaussian);
+          mle<M>(data, w, MleOptions<M>{options.mean, options.regularization, options.initial_mean})
+              .gaussian);
     } catch (const CovarianceError& e) {
       throw CovarianceError(std::string(op) + ": component " + std::to_string(c) + " (" +
                             std::to_string(count) + " points with t in [" + format(lo) + ", " +

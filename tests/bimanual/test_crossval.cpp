@@ -18,7 +18,7 @@ TEST_CASE("binomial coefficients", "[bimanual][crossval]") {
   CHECK(binomial(5, 5) == 1);
   CHECK(binomial(30, 15) == 155117520);
   CHECK_THROWS_AS(binomial(4, 5), DataError);
-  CHECK_THROWS_AS(binomial(200, 100), DataError);
+  CHECK_THROWS_AS(binomial(200, 100), DataError);  // about 9e58
 }
 
 TEST_CASE("495 splits of 12 demonstrations into 8 + 4, each once, disjoint",

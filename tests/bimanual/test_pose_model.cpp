@@ -64,6 +64,34 @@ TEST_CASE("conditioning the true Gaussian on B gives the closed-form answer",
   }
 }
 
+TEST_CASE("the specialised conditioning on B equals the engine's generic Conditioner",
+          "[bimanual][model]") {
+  const Gaussian<Bimanual> g = known_gaussian();
+  for (bool transport : {true, false}) {
+    ConditionOptions options;
+    options.parallel_transport = transport;
+    options.gauss_newton.throw_if_not_converged = false;
+    const RightOrientationModel model(g, options);
+    const Conditioner<Bimanual, kLeftPosition, kLeftOrientation, kRightPosition> generic(g, options);
+    std::mt19937_64 rng(3);
+    for (int k = 0; k < 50; ++k) {
+      // Inputs up to 3 standard deviations out (the sample of a Gaussian with 9x the covariance).
+      const Pose x = Gaussian<Bimanual>(g.mean(), 9.0 * g.covariance()).sample(rng);
+      const Estimate<S3> fast = model.condition(x);
+      const Estimate<S3> slow = generic(x.head<10>());
+      INFO("transport " << transport << ", sample " << k);
+      CHECK(S3::distance(fast.gaussian.mean(), slow.gaussian.mean()) < 1e-12);
+      CHECK((fast.gaussian.covariance() - slow.gaussian.covariance()).cwiseAbs().maxCoeff() <
+            1e-12 * slow.gaussian.covariance().cwiseAbs().maxCoeff());
+      CHECK(fast.report.iterations == slow.report.iterations);
+      CHECK(fast.report.converged == slow.report.converged);
+    }
+  }
+  CHECK_THROWS_AS(RightOrientationModel(g).condition(R3::Point(0, 0, 0), S3::Point(1, 1, 0, 0),
+                                                     R3::Point(0, 0, 0)),
+                  DomainError);
+}
+
 TEST_CASE("MLE and conditioning on B recover a known Gaussian's answer within sampling error",
           "[bimanual][model]") {
   const Gaussian<Bimanual> truth = known_gaussian();

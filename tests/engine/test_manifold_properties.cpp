@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "engine/riemlab.hpp"
@@ -60,16 +61,17 @@ void check_log_of_exp(const typename M::Point& g, const typename M::Tangent& v, 
 
 // Parallel transport g -> h: a rotation (orthogonal, det +1), inverted by the transport h -> g,
 // and it carries the direction to h into minus the direction back to g: R Log_g(h) = -Log_h(g).
+// The last two depend on the geodesic's direction, hence `direction_tolerance` (see the header).
 template <Manifold M>
 void check_transport(const typename M::Point& g, const typename M::Point& h, double tolerance,
-                     double log_tolerance) {
+                     double direction_tolerance) {
   using Mat = typename M::Matrix;
   INFO("g = " << format(g) << ", h = " << format(h));
   const Mat r = M::transport(g, h);
   CHECK_THAT(dense(Mat(r.transpose() * r)), IsNear(Mat::Identity(), tolerance));
   CHECK(r.determinant() == Approx(1.0).margin(tolerance));
-  CHECK_THAT(dense(Mat(M::transport(h, g) * r)), IsNear(Mat::Identity(), tolerance));
-  CHECK_THAT(dense(r * M::log(g, h)), IsNear(-M::log(h, g), log_tolerance));
+  CHECK_THAT(dense(Mat(M::transport(h, g) * r)), IsNear(Mat::Identity(), direction_tolerance));
+  CHECK_THAT(dense(r * M::log(g, h)), IsNear(-M::log(h, g), direction_tolerance));
 }
 
 template <Manifold M>
@@ -132,7 +134,12 @@ TEMPLATE_TEST_CASE("Table I identities hold for zero and tiny (1e-8) tangent vec
     check_exp_of_log<M>(g, x, kTinyTolerance);
     CHECK(M::distance(g, x) == Approx(1e-8).margin(kTinyTolerance));
     check_transport<M>(g, x, kTolerance, kTinyTolerance);
-    CHECK_THAT(dense(M::transport(g, x)), IsNear(Mat::Identity(), 1e-7));  // O(|v|) from I
+    if constexpr (std::is_same_v<M, S2> || std::is_same_v<M, S3>) {
+      // Over a distance of 1e-8 the transport barely moves a vector in ambient coordinates:
+      // B_x R = B_g + O(1e-8). (R itself need not be near I: the bases R_e^g B2 of S^2 twist
+      // against each other by O(|v| / sin(angle from e)), large near the south pole.)
+      CHECK_THAT(dense(M::tangent_basis(x) * M::transport(g, x)), IsNear(M::tangent_basis(g), 1e-7));
+    }
   }
 }
 

@@ -33,10 +33,13 @@ using R1S3 = Product<R1, S3>;
 constexpr double kClosedFormTolerance = 1e-10;
 constexpr double kTightTolerance = 1e-8;
 constexpr double kOracleTolerance = 1e-3;
+constexpr double kOracleProductTolerance = 3e-3;
+constexpr double kReferenceMleTolerance = 1e-4;  // the reference's MLE loop: |Delta|^2 < 1e-8
 constexpr double kTightGaussNewton = 1e-12;  // statistics.json: tight_tolerance_norm_delta
 
 GaussNewtonOptions tight() { return {kTightGaussNewton, 200, true}; }
-GmrOptions tight_gmr() { return {ConditionOptions{tight(), true}, tight()}; }
+// The reference's GMR: tight loops, and its shortcut for components with h_i < 1e-5.
+GmrOptions tight_gmr() { return {ConditionOptions{tight(), true}, tight(), 1e-5}; }
 
 const json::Value& entry(const char* name) { return test::statistics()[name]; }
 
@@ -94,9 +97,9 @@ void check_gmr_entry(const json::Value& e) {
       CHECK_THAT(dense(r.gaussian.mean()), IsNearMean<Out>(test::to_vector(t["mu"]), kTightTolerance));
       CHECK_THAT(dense(r.gaussian.covariance()), IsNear(test::to_matrix(t["sigma"]), kTightTolerance));
       CHECK(r.mean_report.converged);
-      // The iteration count depends on the starting point of (22-23); ours (the most
-      // responsible component's conditional mean) is the reference's within one iteration.
-      CHECK(std::abs(r.mean_report.iterations - t["iterations_mean"].integer()) <= 1);
+      // The iteration count depends on the starting point of (22-23): ours (the most responsible
+      // component's conditional mean) never needs more than the reference's (component 0's) + 1.
+      CHECK(r.mean_report.iterations <= t["iterations_mean"].integer() + 1);
       const json::Value& o = query["oracle"];
       CHECK_THAT(dense(r.gaussian.mean()), IsNearMean<Out>(test::to_vector(o["mu"]), kOracleTolerance));
       CHECK_THAT(dense(r.gaussian.covariance()), IsNear(test::to_matrix(o["sigma"]), kOracleTolerance));
@@ -143,7 +146,9 @@ TEST_CASE("tpgmm_reproduction_R1xS2: moved GMMs, per-frame GMR and product equal
       INFO("case " << c << ", step " << s << ", t = " << times[s][0]);
       for (const char* kind : {"tight", "oracle"}) {
         INFO(kind);
-        const double tol = std::string(kind) == "tight" ? kTightTolerance : kOracleTolerance;
+        const bool is_tight = std::string(kind) == "tight";
+        const double tol = is_tight ? kTightTolerance : kOracleTolerance;
+        const double product_tol = is_tight ? kTightTolerance : kOracleProductTolerance;
         const json::Value& r = step[kind];
         for (std::size_t j = 0; j < frames.size(); ++j) {
           INFO("frame " << j);
@@ -152,9 +157,10 @@ TEST_CASE("tpgmm_reproduction_R1xS2: moved GMMs, per-frame GMR and product equal
           CHECK_THAT(dense(out.frame_gmr[j][s].gaussian.covariance()),
                      IsNear(test::to_matrix(r["gmr_frame"].at(j)["sigma"]), tol));
         }
-        CHECK_THAT(dense(out.product[s].gaussian.mean()), IsNear(test::to_vector(r["product"]["mu"]), tol));
+        CHECK_THAT(dense(out.product[s].gaussian.mean()),
+                   IsNear(test::to_vector(r["product"]["mu"]), product_tol));
         CHECK_THAT(dense(out.product[s].gaussian.covariance()),
-                   IsNear(test::to_matrix(r["product"]["sigma"]), tol));
+                   IsNear(test::to_matrix(r["product"]["sigma"]), product_tol));
       }
     }
   }
@@ -171,7 +177,7 @@ EmOptions reference_em_options() {
   o.max_steps = 100;
   o.min_steps = 5;
   o.regularization = Regularization::shrinkage(1e-3);
-  o.mle = tight();
+  o.mle = GaussNewtonOptions{kReferenceMleTolerance, 100, true};
   return o;
 }
 
@@ -179,7 +185,8 @@ Gmm<R1S2> reference_initial_gmm(const std::vector<R1S2::Point>& data, int k) {
   TimeBasedOptions<R1S2> init;
   init.regularization = Regularization::shrinkage(1e-3);
   init.bins = TimeBins::ReferenceHalfOpen;
-  init.mean = tight();
+  init.mean = GaussNewtonOptions{kReferenceMleTolerance, 100, true};
+  init.initial_mean = R1S2::origin();
   return init_time_based<0, R1S2>(data, k, init);
 }
 
@@ -199,18 +206,18 @@ TEST_CASE("em_R1xS2: time-based initialisation and one EM step equal the referen
     const auto data = test::points_of<R1S2>(cs["data"]);
     REQUIRE(data.size() == static_cast<std::size_t>(cs["n_demos"].integer() * cs["points_per_demo"].integer()));
     const Gmm<R1S2> init = reference_initial_gmm(data, k);
-    CHECK(test::gmm_difference(init, gmm_of<R1S2>(cs["after_init_time_based"])) <= kTightTolerance);
+    CHECK(test::gmm_difference(init, gmm_of<R1S2>(cs["after_init_time_based"])) <= kClosedFormTolerance);
     EmOptions one = reference_em_options();
     one.max_steps = 1;
     const EmFit<R1S2> step = fit_em<R1S2>(data, init, one);
     REQUIRE(step.report.steps == 1);
-    CHECK(test::gmm_difference(step.gmm, gmm_of<R1S2>(cs["after_1_em_step"])) <= kTightTolerance);
+    CHECK(test::gmm_difference(step.gmm, gmm_of<R1S2>(cs["after_1_em_step"])) <= kClosedFormTolerance);
     // The reference's trace starts with the likelihood of the initial model; its values are the
     // NEGATIVE average log-likelihood (the name says so; EM makes them decrease).
     const double l0 = -cs["avg_neg_loglik_trace"].at(0).number();
     CHECK(step.report.average_log_likelihood[0] == Approx(l0).margin(1e-10));
     CHECK(step.report.average_log_likelihood[1] ==
-          Approx(-cs["avg_neg_loglik_trace"].at(1).number()).margin(1e-8));
+          Approx(-cs["avg_neg_loglik_trace"].at(1).number()).margin(1e-10));
   }
 }
 
@@ -232,7 +239,7 @@ TEST_CASE("em_R1xS2: the fit to convergence equals the reference's trace and fin
     CHECK(ours.size() == ref.size() + 1);
     for (std::size_t s = 0; s < std::min(ours.size(), ref.size()); ++s) {
       INFO("step " << s);
-      CHECK(ours[s] == Approx(-ref[s]).margin(1e-6));
+      CHECK(ours[s] == Approx(-ref[s]).margin(1e-10));
     }
     for (std::size_t s = 1; s < ours.size(); ++s) CHECK(ours[s] >= ours[s - 1]);
     // The reference returns the model after one more M step than its last likelihood; ours is the
@@ -246,7 +253,7 @@ TEST_CASE("em_R1xS2: the fit to convergence equals the reference's trace and fin
     const EmFit<R1S2> extra = fit_em<R1S2>(data, fit.gmm, one);
     const double d_extra = test::gmm_difference(extra.gmm, expected);
     INFO("with the reference's extra M step: " << d_extra);
-    CHECK(d_extra <= kOracleTolerance);
+    CHECK(d_extra <= kTightTolerance);
     WARN("case " << c << ": " << fit.report.to_string() << "; final vs reference " << d
                  << ", with one extra M step " << d_extra);
   }

@@ -118,6 +118,8 @@ TEST_CASE("the heatmap's colours run from blue (low) to red (high)") {
       scene_text(R"({"field": "gaussian", "gaussians": ["a"], "colorbar": false, "range": [-10, 1.5]})"), "heatmap-test.json");
   file.scene.camera.azimuth_deg = 0.0;
   file.scene.camera.elevation_deg = 53.13;  // looking at the mean (0.6, 0, 0.8)
+  file.scene.markers.clear();  // only the heatmap
+  file.scene.polylines.clear();
   auto& context = test::gl_context();
   render::Renderer renderer(context.gl());
   const render::Viewport viewport{200, 200};
@@ -125,7 +127,7 @@ TEST_CASE("the heatmap's colours run from blue (low) to red (high)") {
   renderer.draw(file.scene, file.scene.camera, viewport);
   const render::Image image = target.read_rgba();
   const auto centre = test::rgb_at(image, 100, 100);  // the mean: the highest value
-  const auto rim = test::rgb_at(image, 100, 100 + 60);  // far from the mean: low
+  const auto rim = test::rgb_at(image, 100, 100 + 85);  // far from the mean: low
   INFO("centre " << centre.transpose() << ", rim " << rim.transpose());
   CHECK(centre[0] > 2 * centre[2]);  // red
   CHECK(rim[2] > 2 * rim[0]);        // blue

@@ -7,7 +7,7 @@
 
 #include "app/scenes/camera_json.hpp"
 #include "app/scenes/scene_file.hpp"
-#include "support/reference.hpp"
+#include "tests/support/reference.hpp"
 
 using namespace riemlab;
 using Catch::Matchers::Contains;

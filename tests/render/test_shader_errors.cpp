@@ -26,10 +26,11 @@ TEST_CASE("a broken shader raises an error naming the file, with the driver's lo
 
 TEST_CASE("stages that do not link raise an error naming both files") {
   auto& context = test::gl_context();
+  // Each stage compiles on its own; the vertex stage has no main(), which only linking detects.
   const render::ShaderSource vertex{"needs_input.vert",
-                                    "#version 330 core\nout vec3 v_missing;\nvoid main() { v_missing = vec3(0); gl_Position = vec4(0); }\n"};
+                                    "#version 330 core\nvoid helper() { gl_Position = vec4(0); }\n"};
   const render::ShaderSource fragment{"wants_other.frag",
-                                      "#version 330 core\nin vec4 v_other;\nout vec4 c;\nvoid main() { c = v_other; }\n"};
+                                      "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n"};
   try {
     render::ShaderProgram program(context.gl(), vertex, fragment);
     FAIL("mismatched stages linked");

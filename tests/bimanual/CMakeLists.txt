@@ -1,0 +1,8 @@
+# The bimanual example of Sec. IV: data (generator, CSV), model, cross-validation, figure numbers.
+riemlab_add_test(test_bimanual
+  test_crossval.cpp
+  test_figure_data.cpp
+  test_pose_model.cpp
+  test_pouring_csv.cpp
+  test_pouring_generator.cpp
+  LABELS bimanual)
