@@ -22,6 +22,7 @@ build: deps $(BUILD)/CMakeCache.txt
 
 run: build
 	./$(BUILD)/app/riemlab figures --out figures
+	@echo "The paper's figures are in $(CURDIR)/figures/ (NAME.png, with NAME.json holding the numbers each one shows)."
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,14 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (all of llvmpipe's threads), in ms: on a machine shared with
+// other work it shows the cost of a frame that wall time inflates.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 constexpr const char* kUsage =
@@ -90,20 +99,22 @@ std::optional<Options> parse(Args args) {
 void bench(render::Renderer& renderer, const render::GlFunctions& gl, const render::Scene& scene,
            const render::Viewport& viewport, int frames) {
   std::vector<double> times;
+  const double cpu_start = process_cpu_ms();
   for (int i = 0; i < frames; ++i) {
     const auto start = Clock::now();
     renderer.draw(scene, scene.camera, viewport);
     gl.Finish();
     times.push_back(ms_since(start));
   }
+  const double cpu_per_frame = (process_cpu_ms() - cpu_start) / frames;
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   double total = 0.0;
   for (double t : times) total += t;
   std::printf("bench: %d frames at %dx%d: mean %.2f ms, median %.2f ms, min %.2f ms, max %.2f ms "
-              "(%.1f frames per second at the median)\n",
+              "(%.1f frames per second at the median); CPU time of all threads %.2f ms per frame\n",
               frames, viewport.width, viewport.height, total / frames, sorted[sorted.size() / 2],
-              sorted.front(), sorted.back(), 1000.0 / sorted[sorted.size() / 2]);
+              sorted.front(), sorted.back(), 1000.0 / sorted[sorted.size() / 2], cpu_per_frame);
 }
 
 }  // namespace

@@ -236,14 +236,19 @@ void FlatBatch::add_marker(const Marker& marker, float lift) {
   }
 }
 
-void FlatBatch::add_plane_fill(const TangentPlane& plane) {
+// The corners are lifted like lines: near its tangent point the plane and the sphere would
+// otherwise fight over the depth test.
+void FlatBatch::add_plane_fill(const TangentPlane& plane, float lift) {
   const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size;
   const Eigen::Vector3f v = plane.basis.col(1) * plane.half_size;
   const Eigen::Vector3f corners[4] = {plane.center - u - v, plane.center + u - v,
                                       plane.center + u + v, plane.center - u + v};
   FlatVertex q[4];
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector4d clip = view_projection_ * corners[k].cast<double>().homogeneous();
+    Eigen::Vector3d p = corners[k].cast<double>();
+    p += static_cast<double>(lift) * (camera_.orthographic ? Eigen::Vector3d(-camera_.forward())
+                                                           : Eigen::Vector3d((eye_ - p).normalized()));
+    const Eigen::Vector4d clip = view_projection_ * p.homogeneous();
     q[k] = {clip.cast<float>(), plane.fill};
   }
   add_triangle(q[0], q[1], q[2]);

@@ -27,7 +27,7 @@ class FlatBatch {
 
   void add_polyline(const Polyline& line, float lift);
   void add_marker(const Marker& marker, float lift);
-  void add_plane_fill(const TangentPlane& plane);
+  void add_plane_fill(const TangentPlane& plane, float lift);
   void add_frame(const Frame& frame, float lift);
 
   const std::vector<FlatVertex>& vertices() const { return vertices_; }

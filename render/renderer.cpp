@@ -146,7 +146,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vi
 
   const float lift = surface_lift(camera);
   const bool sphere_opaque = scene.sphere.color.w() >= 1.0f;
-  FlatBatch opaque(camera, viewport), translucent(camera, viewport), planes(camera, viewport);
+  FlatBatch opaque(camera, viewport), translucent(camera, viewport);
   for (const Polyline& line : scene.polylines) {
     (line.color.w() >= 1.0f ? opaque : translucent).add_polyline(line, lift);
   }
@@ -155,7 +155,6 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vi
   }
   for (const Frame& frame : scene.frames) opaque.add_frame(frame, lift);
   for (const TangentPlane& plane : scene.tangent_planes) {
-    planes.add_plane_fill(plane);
     if (plane.border.w() > 0.0f && plane.border_width > 0.0f) {
       const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size;
       const Eigen::Vector3f v = plane.basis.col(1) * plane.half_size;
@@ -175,14 +174,43 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vi
     if (e.color.w() >= 1.0f) draw_ellipsoid(e, camera, viewport);
   }
   draw_flat(opaque, true);
-  // Translucent parts, without depth writes: planes, lines, ellipsoids, the sphere.
-  draw_flat(planes, false);
-  draw_flat(translucent, false);
-  gl.DepthMask(GL_FALSE);
-  for (const Ellipsoid& e : scene.ellipsoids) {
-    if (e.color.w() < 1.0f) draw_ellipsoid(e, camera, viewport);
+  gl.DepthMask(GL_TRUE);
+
+  // Translucent surfaces without depth writes, back to front by the distance of their centres
+  // from the eye: the sphere, tangent planes, ellipsoids. Then translucent lines and markers.
+  struct Translucent {
+    double distance;
+    int kind;  // 0 sphere, 1 plane, 2 ellipsoid
+    std::size_t index;
+  };
+  std::vector<Translucent> order;
+  const Eigen::Vector3d eye = camera.eye();
+  const auto distance = [&](const Eigen::Vector3f& p) {
+    return camera.orthographic ? p.cast<double>().dot(camera.forward())
+                               : (p.cast<double>() - eye).norm();
+  };
+  if (scene.sphere.visible && !sphere_opaque) order.push_back({distance(Eigen::Vector3f::Zero()), 0, 0});
+  for (std::size_t i = 0; i < scene.tangent_planes.size(); ++i) {
+    order.push_back({distance(scene.tangent_planes[i].center), 1, i});
   }
-  if (scene.sphere.visible && !sphere_opaque) draw_sphere(scene.sphere, camera, viewport, false);
+  for (std::size_t i = 0; i < scene.ellipsoids.size(); ++i) {
+    if (scene.ellipsoids[i].color.w() < 1.0f) order.push_back({distance(scene.ellipsoids[i].center), 2, i});
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const Translucent& a, const Translucent& b) { return a.distance > b.distance; });
+  gl.DepthMask(GL_FALSE);
+  for (const Translucent& t : order) {
+    if (t.kind == 0) {
+      draw_sphere(scene.sphere, camera, viewport, false);
+    } else if (t.kind == 1) {
+      FlatBatch plane(camera, viewport);
+      plane.add_plane_fill(scene.tangent_planes[t.index], lift);
+      draw_flat(plane, false);
+    } else {
+      draw_ellipsoid(scene.ellipsoids[t.index], camera, viewport);
+    }
+  }
+  draw_flat(translucent, false);
   gl.DepthMask(GL_TRUE);
 
   if (Overlay::needed(scene)) {
@@ -236,8 +264,15 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
   gl.Uniform3f(p.uniform("u_up"), up.x(), up.y(), up.z());
   gl.Uniform2f(p.uniform("u_half_extent"), half_extent.x(), half_extent.y());
   gl.Uniform1i(p.uniform("u_orthographic"), camera.orthographic ? 1 : 0);
-  const Eigen::Matrix4f vp = camera.view_projection(viewport).cast<float>();
-  gl.UniformMatrix4fv(p.uniform("u_view_proj"), 1, GL_FALSE, vp.data());
+  // ndc z as a function of the depth d along the view axis (d > 0 in front of the eye).
+  const double n = camera.near_plane(), f = camera.far_plane();
+  if (camera.orthographic) {
+    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>(-(f + n) / (f - n)),
+                 static_cast<float>(2.0 / (f - n)), 1.0f);
+  } else {
+    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>((f + n) / (f - n)),
+                 static_cast<float>(-2.0 * f * n / (f - n)), 0.0f);
+  }
   gl.Uniform1f(p.uniform("u_pixel_angle"), 2.0f * tan_half / static_cast<float>(viewport.height));
   gl.Uniform1f(p.uniform("u_pixel_size"),
                static_cast<float>(camera.ortho_height / viewport.height));
@@ -316,7 +351,6 @@ void Renderer::draw_flat(const FlatBatch& batch, bool write_depth) {
   gl.BindVertexArray(flat_vao_);
   upload(gl, flat_vbo_, batch.vertices().data(), batch.vertices().size() * sizeof(FlatVertex));
   gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(batch.vertices().size()));
-  gl.DepthMask(GL_TRUE);
 }
 
 }  // namespace riemlab::render

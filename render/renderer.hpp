@@ -42,6 +42,7 @@ class Renderer {
   void draw_sphere(const SphereSurface& sphere, const Camera& camera, const Viewport& viewport,
                    bool raw_values);
   void draw_ellipsoid(const Ellipsoid& ellipsoid, const Camera& camera, const Viewport& viewport);
+  // Leaves depth writes as `write_depth` says.
   void draw_flat(const FlatBatch& batch, bool write_depth);
 
   const GlFunctions& gl_;

@@ -17,7 +17,7 @@ uniform vec3 u_right;
 uniform vec3 u_up;
 uniform vec2 u_half_extent;     // perspective: tan(fov/2) * (aspect, 1); ortho: half width/height
 uniform int u_orthographic;
-uniform mat4 u_view_proj;
+uniform vec3 u_depth_coeffs;     // perspective: ndc z = a + b / view_depth (a, b, 0); ortho: (a, b, 1)
 uniform float u_pixel_angle;    // perspective: world size of a pixel per unit distance
 uniform float u_pixel_size;     // orthographic: world size of a pixel
 
@@ -92,22 +92,31 @@ void main() {
   float b = dot(origin, dir);
   vec3 closest = origin - b * dir;
   float d2 = dot(closest, closest);
+  // World size of a pixel at the sphere (perspective: at the distance of its rim).
+  float footprint = u_orthographic == 1 ? u_pixel_size
+                                        : u_pixel_angle * sqrt(max(dot(u_eye, u_eye) - 1.0, 1e-6));
   vec3 x;
   float coverage = 1.0;
+  float t;  // distance along the ray to x
   if (d2 <= 1.0) {
-    x = origin + (-b - sqrt(1.0 - d2)) * dir;
+    t = -b - sqrt(1.0 - d2);
+    x = origin + t * dir;
   } else {
     if (u_output_value == 1) discard;
-    x = closest / sqrt(d2);  // the silhouette point nearest to this ray
+    t = -b;
+    x = closest * inversesqrt(d2);  // the silhouette point nearest to this ray
   }
-  if (u_output_value == 0) {
-    // Anti-aliased silhouette: cover by the ray's distance inside the rim, in pixels.
-    float footprint = u_orthographic == 1 ? u_pixel_size : u_pixel_angle * length(x - u_eye);
+  if (u_output_value == 0 && d2 > 1.0 - 4.0 * footprint) {
+    // Anti-aliased silhouette, within a few pixels of the rim: cover by the ray's distance
+    // inside it, in pixels.
     coverage = clamp(0.5 + (1.0 - sqrt(d2)) / footprint, 0.0, 1.0);
     if (coverage <= 0.0) discard;
   }
-  vec4 clip = u_view_proj * vec4(x, 1.0);
-  gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
+  // Depth of x from its distance along the view axis (the projection's z row, without a mat4).
+  float view_depth = t * dot(dir, u_forward) + dot(origin - u_eye, u_forward);
+  float ndc_z = u_depth_coeffs.z == 1.0 ? u_depth_coeffs.x + u_depth_coeffs.y * view_depth
+                                        : u_depth_coeffs.x + u_depth_coeffs.y / view_depth;
+  gl_FragDepth = clamp(0.5 * ndc_z + 0.5, 0.0, 1.0);
 
   float value = u_term_count > 0 ? field(x) : 0.0;
   if (u_output_value == 1) {
@@ -122,7 +131,10 @@ void main() {
   vec3 n = x;
   vec3 view = normalize(u_eye - x);
   float diffuse = max(dot(n, u_light_dir), 0.0);
-  float specular = pow(max(dot(n, normalize(u_light_dir + view)), 0.0), 48.0);
+  float s1 = max(dot(n, normalize(u_light_dir + view)), 0.0);
+  float s4 = (s1 * s1) * (s1 * s1);
+  float s16 = (s4 * s4) * (s4 * s4);
+  float specular = s16 * s16 * s16;  // s1^48 without pow (exp2/log2 are slow on llvmpipe)
   vec3 lit = base * (0.55 + 0.45 * diffuse) + vec3(0.12 * specular);
   frag_color = vec4(lit, u_color.a * coverage);
 }

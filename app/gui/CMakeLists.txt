@@ -18,6 +18,7 @@ add_library(riemlab_gui STATIC
   json_path.cpp
   panels.cpp
   plain_scene_model.cpp
+  scene_fingerprint.cpp
   scene_registry.cpp
   sphere_picking.cpp
   teaching.cpp

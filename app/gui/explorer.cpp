@@ -127,6 +127,12 @@ OutputRequests Explorer::take_output_requests() { return std::exchange(requests_
 
 std::vector<Handle> Explorer::all_handles() const { return model_->handles(); }
 
+render::Camera Explorer::shown_camera(const ViewRect& view) const {
+  render::Scene probe;
+  probe.camera = camera_;
+  return model_->for_view(std::move(probe), view.viewport()).camera;
+}
+
 void Explorer::frame(const std::vector<InputEvent>& events, const ViewRect& view) {
   draw_panels(view);
   const ImGuiIO& io = ImGui::GetIO();
@@ -182,7 +188,7 @@ void Explorer::handle_view_event(const InputEvent& e, const ViewRect& view) {
       last_y_ = e.y;
       if (e.button == 0 && !e.shift) {
         const std::vector<Handle> handles = all_handles();
-        if (const auto picked = pick_handle(handles, camera_, view.viewport(), pixel)) {
+        if (const auto picked = pick_handle(handles, shown_camera(view), view.viewport(), pixel)) {
           drag_ = Drag::handle;
           drag_handle_ = handles[*picked].id;
           return;
@@ -202,7 +208,7 @@ void Explorer::handle_view_event(const InputEvent& e, const ViewRect& view) {
       if (drag_ == Drag::handle) {
         for (const Handle& h : all_handles()) {
           if (h.id != drag_handle_) continue;
-          if (const auto to = drag_target(h, camera_, view.viewport(), pixel)) {
+          if (const auto to = drag_target(h, shown_camera(view), view.viewport(), pixel)) {
             model_->drag_handle(drag_handle_, *to);
             dirty_ = true;
           }
@@ -275,9 +281,10 @@ void Explorer::handle_command(const InputEvent& e) {
   }
 }
 
-render::Scene Explorer::scene_to_draw(int view_height, bool decorations) const {
-  render::Scene scene = model_->for_view(apply_display_settings(built_, display_), view_height);
-  scene.camera = camera_;
+render::Scene Explorer::scene_to_draw(const render::Viewport& view, bool decorations) const {
+  render::Scene shown = apply_display_settings(built_, display_);
+  shown.camera = camera_;
+  render::Scene scene = model_->for_view(std::move(shown), view);
   if (teaching_on_) {
     if (const TeachingStepper* stepper = std::as_const(*model_).teaching()) {
       draw_teaching_steps(*stepper, scene);

@@ -44,13 +44,15 @@ class Explorer {
   // Between ImGui::NewFrame and ImGui::Render: draws the panels and handles the frame's events.
   void frame(const std::vector<InputEvent>& events, const ViewRect& view);
 
-  // The scene to draw now in a view `view_height` pixels tall: the built scene with the display
-  // settings and the teaching steps, and with `decorations` the rings of the draggable handles
-  // (left out of screenshots, which show the scene as the headless renderer draws it).
-  render::Scene scene_to_draw(int view_height, bool decorations = true) const;
+  // The scene to draw now in the view, with its camera (scene.camera): the built scene with the
+  // display settings and the teaching steps, and with `decorations` the rings of the draggable
+  // handles (left out of screenshots, which show the scene as the headless renderer draws it).
+  render::Scene scene_to_draw(const render::Viewport& view, bool decorations = true) const;
   const render::Camera& camera() const { return camera_; }
   OutputRequests take_output_requests();
   bool quit_requested() const { return quit_; }
+  // True while the mouse drags something (a point, the camera): the view is redrawn every frame.
+  bool interacting() const { return drag_ != Drag::none; }
 
   // Actions, also reachable from the panels, the keys and replayed commands.
   bool open(const std::string& path);  // false (and an error shown) if it cannot be opened
@@ -78,6 +80,8 @@ class Explorer {
   void report_error(std::string message);
   void report_status(std::string message);
   std::vector<Handle> all_handles() const;
+  // The camera as the view draws it (the model may widen the field of view of a narrow view).
+  render::Camera shown_camera(const ViewRect& view) const;
 
   // panels.cpp
   void draw_panels(const ViewRect& view);

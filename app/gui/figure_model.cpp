@@ -262,8 +262,8 @@ render::Scene FigureModel::build() {
   return scene;
 }
 
-render::Scene FigureModel::for_view(render::Scene scene, int height) const {
-  return figures::scaled_for(scene, height);
+render::Scene FigureModel::for_view(render::Scene scene, const render::Viewport& view) const {
+  return figures::fitted_for(scene, view, view.height);
 }
 
 std::vector<Handle> FigureModel::handles() const {

@@ -37,7 +37,7 @@ class FigureModel final : public SceneModel {
   bool edit_parameters() override;
   json::Value numbers() const override;
   std::string edit(const std::string& path, const json::Value& value) override;
-  render::Scene for_view(render::Scene scene, int height) const override;
+  render::Scene for_view(render::Scene scene, const render::Viewport& view) const override;
   json::Value to_json() const override { return config_; }
   TeachingStepper* teaching() override { return teaching_ ? &*teaching_ : nullptr; }
   std::unique_ptr<SceneModel> clone() const override {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -17,6 +18,7 @@
 #include "app/gui/frame_times.hpp"
 #include "app/gui/glfw_input.hpp"
 #include "app/gui/imgui_platform.hpp"
+#include "app/gui/scene_fingerprint.hpp"
 #include "app/gui/scene_registry.hpp"
 #include "render/glfw_window.hpp"
 #include "render/image.hpp"
@@ -67,7 +69,7 @@ std::vector<InputEvent> split_clicks(std::vector<InputEvent> events, std::vector
 
 ViewRect view_rect(int window_width, int window_height) {
   const int panel = Explorer::panel_width(window_width);
-  return {panel, 0, std::max(1, window_width - panel), std::max(1, window_height)};
+  return {0, 0, std::max(1, window_width - panel), std::max(1, window_height)};
 }
 
 void set_style() {
@@ -99,15 +101,36 @@ render::Image read_window(const render::GlFunctions& gl, int width, int height) 
   return image;
 }
 
-void write_screenshot(const std::string& path, const render::Image& image, Explorer& explorer) {
+void write_screenshot(const std::string& path, const render::Image& image) {
   try {
     render::write_png(path, image);
     std::printf("riemlab gui: wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "riemlab gui: %s\n", e.what());
-    (void)explorer;
   }
 }
+
+// One framebuffer of the 3-D view, and the fingerprint of the scene it holds, so an unchanged
+// view is not drawn again.
+struct ViewTarget {
+  std::unique_ptr<render::OffscreenTarget> target;
+  std::optional<std::uint64_t> holds;
+
+  void fit(const render::GlFunctions& gl, int width, int height, int samples) {
+    if (target && target->width() == width && target->height() == height) return;
+    render::TargetSpec spec{width, height};
+    spec.samples = samples;
+    target = std::make_unique<render::OffscreenTarget>(gl, spec);
+    holds.reset();
+  }
+  void draw(render::Renderer& renderer, const render::Scene& scene, const render::Viewport& viewport) {
+    const std::uint64_t print = scene_fingerprint(scene);
+    if (holds == print) return;
+    target->bind();
+    renderer.draw(scene, scene.camera, viewport);
+    holds = print;
+  }
+};
 
 // Writes the files asked for at exit; returns false if one could not be written.
 bool write_exit_files(const GuiOptions& options, Explorer& explorer, const GlfwInput& input) {
@@ -177,8 +200,10 @@ int run_explorer(const GuiOptions& options) {
     // are torn down in reverse order of their making.
     render::Renderer renderer(gl);
     GlfwInput input(window.handle());
-    std::unique_ptr<render::OffscreenTarget> target;
-    std::vector<double> frame_ms;
+    ViewTarget quality;
+    // Whole frame; panels + input + rebuild; 3-D view; copying it beside the panel; drawing the
+    // panel; swapping (with --report-frame-times each part is finished before the next starts).
+    std::vector<double> frame_ms, ui_ms, view_ms, blit_ms, panel_ms, swap_ms;
     std::vector<InputEvent> deferred;
     render::Image last_view;
     auto previous = std::chrono::steady_clock::now();
@@ -196,57 +221,75 @@ int run_explorer(const GuiOptions& options) {
       const ViewRect view = view_rect(width, height);
       const double dt = std::chrono::duration<double>(start - previous).count();
       previous = start;
+      render::imgui_gl = &gl;
+      ImGui_ImplOpenGL3_NewFrame();  // makes the font texture on the first frame
       platform.new_frame(width, height, frame == 0 ? 1.0 / 60.0 : dt, events);
       ImGui::NewFrame();
       explorer.frame(events, view);
       ImGui::Render();
+      const auto ui_done = std::chrono::steady_clock::now();
 
-      // The 3-D view: drawn into a 4x multisampled target exactly as `riemlab render` draws
-      // offscreen, then copied beside the panel.
-      if (!target || target->width() != view.width || target->height() != view.height) {
-        target = std::make_unique<render::OffscreenTarget>(gl, render::TargetSpec{view.width, view.height});
-      }
+      // The 3-D view, on the window's left: screenshots and the resting view are drawn into a 4x
+      // multisampled target exactly as `riemlab figures` draws offscreen.
+      quality.fit(gl, view.width, view.height, 4);
       const OutputRequests requests = explorer.take_output_requests();
       const bool last = options.frames && frame + 1 >= *options.frames;
-      target->bind();
       if (!requests.view_screenshots.empty() || (last && options.screenshot)) {
         // The scene without the handles' rings: what `riemlab figures` draws.
-        renderer.draw(explorer.scene_to_draw(view.height, false), explorer.camera(), view.viewport());
-        last_view = target->read_rgba();
-        for (const std::string& path : requests.view_screenshots) write_screenshot(path, last_view, explorer);
+        quality.draw(renderer, explorer.scene_to_draw(view.viewport(), false), view.viewport());
+        last_view = quality.target->read_rgba();
+        for (const std::string& path : requests.view_screenshots) write_screenshot(path, last_view);
       }
-      renderer.draw(explorer.scene_to_draw(view.height), explorer.camera(), view.viewport());
-      GLint view_fbo = 0;
-      target->bind();
-      gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &view_fbo);
-      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-      gl.Viewport(0, 0, width, height);
-      gl.Disable(GL_SCISSOR_TEST);
-      gl.ClearColor(0.95f, 0.95f, 0.96f, 1.0f);
-      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(view_fbo));
-      const int y0 = height - view.y - view.height;  // GL's rows count from the bottom
-      gl.BlitFramebuffer(0, 0, view.width, view.height, view.x, y0, view.x + view.width,
-                         y0 + view.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      if (explorer.interacting()) {
+        // Dragging: straight into the window's left part (its rows and the view's coincide, so
+        // the renderer's viewport (0, 0, w, h) is the view), single-sample, redrawn every frame.
+        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+        const render::Scene scene = explorer.scene_to_draw(view.viewport(), true);
+        renderer.draw(scene, scene.camera, view.viewport());
+        quality.holds.reset();
+      } else {
+        // Otherwise the 4x multisampled view, drawn only if it changed, copied into the window.
+        quality.draw(renderer, explorer.scene_to_draw(view.viewport(), true), view.viewport());
+      }
+      if (options.report_frame_times) gl.Finish();  // to tell the view's share from the rest
+      const auto view_done = std::chrono::steady_clock::now();
+      if (!explorer.interacting()) {
+        GLint view_fbo = 0;
+        quality.target->bind();
+        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &view_fbo);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(view_fbo));
+        gl.BlitFramebuffer(0, 0, view.width, view.height, 0, 0, view.width, view.height,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      }
       gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      gl.Viewport(0, 0, width, height);
+      if (options.report_frame_times) gl.Finish();
+      const auto blit_done = std::chrono::steady_clock::now();
       render::imgui_gl = &gl;
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (options.report_frame_times) gl.Finish();
+      const auto panel_done = std::chrono::steady_clock::now();
       for (const std::string& path : requests.window_screenshots) {
-        write_screenshot(path, read_window(gl, width, height), explorer);
+        write_screenshot(path, read_window(gl, width, height));
       }
-      if (last && options.window_shot) write_screenshot(*options.window_shot, read_window(gl, width, height), explorer);
+      if (last && options.window_shot) write_screenshot(*options.window_shot, read_window(gl, width, height));
       window.swap_buffers();
-      frame_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+      frame_ms.push_back(ms(start, std::chrono::steady_clock::now()));
+      ui_ms.push_back(ms(start, ui_done));
+      view_ms.push_back(ms(ui_done, view_done));
+      blit_ms.push_back(ms(view_done, blit_done));
+      panel_ms.push_back(ms(blit_done, panel_done));
+      swap_ms.push_back(ms(panel_done, std::chrono::steady_clock::now()));
 
       if (last || window.should_close() || explorer.quit_requested()) {
         if (options.screenshot) {
-          if (last_view.rgba.empty()) {
-            target->bind();
-            renderer.draw(explorer.scene_to_draw(view.height, false), explorer.camera(), view.viewport());
-            last_view = target->read_rgba();
+          if (last_view.rgba.empty()) {  // the window was closed before the last frame
+            quality.draw(renderer, explorer.scene_to_draw(view.viewport(), false), view.viewport());
+            last_view = quality.target->read_rgba();
           }
-          write_screenshot(*options.screenshot, last_view, explorer);
+          write_screenshot(*options.screenshot, last_view);
         }
         if (!write_exit_files(options, explorer, input)) exit_code = 1;
         if (!explorer.error().empty()) std::printf("riemlab gui: last message: %s\n", explorer.error().c_str());
@@ -257,7 +300,17 @@ int run_explorer(const GuiOptions& options) {
       std::printf("riemlab gui: %s (first %d frames left out; window %dx%d, view %dx%d)\n",
                   to_string(summarise_frame_times(frame_ms, kWarmUpFrames)).c_str(), kWarmUpFrames,
                   window.framebuffer_width(), window.framebuffer_height(),
-                  target ? target->width() : 0, target ? target->height() : 0);
+                  quality.target ? quality.target->width() : 0,
+                  quality.target ? quality.target->height() : 0);
+      std::printf("riemlab gui:   %-34s %s\n", "panels + input + rebuild:",
+                  to_string(summarise_frame_times(ui_ms, kWarmUpFrames)).c_str());
+      const auto part = [&](const char* what, const std::vector<double>& t) {
+        std::printf("riemlab gui:   %-34s %s\n", what, to_string(summarise_frame_times(t, kWarmUpFrames)).c_str());
+      };
+      part("3-D view (drawn if changed):", view_ms);
+      part("copy of the view beside the panel:", blit_ms);
+      part("ImGui panel drawn:", panel_ms);
+      part("swap (Xvfb):", swap_ms);
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext(imgui);

@@ -89,8 +89,10 @@ void copy_into(char* buffer, std::size_t size, const std::string& text) {
 
 void Explorer::draw_panels(const ViewRect& view) {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(view.x), io.DisplaySize.y));
+  // The panel fills the window right of the view.
+  const float left = static_cast<float>(view.x + view.width);
+  ImGui::SetNextWindowPos(ImVec2(left, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - left, io.DisplaySize.y));
   ImGui::Begin("riemlab explorer", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);
@@ -230,7 +232,7 @@ void Explorer::draw_hover_label(const ViewRect& view) const {
       if (handles[i].id == drag_handle_) picked = i;
     }
   } else if (drag_ == Drag::none) {
-    picked = pick_handle(handles, camera_, view.viewport(), pixel);
+    picked = pick_handle(handles, shown_camera(view), view.viewport(), pixel);
   }
   if (!picked) return;
   const Handle& h = handles[*picked];

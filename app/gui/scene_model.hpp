@@ -65,9 +65,10 @@ class SceneModel {
     throw json::TypeError("this scene has no parameter '" + path + "' to edit");
   }
 
-  // Sizes in pixels as drawn in a view `height` pixels tall (figures are designed for 1024).
-  virtual render::Scene for_view(render::Scene scene, int height) const {
-    (void)height;
+  // The scene as drawn in a view of this size: figures scale their pixel sizes (designed for
+  // 1024 pixels high) and widen the field of view of a view narrower than it is high.
+  virtual render::Scene for_view(render::Scene scene, const render::Viewport& view) const {
+    (void)view;
     return scene;
   }
 

@@ -132,7 +132,7 @@ class Builder {
     // The tangent plane at the mean with the contours on it (paper Fig. 1a, 3).
     bool plane = false;
     double half_size = 0.0;
-    float plane_alpha = 0.3f;
+    float plane_alpha = 0.25f;
     if (const auto* t = g.find("tangent_plane")) {
       if (t->is_bool()) {
         plane = t->as_bool();
@@ -152,7 +152,7 @@ class Builder {
                         .eigenvalues()
                         .maxCoeff());
       const double k_max = *std::max_element(contours.begin(), contours.end());
-      if (half_size == 0.0) half_size = std::clamp(1.3 * k_max * largest_sd, 0.2, 1.2);
+      if (half_size == 0.0) half_size = std::clamp(1.15 * k_max * largest_sd, 0.15, 1.0);
       render::TangentPlane p;
       p.center = mu.cast<float>();
       p.basis = Sphere2::tangent_basis(mu).cast<float>();
@@ -244,10 +244,9 @@ class Builder {
     }
     const json::Value* range = h.find("range");
     if (range == nullptr || range->is_string()) {
-      if (range != nullptr && range->as_string() != "auto") {
-        fail(*range, "expected \"auto\" or [low, high]");
-      }
-      const auto [lo, hi] = model.range();
+      // "auto": over the part of the sphere the file's camera sees; "auto_sphere": everywhere.
+      const int mode = range == nullptr ? 0 : read_choice(*range, {"auto", "auto_sphere"});
+      const auto [lo, hi] = model.range(mode == 0 ? &scene().camera : nullptr);
       out.low = static_cast<float>(lo);
       out.high = static_cast<float>(hi);
     } else {

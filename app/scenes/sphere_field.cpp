@@ -32,19 +32,27 @@ double SphereFieldModel::value(const Eigen::Vector3d& x) const {
   return top + std::log(sum);
 }
 
-std::pair<double, double> SphereFieldModel::range() const {
+std::pair<double, double> SphereFieldModel::range(const render::Camera* seen_by) const {
   const render::SphereMesh& mesh = render::cached_sphere_mesh(kRangeMeshLevels);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const Eigen::Vector3d eye = seen_by != nullptr ? seen_by->eye() : Eigen::Vector3d::Zero();
   for (const Eigen::Vector3f& p : mesh.positions) {
+    const Eigen::Vector3d x = p.cast<double>().normalized();
+    if (seen_by != nullptr) {
+      // x is on the visible side if it faces the eye (perspective) or the view direction (ortho).
+      const bool front = seen_by->orthographic ? x.dot(seen_by->forward()) < 0.0 : x.dot(eye) > 1.0;
+      if (!front) continue;
+    }
     double v = 0.0;
     try {
-      v = value(p.cast<double>().normalized());
+      v = value(x);
     } catch (const DomainError&) {
       continue;  // the antipode of a mean (cut locus): Log, hence the field, is undefined there
     }
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
+  if (!(lo < hi)) return range(nullptr);  // nothing seen (eye inside the sphere), or flat
   return {lo, hi};
 }
 

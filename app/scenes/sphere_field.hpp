@@ -28,8 +28,8 @@ struct SphereFieldModel {
   // antipode of a mean, where Log is undefined.
   double value(const Eigen::Vector3d& x) const;
   // Smallest and largest value over the vertices of a sphere mesh (10,242 vertices; antipodes of
-  // means skipped).
-  std::pair<double, double> range() const;
+  // means skipped); with a camera, over the vertices it sees (the front of the sphere) only.
+  std::pair<double, double> range(const render::Camera* seen_by = nullptr) const;
   // The per-fragment form: per Gaussian R_e^mu, Sigma^-1, and log_normalizer (+ log pi_k).
   render::SphereField to_render() const;
 };

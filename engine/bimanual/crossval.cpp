@@ -143,12 +143,6 @@ CrossvalResult run_crossval(const std::vector<Demonstration>& all, const Crossva
   }
   const std::vector<Split> splits =
       enumerate_splits(static_cast<int>(demos.size()), options.design.training_size);
-  // Every split's MLE starts from the mean of all the selected demonstrations, which is near each
-  // split's own: fewer Gauss-Newton steps than from a data point, the same fixed point.
-  CrossvalOptions run_options = options;
-  if (!run_options.mle.initial)
-    run_options.mle.initial = fit_pose_model(std::span<const Demonstration>(demos), options.mle)
-                                  .gaussian.mean();
   result.splits.resize(splits.size());
 
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
@@ -165,7 +159,7 @@ CrossvalResult run_crossval(const std::vector<Demonstration>& all, const Crossva
       const std::size_t i = next.fetch_add(1);
       if (i >= splits.size()) return;
       try {
-        result.splits[i] = evaluate_split(demos, splits[i], run_options);
+        result.splits[i] = evaluate_split(demos, splits[i], options);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure || i < failed_split) {

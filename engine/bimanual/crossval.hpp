@@ -43,8 +43,7 @@ std::size_t binomial(int n, int k);
 
 struct CrossvalOptions {
   CrossvalDesign design{};
-  MleOptions<Bimanual> mle{};  // without an initial estimate, every split starts from the mean
-                               // of all the selected demonstrations
+  MleOptions<Bimanual> mle{};
   ConditionOptions condition{};
   int threads = 0;  // 0: std::thread::hardware_concurrency(), capped by the number of splits
 };

@@ -14,6 +14,7 @@
 #include <tuple>
 #include <utility>
 
+#include "engine/errors.hpp"
 #include "engine/manifold/manifold.hpp"
 
 namespace riemlab {
@@ -145,9 +146,12 @@ struct Product {
     for_each_factor([&](auto i) {
       constexpr std::size_t I = decltype(i)::value;
       using F = Factor<I>;
-      F::check_point(typename F::Point(point<I>(x)),
-                     std::string(context) + " (factor " + std::to_string(I) + ", " + F::name() +
-                         ", of " + name() + ")");
+      try {
+        F::check_point(typename F::Point(point<I>(x)), context);
+      } catch (const DomainError& e) {  // the factor's message, with where in the product it is
+        throw DomainError(std::string(e.what()) + " (factor " + std::to_string(I) + ", " +
+                          F::name() + ", of " + name() + ")");
+      }
     });
   }
 };

@@ -10,10 +10,14 @@
 // the last entry is that of the model returned.
 //
 // Stopping: converged when s > min_steps and |L_s - L_{s-1}| < tolerance; at most max_steps M
-// steps. EM does not decrease L with exact M steps (R^d, no regularisation); a regularised or
-// curved M step is not exactly the maximiser, so the loop checks: if L_s < L_{s-1}, the step is
-// rejected, theta_{s-1} is returned, and the stop is Converged if the decrease is round-off
-// (<= kLikelihoodRoundoff (1 + |L|)), else LikelihoodDecreased. The trace is thus never decreasing.
+// steps. EM cannot decrease L with exact M steps (R^d, no regularisation), but a regularised M
+// step (shrinkage especially) or one on a curved manifold (the weighted Karcher mean and scatter
+// are not the exact maximiser of (6)) can: measured on the toy example, shrinkage 1e-3 decreases
+// L by up to 4e-4 in some steps, no regularisation on R1 x S2 by up to 3e-6. So the loop checks:
+// if L_s < L_{s-1}, step s is rejected and theta_{s-1}, the best model met, is returned. The stop
+// is Converged if that decrease is below the tolerance after min_steps (the same |L_s - L_{s-1}|
+// test) or is round-off (<= kLikelihoodRoundoff (1 + |L|)), else LikelihoodDecreased (a local
+// maximum of L along the EM path, not a stationary point). The trace is thus never decreasing.
 //
 // A component whose total responsibility sum_n gamma_nk falls below min_component_weight (in
 // points) has lost its data: EM raises DataError naming the component and the step (use fewer
@@ -55,7 +59,8 @@ struct EmReport {
   std::string to_string() const {
     const char* why = stop == EmStop::Converged ? "converged"
                       : stop == EmStop::StepCap ? "reached the step cap"
-                                                : "stopped: a step decreased the likelihood";
+                                                : "stopped at its best model (the next step "
+                                                  "decreased the likelihood)";
     return std::string("EM ") + why + " after " + std::to_string(steps) +
            " steps, average log-likelihood " +
            (average_log_likelihood.empty() ? std::string("?") : format(average_log_likelihood.back()));
@@ -150,8 +155,9 @@ EmFit<M> fit_em(std::span<const typename M::Point> data, const Gmm<M>& initial,
       if (l < l_prev) {  // reject the step: return theta_{s-1}
         fit.gmm = std::move(*before);
         report.rejected_decrease = l_prev - l;
-        report.stop = l_prev - l <= kLikelihoodRoundoff * (1.0 + std::abs(l))
-                          ? EmStop::Converged : EmStop::LikelihoodDecreased;
+        const bool small = (s > options.min_steps && l_prev - l < options.tolerance) ||
+                           l_prev - l <= kLikelihoodRoundoff * (1.0 + std::abs(l));
+        report.stop = small ? EmStop::Converged : EmStop::LikelihoodDecreased;
         return fit;
       }
     }

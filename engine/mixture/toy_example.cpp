@@ -62,7 +62,7 @@ ToyExample make_toy_example(const ToyExampleOptions& options) {
     const S2::Point end = S2::exp(options.nominal_end,
         S2::Tangent(options.endpoint_spread * normal(rng), options.endpoint_spread * normal(rng)));
     const double bump = options.bump * (1.0 + 0.25 * normal(rng));
-    const double warp = 0.3 * std::tanh(normal(rng));  // timing: s = u + warp u (1 - u)
+    const double warp = options.timing_variation * std::tanh(normal(rng));  // s = u + w u (1 - u)
     const S2::Tangent d = S2::log(start, end);
     std::vector<Point> demo;
     for (int k = 0; k < n; ++k) {

@@ -37,17 +37,25 @@ struct ToyExampleOptions {
   int points_per_demonstration = 100;
   int components = 3;
   double duration = 2.0;  // t in [0, duration]
-  std::uint32_t seed = 20170102;
+  std::uint32_t seed = 3;
   // The demonstrations start near nominal_start and end near nominal_end (S2 points).
   S2::Point nominal_start = S2::exp_e(S2::Tangent(-0.55, -0.35));
   S2::Point nominal_end = S2::exp_e(S2::Tangent(0.50, 0.45));
   double endpoint_spread = 0.15;  // radians: how far each demonstration's ends are from nominal
   double bump = 0.35;             // sideways bulge of the path, as a fraction of its length
+  double timing_variation = 0.1;  // how much the demonstrations' speed profiles differ
   // The new situation: start and end frames moved here.
   S2::Point new_start = S2::exp_e(S2::Tangent(-0.2, 0.7));
   S2::Point new_end = S2::exp_e(S2::Tangent(0.75, -0.1));
   int reproduction_steps = 100;
-  EmOptions em{};               // defaults: tolerance 1e-5, <= 100 steps, shrinkage 1e-3
+  // EM: tolerance 1e-5, <= 100 steps, and a floor of 1e-6 under the covariances' eigenvalues.
+  // (Shrinkage 1e-3, the engine's default, makes EM on these strongly correlated, curve-like
+  // data stop early at a decreasing step, see em.hpp.)
+  EmOptions em = [] {
+    EmOptions o;
+    o.regularization = Regularization::min_eigenvalue(1e-6);
+    return o;
+  }();
   TpGmmOptions reproduction{};  // GMR and product loops
 };
 

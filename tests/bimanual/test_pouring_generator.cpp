@@ -57,7 +57,7 @@ TEST_CASE("18 demonstrations: 3 at each of 6 locations, 100 samples over 10 s",
   CHECK_THROWS_AS(generate_pouring_demonstrations(too_few), Error);
 }
 
-TEST_CASE("adduction then abduction; left hand horizontal; right hand tilts about x3",
+TEST_CASE("adduction then abduction, the left hand horizontal, the right hand tilting about x3",
           "[bimanual][generator]") {
   const Eigen::Vector3d down(0, 0, -1);
   for (const Demonstration& d : generate_pouring_demonstrations()) {

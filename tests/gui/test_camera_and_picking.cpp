@@ -2,6 +2,8 @@
 // unproject and a ray-sphere intersection.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 #include "app/gui/camera_controller.hpp"

@@ -49,17 +49,17 @@ TEST_CASE("the product figure's Gaussians can be dragged and their ellipses edit
   const Eigen::Vector3d target = Eigen::Vector3d(-0.2, 0.3, 0.93).normalized();
   model.drag_handle(mean.id, target);
   const json::Value saved = model.to_json();
-  const Eigen::Vector3d written = test::vec<3>(saved["parameters"]["gaussians"][0]["mean"]);
+  const Eigen::Vector3d written = test::vec<3>(saved["parameters"]["gaussians"].at(0)["mean"]);
   CHECK((written - target).norm() < 1e-5);
   model.build();
-  const Eigen::Vector3d shown = test::vec<3>(model.numbers()["gaussians"][0]["mean"]);
+  const Eigen::Vector3d shown = test::vec<3>(model.numbers()["gaussians"].at(0)["mean"]);
   CHECK((shown - target).norm() < 1e-5);
 
   // Dragging an axis end sets that standard deviation and the angle.
   const Eigen::Vector3d mu = shown;
   const S2::Basis basis = S2::tangent_basis(mu);
   model.drag_handle("parameters.gaussians[0].covariance#axis1", mu + basis * Eigen::Vector2d(0.0, 0.4));
-  const Eigen::Matrix2d c = test::mat<2>(model.to_json()["parameters"]["gaussians"][0]["covariance"]);
+  const Eigen::Matrix2d c = test::mat<2>(model.to_json()["parameters"]["gaussians"].at(0)["covariance"]);
   const EllipseParameters e = ellipse_of(c);
   CHECK(e.sigma1 == Approx(0.4).margin(1e-5));
   CHECK(std::abs(e.angle_deg) == Approx(90.0).margin(1e-3));
@@ -72,7 +72,7 @@ TEST_CASE("a covariance edit to zero variance is clamped and says so", "[gui][mo
   const std::string note = model.edit("parameters.gaussians[1].covariance",
                                       json::parse(R"({"sigma1": 0.0, "sigma2": 0.2, "angle": 30})"));
   CHECK_THAT(note, Catch::Contains("clamped"));
-  const Eigen::Matrix2d c = test::mat<2>(model.to_json()["parameters"]["gaussians"][1]["covariance"]);
+  const Eigen::Matrix2d c = test::mat<2>(model.to_json()["parameters"]["gaussians"].at(1)["covariance"]);
   const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues();
   CHECK(eig.minCoeff() > 0.0);
   CHECK(std::sqrt(eig.minCoeff()) == Approx(kMinStdDev).epsilon(1e-3));
@@ -96,7 +96,7 @@ TEST_CASE("true, approximate and difference heatmaps", "[gui][model]") {
   REQUIRE(approx.sphere.heatmap);
   REQUIRE(diff.sphere.heatmap);
   CHECK(diff.sphere.heatmap->low == -diff.sphere.heatmap->high);
-  for (const Eigen::Vector3f x : {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0.6f, 0.0f, 0.8f),
+  for (const Eigen::Vector3f& x : {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0.6f, 0.0f, 0.8f),
                                   Eigen::Vector3f(-0.36f, 0.48f, 0.8f)}) {
     const float t = field_value(truth.sphere.heatmap->field, x);
     const float a = field_value(approx.sphere.heatmap->field, x);

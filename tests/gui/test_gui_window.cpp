@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kWindowWidth = 1280, kWindowHeight = 800;
-constexpr int kPanelWidth = 400;  // Explorer::panel_width(1280)
+constexpr int kPanelWidth = 400;  // Explorer::panel_width(1280), on the right of the view
 constexpr int kViewWidth = kWindowWidth - kPanelWidth, kViewHeight = kWindowHeight;
 
 struct Run {
@@ -103,11 +103,11 @@ double non_background_fraction(const Picture& p) {
   return static_cast<double>(count) / (static_cast<double>(p.width) * p.height);
 }
 
-// Strongly red pixels (the panel's error text) in the rectangle [0, w) x [0, h).
-int red_pixels(const Picture& p, int w, int h) {
+// Strongly red pixels (the panel's error text) in the panel, right of the view.
+int red_pixels_in_panel(const Picture& p) {
   int n = 0;
-  for (int y = 0; y < std::min(h, p.height); ++y)
-    for (int x = 0; x < std::min(w, p.width); ++x) {
+  for (int y = 0; y < p.height; ++y)
+    for (int x = kViewWidth; x < p.width; ++x) {
       const unsigned char* c = p.at(x, y);
       n += c[0] > 150 && c[1] < 90 && c[2] < 90;
     }
@@ -119,7 +119,7 @@ json::Value read_json(const fs::path& path) { return json::parse_file(path.strin
 Eigen::Vector2d window_pixel(const render::Camera& camera, const Eigen::Vector3d& x) {
   const auto p = camera.project(x, render::Viewport{kViewWidth, kViewHeight});
   REQUIRE(p);
-  return *p + Eigen::Vector2d(kPanelWidth, 0.0);
+  return *p;  // the view is the window's left part
 }
 
 render::Camera camera_of(const std::string& figure) {
@@ -179,7 +179,7 @@ TEST_CASE("the window shows the figure as the headless renderer draws it", "[gui
   CHECK(total / pixels < 1.0);        // mean largest-channel difference, out of 255
   CHECK(far_off / pixels < 0.002);    // and hardly any pixel visibly different
 
-  // The window: the panel on the left (not the scene's white), the view on the right.
+  // The window: the view on the left, the panel (not the scene's white) on the right.
   const Picture window = read_png(dir / "window.png");
   REQUIRE(window.width == kWindowWidth);
   CHECK(non_background_fraction(window) > 0.2);
@@ -189,8 +189,8 @@ TEST_CASE("a replayed drag moves the mean under the cursor", "[gui][window]") {
   const fs::path dir = work_dir("drag");
   const render::Camera camera = camera_of("fig3a");
   const json::Value config = json::parse_file(test::source_path("assets/figures/fig3a.json"));
-  const Eigen::Vector3d mean = test::vec<3>(config["parameters"]["gaussians"][0]["mean"]).normalized();
-  const Eigen::Vector3d other = test::vec<3>(config["parameters"]["gaussians"][1]["mean"]).normalized();
+  const Eigen::Vector3d mean = test::vec<3>(config["parameters"]["gaussians"].at(0)["mean"]).normalized();
+  const Eigen::Vector3d other = test::vec<3>(config["parameters"]["gaussians"].at(1)["mean"]).normalized();
   const Eigen::Vector2d start = window_pixel(camera, mean);
   const Eigen::Vector2d step(-8.0, 6.0);  // left and down, 10 pixels per frame
   std::string events = "[" + event(2, "mouse_move", start) + ",\n" + event(3, "mouse_down", start);
@@ -206,8 +206,8 @@ TEST_CASE("a replayed drag moves the mean under the cursor", "[gui][window]") {
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const json::Value saved = read_json(dir / "saved.json");
-  const Eigen::Vector3d moved = test::vec<3>(saved["parameters"]["gaussians"][0]["mean"]).normalized();
-  const Eigen::Vector3d kept = test::vec<3>(saved["parameters"]["gaussians"][1]["mean"]).normalized();
+  const Eigen::Vector3d moved = test::vec<3>(saved["parameters"]["gaussians"].at(0)["mean"]).normalized();
+  const Eigen::Vector3d kept = test::vec<3>(saved["parameters"]["gaussians"].at(1)["mean"]).normalized();
   // The mean now sits under the cursor where the drag ended; the other one did not move.
   CHECK((window_pixel(camera, moved) - end).norm() < 1.0);
   CHECK((moved - mean).norm() > 0.05);
@@ -217,7 +217,7 @@ TEST_CASE("a replayed drag moves the mean under the cursor", "[gui][window]") {
   CHECK((moved - mean).dot(camera.up()) < 0.0);
   // The live numbers follow: the figure was rebuilt from the moved mean; the camera did not orbit.
   const json::Value state = read_json(dir / "state.json");
-  CHECK((test::vec<3>(state["numbers"]["gaussians"][0]["mean"]) - moved).norm() < 1e-5);
+  CHECK((test::vec<3>(state["numbers"]["gaussians"].at(0)["mean"]) - moved).norm() < 1e-5);
   CHECK(state["camera"]["azimuth_deg"].number() == Approx(camera.azimuth_deg));
   CHECK(state["numbers"]["product"]["report"]["converged"].as_bool());
 }
@@ -225,7 +225,7 @@ TEST_CASE("a replayed drag moves the mean under the cursor", "[gui][window]") {
 TEST_CASE("dragging the background orbits, the wheel zooms, R resets the view", "[gui][window]") {
   const fs::path dir = work_dir("orbit");
   const render::Camera camera = camera_of("fig3a");
-  const Eigen::Vector2d corner(kPanelWidth + 40.0, 40.0);  // off the sphere
+  const Eigen::Vector2d corner(40.0, 60.0);  // off the sphere
   std::string events = "[" + event(2, "mouse_down", corner);
   for (int k = 1; k <= 5; ++k) events += ",\n" + event(2 + k, "mouse_move", corner + Eigen::Vector2d(20.0 * k, 0.0));
   events += ",\n" + event(8, "mouse_up", corner + Eigen::Vector2d(100.0, 0.0)) +
@@ -305,14 +305,14 @@ TEST_CASE("a malformed scene opened from the GUI shows an error and keeps the cu
   CHECK(state["numbers"]["product"]["report"]["converged"].as_bool());
   // The message is on screen, in red, in the panel.
   const Picture window = read_png(dir / "window.png");
-  CHECK(red_pixels(window, kPanelWidth, kWindowHeight) > 40);
+  CHECK(red_pixels_in_panel(window) > 40);
 
   // Without the bad file there is no red in the panel: the count above is the error's.
   const Run clean = gui("--scene " + scene("fig3a") + " --frames 6 --window-screenshot " +
                             quoted((dir / "clean.png").string()),
                         dir);
   REQUIRE(clean.exit_code == 0);
-  CHECK(red_pixels(read_png(dir / "clean.png"), kPanelWidth, kWindowHeight) < 5);
+  CHECK(red_pixels_in_panel(read_png(dir / "clean.png")) < 5);
 
   // A scene of an unknown figure, and a missing file: also reported, also kept.
   write_file(dir / "unknown.json", R"({"kind": "figure", "figure": "fig42", "parameters": {}})");
@@ -340,7 +340,7 @@ TEST_CASE("degenerate covariance edits are clamped or reported, never a crash", 
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(read_json(dir / "state.json")["status"].string(), Catch::Contains("clamped"));
-  const Eigen::Matrix2d c = test::mat<2>(read_json(dir / "saved.json")["parameters"]["gaussians"][0]["covariance"]);
+  const Eigen::Matrix2d c = test::mat<2>(read_json(dir / "saved.json")["parameters"]["gaussians"].at(0)["covariance"]);
   CHECK(c.determinant() > 0.0);
 
   // A singular matrix written directly: reported, and the last good covariance kept.
@@ -353,8 +353,8 @@ TEST_CASE("degenerate covariance edits are clamped or reported, never a crash", 
   INFO(z.output);
   REQUIRE(z.exit_code == 0);
   CHECK_THAT(read_json(dir / "state2.json")["error"].string(), Catch::Contains("edit not applied"));
-  CHECK(read_json(dir / "saved2.json")["parameters"]["gaussians"][0]["covariance"] ==
-        config["parameters"]["gaussians"][0]["covariance"]);
+  CHECK(read_json(dir / "saved2.json")["parameters"]["gaussians"].at(0)["covariance"] ==
+        config["parameters"]["gaussians"].at(0)["covariance"]);
 }
 
 TEST_CASE("teaching mode steps Gauss-Newton one iteration per key press", "[gui][window]") {

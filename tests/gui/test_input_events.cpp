@@ -100,7 +100,7 @@ TEST_CASE("paths into a scene file", "[gui][json]") {
   CHECK(p.text() == "parameters.gaussians[1].mean");
   CHECK(value_at(doc, p).numbers() == std::vector<double>{1, 0, 0});
   value_at(doc, p) = json::Value::Array{0.0, 1.0, 0.0};
-  CHECK(doc["parameters"]["gaussians"][1]["mean"].numbers() == std::vector<double>{0, 1, 0});
+  CHECK(doc["parameters"]["gaussians"].at(1)["mean"].numbers() == std::vector<double>{0, 1, 0});
   CHECK_THROWS_WITH(value_at(doc, parse_json_path("parameters.gaussians[2]")), Catch::Contains("gaussians"));
   CHECK_THROWS_WITH(value_at(doc, parse_json_path("parameters.sigma")), Catch::Contains("missing key 'sigma'"));
   CHECK_THROWS(parse_json_path("a[x]"));

@@ -79,7 +79,10 @@ Gmm<R1S2> curve_gmm() {
 
 TEST_CASE("GMR on R1 x S2: far outside the data the answer is finite (log-sum-exp), one component takes over") {
   const Gmr<R1S2, 0> gmr(curve_gmm());
-  for (double t : {-1e3, 1e3}) {
+  // At least 44 standard deviations of t from every component: each density underflows to 0 in
+  // linear space. (Much farther, the conditional means would be shifted by more than pi and
+  // conditioning on S2 itself would not converge.)
+  for (double t : {-14.0, 16.0}) {
     const auto r = gmr(R1::Point::Constant(t));
     CHECK(r.gaussian.mean().allFinite());
     CHECK(r.gaussian.covariance().allFinite());

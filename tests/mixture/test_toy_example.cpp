@@ -83,6 +83,22 @@ TEST_CASE("toy example: the reproduction starts at the new start point and ends 
   for (const auto& p : e.reproduction.product) CHECK(p.report.converged);
 }
 
+TEST_CASE("toy example: for other seeds too the reproduction joins the new start and end points") {
+  // Looser than for the default example: some seeds give demonstrations whose first time bin is
+  // more curved, so the start frame's linear-in-time components miss the start by more; still
+  // within 2 standard deviations and 0.1 rad.
+  for (std::uint32_t seed : {1u, 2u, 4u, 5u}) {
+    toy::ToyExampleOptions o;
+    o.seed = seed;
+    const toy::ToyExample e = toy::make_toy_example(o);
+    const auto& first = e.reproduction.product.front().gaussian;
+    const auto& last = e.reproduction.product.back().gaussian;
+    INFO("seed " << seed);
+    CHECK(S2::distance(first.mean(), o.new_start) < std::min(0.1, 2.0 * largest_sd(first)));
+    CHECK(S2::distance(last.mean(), o.new_end) < std::min(0.1, 2.0 * largest_sd(last)));
+  }
+}
+
 TEST_CASE("toy example: bad options are rejected") {
   toy::ToyExampleOptions o;
   o.demonstrations = 0;
