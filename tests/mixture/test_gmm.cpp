@@ -21,7 +21,7 @@ Gmm<R2> two_blobs() {
 
 TEST_CASE("Gmm: the density is the prior-weighted sum of the Euclidean Gaussians on R^2") {
   const Gmm<R2> g = two_blobs();
-  for (const R2::Point x : {R2::Point(0.2, -0.4), R2::Point(2.0, 1.5), R2::Point(-1.0, 4.0)}) {
+  for (const R2::Point& x : {R2::Point(0.2, -0.4), R2::Point(2.0, 1.5), R2::Point(-1.0, 4.0)}) {
     auto normal = [&](const R2::Point& mu, double var) {
       return std::exp(-0.5 * (x - mu).squaredNorm() / var) / (2.0 * std::numbers::pi * var);
     };
