@@ -75,7 +75,6 @@ void upload(const GlFunctions& gl, GLuint vbo, const void* data, std::size_t byt
 
 Renderer::Renderer(const GlFunctions& gl)
     : gl_(gl),
-      sphere_program_(gl, shader_file("sphere.vert"), shader_file("sphere.frag")),
       mesh_program_(gl, shader_file("mesh.vert"), shader_file("mesh.frag")),
       flat_program_(gl, shader_file("flat.vert"), shader_file("flat.frag")) {
   // Sphere cover quad: clip positions only.
@@ -117,6 +116,21 @@ Renderer::Renderer(const GlFunctions& gl)
                 mesh.triangles.data(), GL_STATIC_DRAW);
   mesh_index_count_ = static_cast<GLsizei>(mesh.triangles.size() * 3);
   gl.BindVertexArray(0);
+}
+
+const ShaderProgram& Renderer::sphere_program(int terms) {
+  if (terms < 0 || terms > kMaxFieldTerms) {
+    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
+                                " field terms, got " + std::to_string(terms));
+  }
+  auto& program = sphere_programs_[static_cast<std::size_t>(terms)];
+  if (!program) {
+    ShaderSource fragment = shader_file("sphere.frag");
+    const std::size_t line_end = fragment.text.find('\n');  // after "#version ..."
+    fragment.text.insert(line_end + 1, "#define TERM_COUNT " + std::to_string(terms) + "\n");
+    program = std::make_unique<ShaderProgram>(gl_, shader_file("sphere.vert"), fragment);
+  }
+  return *program;
 }
 
 Renderer::~Renderer() {
@@ -243,7 +257,12 @@ void Renderer::draw_field_values(const Scene& scene, const Camera& camera,
 void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
                            const Viewport& viewport, bool raw_values) {
   const GlFunctions& gl = gl_;
-  const ShaderProgram& p = sphere_program_;
+  const std::size_t term_count = sphere.heatmap ? sphere.heatmap->field.terms.size() : 0;
+  if (term_count > static_cast<std::size_t>(kMaxFieldTerms)) {
+    throw std::invalid_argument("heatmap: at most 16 field terms, got " +
+                                std::to_string(term_count));
+  }
+  const ShaderProgram& p = sphere_program(static_cast<int>(term_count));
   p.use();
   const Eigen::Vector3f eye = camera.eye().cast<float>();
   const Eigen::Vector3f forward = camera.forward().cast<float>();
@@ -286,10 +305,6 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
   if (sphere.heatmap) {
     const Heatmap& h = *sphere.heatmap;
     const auto& terms = h.field.terms;
-    if (terms.size() > static_cast<std::size_t>(kMaxFieldTerms)) {
-      throw std::invalid_argument("heatmap: at most 16 field terms, got " +
-                                  std::to_string(terms.size()));
-    }
     count = static_cast<int>(terms.size());
     std::vector<float> rotations, precisions, constants;
     for (const FieldTerm& t : terms) {
@@ -307,7 +322,6 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
     gl.Uniform1i(p.uniform("u_colormap"), h.colormap == Colormap::viridis ? 1 : 0);
     gl.Uniform2f(p.uniform("u_range"), h.low, h.high);
   }
-  gl.Uniform1i(p.uniform("u_term_count"), count);
 
   const std::vector<Eigen::Vector4f> quad = sphere_cover(camera, viewport);
   gl.BindVertexArray(quad_vao_);

@@ -9,6 +9,7 @@
 //   write_png("out.png", target.read_rgba());
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "render/camera.hpp"
@@ -46,7 +47,9 @@ class Renderer {
   void draw_flat(const FlatBatch& batch, bool write_depth);
 
   const GlFunctions& gl_;
-  ShaderProgram sphere_program_;
+  // sphere.frag compiled for a number of field terms (0: no heatmap), on first use.
+  const ShaderProgram& sphere_program(int terms);
+  std::array<std::unique_ptr<ShaderProgram>, kMaxFieldTerms + 1> sphere_programs_;
   ShaderProgram mesh_program_;
   ShaderProgram flat_program_;
   GLuint quad_vao_ = 0, quad_vbo_ = 0;

@@ -8,7 +8,14 @@
 // combined as a sum (a Gaussian, or the true log-likelihood of a product of Gaussians) or as a
 // log-sum-exp (a mixture, c_k including log pi_k).
 
+// TERM_COUNT (0 to 16) is defined by the renderer, which compiles one variant per count: loops
+// of constant length unroll and index the uniform arrays with constants, which llvmpipe runs far
+// faster than a loop bounded by a uniform.
+#ifndef TERM_COUNT
+#define TERM_COUNT 0
+#endif
 const int kMaxTerms = 16;
+const int kTerms = TERM_COUNT;
 
 uniform vec2 u_viewport;        // pixels
 uniform vec3 u_eye;
@@ -21,7 +28,6 @@ uniform vec3 u_depth_coeffs;     // perspective: ndc z = a + b / view_depth (a, 
 uniform float u_pixel_angle;    // perspective: world size of a pixel per unit distance
 uniform float u_pixel_size;     // orthographic: world size of a pixel
 
-uniform int u_term_count;       // 0: no field, plain colour
 uniform int u_log_sum_exp;
 uniform mat3 u_rotation_t[kMaxTerms];  // R_e^mu transposed
 uniform mat2 u_precision[kMaxTerms];   // Lambda = Sigma^-1
@@ -47,17 +53,17 @@ float field_term(int k, vec3 x) {
 float field(vec3 x) {
   if (u_log_sum_exp == 0) {
     float sum = 0.0;
-    for (int k = 0; k < u_term_count; ++k) sum += field_term(k, x);
+    for (int k = 0; k < kTerms; ++k) sum += field_term(k, x);
     return sum;
   }
   float terms[kMaxTerms];
   float top = -3.4e38;
-  for (int k = 0; k < u_term_count; ++k) {
+  for (int k = 0; k < kTerms; ++k) {
     terms[k] = field_term(k, x);
     top = max(top, terms[k]);
   }
   float sum = 0.0;
-  for (int k = 0; k < u_term_count; ++k) sum += exp(terms[k] - top);
+  for (int k = 0; k < kTerms; ++k) sum += exp(terms[k] - top);
   return top + log(sum);
 }
 
@@ -118,13 +124,13 @@ void main() {
                                         : u_depth_coeffs.x + u_depth_coeffs.y / view_depth;
   gl_FragDepth = clamp(0.5 * ndc_z + 0.5, 0.0, 1.0);
 
-  float value = u_term_count > 0 ? field(x) : 0.0;
+  float value = kTerms > 0 ? field(x) : 0.0;
   if (u_output_value == 1) {
     frag_color = vec4(value, 0.0, 0.0, 1.0);
     return;
   }
   vec3 base = u_color.rgb;
-  if (u_term_count > 0) {
+  if (kTerms > 0) {
     float t = clamp((value - u_range.x) / max(u_range.y - u_range.x, 1e-30), 0.0, 1.0);
     base = u_colormap == 1 ? viridis_map(t) : paper_map(t);
   }
