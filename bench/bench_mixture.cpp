@@ -3,8 +3,8 @@
 //     (the Python reference library: 62-80 ms on 2 cores);
 //   GMR at 100 time steps with K = 3 (reference: 150-180 ms);
 //   one TP-GMM reproduction of the toy example, 2 frames x 100 steps.
-// Engine defaults: every Gauss-Newton loop to |Delta| < 1e-10; EM tolerance 1e-5 on the average
-// log-likelihood, shrinkage 1e-3.
+// Gauss-Newton loops to |Delta| < 1e-10 unless stated; EM tolerance 1e-5 on the average
+// log-likelihood.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -23,18 +23,36 @@ const toy::ToyExample& example() {
 
 std::vector<M::Point> start_frame_data() { return example().local_data[0]; }
 
-void BM_EmTimeBasedToConvergence_R1xS2_K3_400pts(benchmark::State& state) {
+// EM from the time-based initialisation to convergence, `options` for both.
+void run_em(benchmark::State& state, const EmOptions& options) {
   const std::vector<M::Point> data = start_frame_data();
+  TimeBasedOptions<M> init;
+  init.regularization = options.regularization;
+  init.mean = options.mle;
   int steps = 0;
   for (auto _ : state) {
-    const Gmm<M> initial = init_time_based<0, M>(data, 3);
-    EmFit<M> fit = fit_em<M>(data, initial);
+    const Gmm<M> initial = init_time_based<0, M>(data, 3, init);
+    EmFit<M> fit = fit_em<M>(data, initial, options);
     steps = fit.report.steps;
     benchmark::DoNotOptimize(fit);
   }
   state.counters["em_steps"] = steps;
 }
+
+// The toy example's EM settings (min-eigenvalue 1e-6, every MLE to |Delta| < 1e-10).
+void BM_EmTimeBasedToConvergence_R1xS2_K3_400pts(benchmark::State& state) {
+  run_em(state, toy::ToyExampleOptions{}.em);
+}
 BENCHMARK(BM_EmTimeBasedToConvergence_R1xS2_K3_400pts)->Unit(benchmark::kMillisecond);
+
+// The reference library's settings (shrinkage 1e-3, MLE loops to |Delta| < 1e-4).
+void BM_EmTimeBasedToConvergence_R1xS2_K3_400pts_ReferenceSettings(benchmark::State& state) {
+  EmOptions o;
+  o.regularization = Regularization::shrinkage(1e-3);
+  o.mle = GaussNewtonOptions{1e-4, 100, true};
+  run_em(state, o);
+}
+BENCHMARK(BM_EmTimeBasedToConvergence_R1xS2_K3_400pts_ReferenceSettings)->Unit(benchmark::kMillisecond);
 
 void BM_Gmr_R1xS2_K3_100steps(benchmark::State& state) {
   const Gmm<M>& gmm = example().local_models[0];

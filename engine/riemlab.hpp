@@ -20,3 +20,4 @@
 #include "engine/mixture/time_based_init.hpp"
 #include "engine/mixture/tpgmm.hpp"
 #include "engine/mixture/toy_example.hpp"
+#include "engine/mixture/log_at.hpp"

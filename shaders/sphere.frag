@@ -41,10 +41,32 @@ uniform vec3 u_light_dir;       // towards the light, world
 
 out vec4 frag_color;
 
+// atan2(s, z) for s >= 0, in [0, pi]: the angle of a unit vector from the pole. Reduced to
+// atan(t), t in [0, 1], by the octant, with the polynomial of Abramowitz & Stegun 4.4.49 (error
+// 2e-8 on [0, 1]). Accurate near both poles (unlike acos) and much cheaper on llvmpipe than the
+// built-in atan.
+float angle_from_pole(float s, float z) {
+  float az = abs(z);
+  float t = min(s, az) / max(max(s, az), 1e-30);
+  float t2 = t * t;
+  float p = -0.0161657367 + t2 * 0.0028662257;
+  p = 0.0429096138 + t2 * p;
+  p = -0.0752896400 + t2 * p;
+  p = 0.1065626393 + t2 * p;
+  p = -0.1420889944 + t2 * p;
+  p = 0.1999355085 + t2 * p;
+  p = -0.3333314528 + t2 * p;
+  float r = t + t * t2 * p;
+  r = s > az ? 1.57079633 - r : r;
+  return z < 0.0 ? 3.14159265 - r : r;
+}
+
+// term_k(x) = c_k - 1/2 Log_k(x)^T Lambda_k Log_k(x), Log_k(x) = angle * dir with y = R_k^T x
+// (Log_e in the mean's frame), angle the angle of y from the pole and dir = y_xy / |y_xy|.
 float field_term(int k, vec3 x) {
   vec3 y = u_rotation_t[k] * x;
   float s = length(y.xy);
-  float angle = atan(s, y.z);   // |Log_e(y)|, safe near both poles (unlike acos)
+  float angle = angle_from_pole(s, y.z);
   vec2 dir = s > 1e-20 ? y.xy / s : vec2(1.0, 0.0);
   float q = angle * angle * dot(dir, u_precision[k] * dir);
   return u_constant[k] - 0.5 * q;

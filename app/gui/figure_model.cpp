@@ -63,9 +63,11 @@ Eigen::Matrix2d matrix2(const json::Value& v) {
   return out;
 }
 
+// Covariances keep 1e-12: a clamped standard deviation of 1e-3 has a variance of 1e-6.
 json::Value matrix_json(const Eigen::Matrix2d& m) {
-  return json::Value::Array{json::Value::Array{rounded(m(0, 0)), rounded(m(0, 1))},
-                            json::Value::Array{rounded(m(1, 0)), rounded(m(1, 1))}};
+  const auto r = [](double x) { return std::round(x * 1e12) / 1e12; };
+  return json::Value::Array{json::Value::Array{r(m(0, 0)), r(m(0, 1))},
+                            json::Value::Array{r(m(1, 0)), r(m(1, 1))}};
 }
 
 }  // namespace

@@ -96,10 +96,15 @@ void Explorer::draw_panels(const ViewRect& view) {
   ImGui::Begin("riemlab explorer", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoTitleBar);
-  ImGui::Text("%s", model_->title().c_str());
-  ImGui::TextColored(kDimColor, "%s", source_.c_str());
-  if (!error_.empty()) ImGui::TextColored(kErrorColor, "%s", error_.c_str());
-  if (!status_.empty()) ImGui::TextColored(kOkColor, "%s", status_.c_str());
+  const auto wrapped = [](const ImVec4& color, const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, color);
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+  };
+  ImGui::TextWrapped("%s", model_->title().c_str());
+  wrapped(kDimColor, source_);
+  if (!error_.empty()) wrapped(kErrorColor, error_);
+  if (!status_.empty()) wrapped(kOkColor, status_);
   ImGui::Separator();
   draw_scene_section();
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -219,7 +224,11 @@ void Explorer::draw_teaching_section() {
     ImGui::Text("%2zu  |Delta| = %.3e", i + 1, steps[i].norm);
   }
   if (stepper->converged()) ImGui::TextColored(kOkColor, "converged (|Delta| < 1e-10)");
-  if (!teaching_error_.empty()) ImGui::TextColored(kErrorColor, "%s", teaching_error_.c_str());
+  if (!teaching_error_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("%s", teaching_error_.c_str());
+    ImGui::PopStyleColor();
+  }
 }
 
 void Explorer::draw_hover_label(const ViewRect& view) const {

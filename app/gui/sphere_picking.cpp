@@ -9,10 +9,21 @@ Eigen::Vector3d sphere_point_under(const render::Camera& camera, const render::V
                                    const Eigen::Vector2d& pixel) {
   const render::Ray ray = camera.unproject(pixel, viewport);
   if (const auto hit = render::intersect_sphere(ray)) return hit->normalized();
-  // The ray's point nearest to the centre, pushed out onto the sphere: on the silhouette.
-  const Eigen::Vector3d nearest = ray.origin - ray.origin.dot(ray.direction) * ray.direction;
-  if (nearest.norm() < 1e-12) return -ray.direction;  // cannot happen for a miss; kept total
-  return nearest.normalized();
+  // A miss: the point of the silhouette (the horizon seen from the eye) towards the ray.
+  if (camera.orthographic) {
+    // The silhouette is the great circle across the view direction.
+    const Eigen::Vector3d across = ray.origin - ray.origin.dot(ray.direction) * ray.direction;
+    if (across.norm() > 1e-12) return across.normalized();
+    return camera.up();
+  }
+  // Perspective: the circle of tangent points x . eye = 1, centred at eye / |eye|^2.
+  const Eigen::Vector3d eye = ray.origin;
+  const double d = eye.norm();
+  if (d <= 1.0 + 1e-9) return ray.direction;  // an eye inside the sphere sees no silhouette
+  const Eigen::Vector3d axis = eye / d;
+  Eigen::Vector3d across = ray.direction - ray.direction.dot(axis) * axis;
+  if (across.norm() < 1e-12) across = camera.up();
+  return (axis / d + std::sqrt(1.0 - 1.0 / (d * d)) * across.normalized()).normalized();
 }
 
 std::optional<Eigen::Vector3d> tangent_plane_point_under(const render::Camera& camera,

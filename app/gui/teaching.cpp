@@ -40,6 +40,7 @@ void draw_teaching_steps(const TeachingStepper& stepper, render::Scene& scene) {
   const render::Color delta_color = render::rgba(0.95f, 0.55f, 0.05f);
   const render::Color path_color = render::rgba(0.1f, 0.1f, 0.1f);
   const std::vector<TeachingStep>& steps = stepper.steps();
+  // Every estimate gets a marker; the start and the current estimate a label.
   const auto draw_estimate = [&](const Eigen::Vector3d& p, int index) {
     render::Marker m;
     m.position = p.cast<float>();
@@ -47,10 +48,12 @@ void draw_teaching_steps(const TeachingStepper& stepper, render::Scene& scene) {
     m.outline = render::rgba(0.0f, 0.0f, 0.0f);
     m.size = 11.0f;
     scene.markers.push_back(m);
+    if (index != 0 && index != static_cast<int>(steps.size())) return;
     render::Label label;
-    label.text = "mu" + std::to_string(index);
+    label.text = index == 0 ? "start" : "after " + std::to_string(index) + " steps";
     label.anchor_world = p.cast<float>();
-    label.size = 16.0f;
+    label.size = 18.0f;
+    label.color = render::rgba(0.5f, 0.25f, 0.0f);
     scene.labels.push_back(label);
   };
   draw_estimate(steps.empty() ? stepper.estimate() : steps.front().from, 0);

@@ -33,6 +33,7 @@
 #include "engine/errors.hpp"
 #include "engine/gaussian/mle.hpp"
 #include "engine/mixture/gmm.hpp"
+#include "engine/mixture/log_at.hpp"
 
 namespace riemlab {
 
@@ -75,16 +76,27 @@ struct EmFit {
 
 namespace detail {
 
-// E step: gamma[k][n] and the average log-likelihood.
+// E step: gamma[k][n] and the average log-likelihood, in log space:
+// log(pi_k N_k(x_n)) = log pi_k + log_normalizer_k - 1/2 Log_mu_k(x_n)^T Sigma_k^-1 Log_mu_k(x_n).
 template <Manifold M>
 double expectation(const Gmm<M>& gmm, std::span<const typename M::Point> x,
                    std::vector<std::vector<double>>& gamma) {
   const std::size_t k = gmm.size();
   gamma.assign(k, std::vector<double>(x.size()));
+  for (std::size_t c = 0; c < k; ++c) {  // gamma holds log(pi_k N_k(x_n)) first
+    const Gaussian<M>& g = gmm.component(c);
+    const LogAt<M> log_at(g.mean());
+    const double constant = std::log(gmm.prior(c)) + g.log_normalizer();
+    for (std::size_t n = 0; n < x.size(); ++n) {
+      const typename M::Tangent v = log_at(x[n]);
+      gamma[c][n] = constant - 0.5 * v.dot(g.precision() * v);
+    }
+  }
   std::vector<double> terms(k);
   double sum = 0.0;
   for (std::size_t n = 0; n < x.size(); ++n) {
-    const double total = gmm.log_joint(x[n], terms);
+    for (std::size_t c = 0; c < k; ++c) terms[c] = gamma[c][n];
+    const double total = log_sum_exp(terms);
     if (!std::isfinite(total))
       throw DataError("EM: data point " + std::to_string(n) + " " + format(x[n]) +
                       " has log-likelihood " + format(total) + " under every component");
@@ -94,13 +106,41 @@ double expectation(const Gmm<M>& gmm, std::span<const typename M::Point> x,
   return sum / static_cast<double>(x.size());
 }
 
-// M step: new priors and weighted MLEs.
+// The weighted MLE of Table II row 1 (the engine's mle(), same arithmetic), from `start`, with
+// each Log_mu prepared once per iteration (LogAt): the M step of one component.
+template <Manifold M>
+Gaussian<M> weighted_mle(std::span<const typename M::Point> x, std::span<const double> h,
+                         typename M::Point mu, const EmOptions& options) {
+  using Tangent = typename M::Tangent;
+  using Matrix = typename M::Matrix;
+  ConvergenceReport report;
+  for (;;) {
+    const LogAt<M> log_at(mu);
+    Tangent delta = Tangent::Zero();
+    for (std::size_t n = 0; n < x.size(); ++n)
+      if (h[n] != 0.0) delta += h[n] * log_at(x[n]);
+    mu = M::exp(mu, delta);
+    if (record_step(report, delta.norm(), options.mle, "EM M step (mle)")) break;
+  }
+  finish(report, options.mle, "EM M step (mle)");
+  const LogAt<M> log_at(mu);
+  Matrix sigma = Matrix::Zero();
+  for (std::size_t n = 0; n < x.size(); ++n) {
+    if (h[n] == 0.0) continue;
+    const Tangent v = log_at(x[n]);
+    sigma += h[n] * v * v.transpose();
+  }
+  return Gaussian<M>(mu, options.regularization.apply(sigma));
+}
+
+// M step: new priors and weighted MLEs, each started at the component's current mean.
 template <Manifold M>
 Gmm<M> maximization(const Gmm<M>& gmm, std::span<const typename M::Point> x,
                     const std::vector<std::vector<double>>& gamma, const EmOptions& options,
                     int step) {
   std::vector<double> priors;
   std::vector<Gaussian<M>> components;
+  std::vector<double> h(x.size());
   for (std::size_t c = 0; c < gmm.size(); ++c) {
     double weight = 0.0;
     for (double g : gamma[c]) weight += g;
@@ -110,13 +150,14 @@ Gmm<M> maximization(const Gmm<M>& gmm, std::span<const typename M::Point> x,
                       " points, below " + format(options.min_component_weight) +
                       "); use fewer components or another initialisation");
     priors.push_back(weight / static_cast<double>(x.size()));
-    MleOptions<M> mle_options{options.mle, options.regularization, gmm.component(c).mean()};
+    for (std::size_t n = 0; n < x.size(); ++n) h[n] = gamma[c][n] / weight;
     try {
-      components.push_back(mle<M>(x, std::span<const double>(gamma[c]), mle_options).gaussian);
+      components.push_back(weighted_mle<M>(x, h, gmm.component(c).mean(), options));
     } catch (const CovarianceError& e) {
       throw CovarianceError("EM step " + std::to_string(step) + ", component " +
                             std::to_string(c) + " (total responsibility " + format(weight) +
-                            " points): " + e.what());
+                            " points): the estimated covariance is singular (degenerate data; "
+                            "use a regularization). " + e.what());
     }
   }
   return Gmm<M>(std::move(priors), std::move(components));

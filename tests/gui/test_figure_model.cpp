@@ -79,7 +79,7 @@ TEST_CASE("a covariance edit to zero variance is clamped and says so", "[gui][mo
   CHECK_NOTHROW(model.build());
   // A raw singular matrix is not clamped: the builder rejects it (the explorer then undoes it).
   model.edit("parameters.gaussians[1].covariance", json::parse("[[0, 0], [0, 0.04]]"));
-  CHECK_THROWS_AS(model.build(), riemlab::Error);
+  CHECK_THROWS_WITH(model.build(), Catch::Contains("not positive definite"));
   CHECK_THROWS_WITH(model.edit("parameters.nothing", json::Value(1.0)), Catch::Contains("nothing"));
 }
 

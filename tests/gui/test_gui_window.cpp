@@ -5,6 +5,8 @@
 
 #include <stb_image.h>
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -53,7 +53,7 @@ TEST_CASE("a replay list parses every event type", "[gui][events]") {
 
 TEST_CASE("a bad replay entry is reported with its place in the list", "[gui][events]") {
   CHECK_THROWS_WITH(parse_events(json::parse(R"([{"frame": 1, "type": "drag"}])", "e.json")),
-                    Catch::Contains("e.json[0].type") && Catch::Contains("unknown event type 'drag'"));
+                    Catch::Contains("[0].type") && Catch::Contains("unknown event type 'drag'"));
   CHECK_THROWS_WITH(parse_events(json::parse(R"([{"frame": -1, "type": "key", "key": "r"}])", "e.json")),
                     Catch::Contains("frame number must be >= 0"));
   CHECK_THROWS_WITH(parse_events(json::parse(R"([{"frame": 1, "type": "key", "key": "hyper"}])", "e.json")),
@@ -61,7 +61,7 @@ TEST_CASE("a bad replay entry is reported with its place in the list", "[gui][ev
   CHECK_THROWS_WITH(parse_events(json::parse(R"([{"frame": 1, "type": "mouse_down", "x": 1, "y": 2, "button": 7}])", "e.json")),
                     Catch::Contains("button must be 0"));
   CHECK_THROWS_WITH(parse_events(json::parse(R"([{"frame": 1, "type": "mouse_move", "x": 1}])", "e.json")),
-                    Catch::Contains("e.json[0]") && Catch::Contains("'y'"));
+                    Catch::Contains("[0]") && Catch::Contains("missing key 'y'"));
 }
 
 TEST_CASE("key names map to GLFW codes and back", "[gui][events]") {

@@ -1,0 +1,23 @@
+# The paper's figures: one pure builder per figure (configuration -> scenes + numbers), drawn
+# headlessly by the renderer and written as PNG + JSON. Used by `riemlab figures` and the image
+# tests in tests/figures.
+add_library(riemlab_figures STATIC
+  config_reader.cpp
+  figure_config.cpp
+  figure_renderer.cpp
+  figure_writer.cpp
+  numbers_json.cpp
+  panel.cpp
+  registry.cpp
+  sphere_drawing.cpp
+  fig_maps.cpp
+  fig_transport.cpp
+  fig_product.cpp
+  fig_task_parameters.cpp
+  fig_tpgmm.cpp
+  fig_conditioning.cpp
+)
+target_include_directories(riemlab_figures PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(riemlab_figures PRIVATE
+  RIEMLAB_FIGURE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/figures")
+target_link_libraries(riemlab_figures PUBLIC riemlab_engine riemlab_render riemlab_scenes PRIVATE riemlab_warnings)

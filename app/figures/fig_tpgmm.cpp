@@ -1,0 +1,219 @@
+// Fig. 5 (Sec. IV): the TP-GMM toy example on R x S^2 (engine/mixture/toy_example.hpp).
+// (a) Four point-to-point demonstrations seen from two frames of reference (start: red, end:
+//     blue), i.e. expressed in each frame's local coordinates, with the K = 3 GMM learnt in each
+//     frame (the components' S^2 parts at 1 and 2 sigma).
+// (b) The frames moved to a new start and a new end, each GMM moved with its frame (eqs. 26-27).
+// (c) Time-based GMR in each frame (eqs. 19-25) gives a 'tube' of Gaussians P_j(x | t) per frame
+//     (red, blue); their product at every time step (eqs. 12-15) is the reproduction (yellow).
+#include <string>
+#include <vector>
+
+#include "app/figures/config_reader.hpp"
+#include "app/figures/figures.hpp"
+#include "app/figures/numbers_json.hpp"
+#include "app/figures/panel.hpp"
+#include "app/figures/sphere_drawing.hpp"
+#include "engine/gaussian/condition.hpp"
+#include "engine/mixture/toy_example.hpp"
+
+namespace riemlab::figures {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using toy::Manifold;
+
+const render::Color& frame_colour(std::size_t frame) {
+  return frame == 0 ? palette::red : palette::blue;
+}
+
+// The configuration's parameters over the toy example's defaults (every member optional).
+toy::ToyExampleOptions read_options(const json::Value& p) {
+  toy::ToyExampleOptions o;
+  if (const json::Value* v = p.find("demonstrations")) o.demonstrations = read_integer_in(*v, 1, 50);
+  if (const json::Value* v = p.find("points_per_demonstration"))
+    o.points_per_demonstration = read_integer_in(*v, 10, 2000);
+  if (const json::Value* v = p.find("components")) o.components = read_integer_in(*v, 1, 10);
+  if (const json::Value* v = p.find("duration")) o.duration = read_number_in(*v, 1e-3, 1e3);
+  if (const json::Value* v = p.find("seed")) o.seed = static_cast<std::uint32_t>(read_integer_in(*v, 0, 1 << 30));
+  if (const json::Value* v = p.find("nominal_start")) o.nominal_start = read_sphere_point(*v);
+  if (const json::Value* v = p.find("nominal_end")) o.nominal_end = read_sphere_point(*v);
+  if (const json::Value* v = p.find("endpoint_spread")) o.endpoint_spread = read_number_in(*v, 0, 1);
+  if (const json::Value* v = p.find("bump")) o.bump = read_number_in(*v, -2, 2);
+  if (const json::Value* v = p.find("timing_variation")) o.timing_variation = read_number_in(*v, 0, 0.5);
+  if (const json::Value* v = p.find("new_start")) o.new_start = read_sphere_point(*v);
+  if (const json::Value* v = p.find("new_end")) o.new_end = read_sphere_point(*v);
+  if (const json::Value* v = p.find("reproduction_steps")) o.reproduction_steps = read_integer_in(*v, 2, 2000);
+  return o;
+}
+
+Vec3 sphere_part(const Manifold::Point& x) { return x.tail<3>(); }
+
+// A frame on S^2: its origin and its local axes, basis(b) * A (red: the first, along the
+// direction of travel; green: the second).
+void draw_frame(render::Scene& scene, const TaskParameters<Manifold>& frame, const render::Color& colour) {
+  const Vec3 b = sphere_part(frame.b());
+  const Eigen::Matrix<double, 3, 2> axes = S2::tangent_basis(b) * frame.a().bottomRightCorner<2, 2>();
+  add_arrow(scene, b, 0.25 * axes.col(0), palette::black, 5.0f);
+  add_arrow(scene, b, 0.25 * axes.col(1), palette::gray, 4.0f);
+  scene.markers.push_back(marker(b, colour, 18.0f, render::MarkerShape::square));
+}
+
+void draw_gmm(render::Scene& scene, const Gmm<Manifold>& gmm, const render::Color& colour) {
+  for (const Gaussian<Manifold>& component : gmm.components()) {
+    const Gaussian<S2> spatial = marginal<1>(component);
+    scene.polylines.push_back(polyline(sphere_ellipse(spatial, 1.0), colour, 4.0f, false, true));
+    scene.polylines.push_back(polyline(sphere_ellipse(spatial, 2.0), colour, 2.0f, true, true));
+    scene.markers.push_back(marker(spatial.mean(), colour, 11.0f));
+  }
+}
+
+void draw_path(render::Scene& scene, const std::vector<Manifold::Point>& points,
+               const render::Color& colour, float width) {
+  std::vector<Eigen::Vector3f> line;
+  for (const Manifold::Point& x : points) line.push_back(to_float(sphere_part(x)));
+  scene.polylines.push_back(polyline(std::move(line), colour, width));
+}
+
+json::Value gmm_numbers(const Gmm<Manifold>& gmm) {
+  json::Value out;
+  json::Value priors, components;
+  for (double p : gmm.priors()) priors.push_back(p);
+  for (const Gaussian<Manifold>& g : gmm.components()) components.push_back(to_json(g));
+  out.set("priors", std::move(priors));
+  out.set("components", std::move(components));
+  return out;
+}
+
+json::Value frame_numbers(const TaskParameters<Manifold>& f) {
+  json::Value out;
+  out.set("A", to_json(f.a()));
+  out.set("b", to_json(f.b()));
+  return out;
+}
+
+Figure start(const json::Value& config, const std::string& caption) {
+  Figure fig;
+  fig.name = config["figure"].string();
+  fig.numbers = numbers_header(config, caption);
+  fig.numbers.set("manifold", Manifold::name() + " (t, x, y, z); tangent (dt, v1, v2)");
+  return fig;
+}
+
+}  // namespace
+
+Figure build_fig5a(const json::Value& config) {
+  const toy::ToyExample toy = toy::make_toy_example(read_options(config["parameters"]));
+  Figure fig = start(config, "TP-GMM toy example: the demonstrations seen from the start frame "
+                             "(left, red) and the end frame (right, blue), with the K = 3 GMM "
+                             "learnt in each frame.");
+  const std::size_t per_demo = toy.demonstrations.front().size();
+  json::Value frames;
+  for (std::size_t j = 0; j < toy.local_models.size(); ++j) {
+    const std::vector<Manifold::Point>& data = toy.local_data[j];
+    std::vector<Vec3> focus;
+    for (std::size_t i = 0; i < data.size(); i += 10) focus.push_back(sphere_part(data[i]));
+    render::Scene scene = make_panel(config, j == 0 ? "seen from the start frame" : "seen from the end frame", focus,
+                                      static_cast<int>(j));
+    for (std::size_t d = 0; d * per_demo < data.size(); ++d)
+      draw_path(scene, std::vector<Manifold::Point>(data.begin() + d * per_demo, data.begin() + (d + 1) * per_demo),
+                palette::gray, 3.0f);
+    draw_gmm(scene, toy.local_models[j], frame_colour(j));
+    draw_frame(scene, TaskParameters<Manifold>::translation(Manifold::origin()), frame_colour(j));
+    fig.panels.push_back(std::move(scene));
+
+    json::Value f = gmm_numbers(toy.local_models[j]);
+    const EmReport& em = toy.em_reports[j];
+    json::Value report;
+    report.set("steps", em.steps);
+    report.set("converged", em.converged());
+    report.set("summary", em.to_string());
+    report.set("average_log_likelihood", em.average_log_likelihood.empty() ? 0.0 : em.average_log_likelihood.back());
+    f.set("em", std::move(report));
+    frames.push_back(std::move(f));
+  }
+  fig.numbers.set("demonstrations", static_cast<int>(toy.demonstrations.size()));
+  fig.numbers.set("points_per_demonstration", static_cast<int>(per_demo));
+  fig.numbers.set("local_models", std::move(frames));
+  return fig;
+}
+
+Figure build_fig5b(const json::Value& config) {
+  const toy::ToyExample toy = toy::make_toy_example(read_options(config["parameters"]));
+  Figure fig = start(config, "TP-GMM toy example: the frames moved to a new start and end, each "
+                             "GMM moved with its frame (eqs. 26-27): start red, end blue.");
+  const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
+  std::vector<Vec3> focus{s, e};
+  for (const Gmm<Manifold>& g : toy.reproduction.global_models)
+    for (const Gaussian<Manifold>& c : g.components()) focus.push_back(sphere_part(c.mean()));
+  render::Scene scene = make_panel(config, "frames and their GMMs moved", focus);
+  json::Value frames, models;
+  for (std::size_t j = 0; j < toy.new_frames.size(); ++j) {
+    draw_gmm(scene, toy.reproduction.global_models[j], frame_colour(j));
+    draw_frame(scene, toy.new_frames[j], frame_colour(j));
+    frames.push_back(frame_numbers(toy.new_frames[j]));
+    models.push_back(gmm_numbers(toy.reproduction.global_models[j]));
+  }
+  scene.labels.push_back(label("start", s, 24.0f, palette::red));
+  scene.labels.push_back(label("end", e, 24.0f, palette::blue));
+  fig.panels.push_back(std::move(scene));
+  fig.numbers.set("new_frames", std::move(frames));
+  fig.numbers.set("global_models", std::move(models));
+  return fig;
+}
+
+Figure build_fig5c(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const toy::ToyExample toy = toy::make_toy_example(read_options(p));
+  const int every = p.contains("tube_every") ? read_integer_in(p["tube_every"], 1, 1000) : 8;
+  Figure fig = start(config, "TP-GMM toy example: GMR in each frame gives a tube of Gaussians "
+                             "P_j(x | t) (start red, end blue); their product at each t is the "
+                             "reproduction (yellow).");
+  const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
+  const auto& gmr = toy.reproduction.frame_gmr;
+  const auto& product = toy.reproduction.product;
+  std::vector<Vec3> focus{s, e};
+  for (const Estimate<S2>& step : product) focus.push_back(step.gaussian.mean());
+  render::Scene scene = make_panel(config, "GMR tubes per frame and their product", focus);
+  for (std::size_t j = 0; j < gmr.size(); ++j) {
+    std::vector<Eigen::Vector3f> centre;
+    for (std::size_t k = 0; k < gmr[j].size(); ++k) {
+      const Gaussian<S2>& g = gmr[j][k].gaussian;
+      centre.push_back(to_float(g.mean()));
+      if (k % every == 0 || k + 1 == gmr[j].size())
+        scene.polylines.push_back(polyline(sphere_ellipse(g, 1.0), frame_colour(j), 2.0f, false, true));
+    }
+    scene.polylines.push_back(polyline(std::move(centre), frame_colour(j), 2.0f));
+    draw_frame(scene, toy.new_frames[j], frame_colour(j));
+  }
+  std::vector<Eigen::Vector3f> reproduction;
+  json::Value steps;
+  int converged = 0;
+  for (std::size_t k = 0; k < product.size(); ++k) {
+    const Gaussian<S2>& g = product[k].gaussian;
+    reproduction.push_back(to_float(g.mean()));
+    if (k % every == 0 || k + 1 == product.size())
+      scene.polylines.push_back(polyline(sphere_ellipse(g, 1.0), palette::yellow, 3.5f, false, true));
+    converged += product[k].report.converged;
+    json::Value step;
+    step.set("t", toy.times[k]);
+    step.set("product", to_json(g));
+    step.set("product_iterations", product[k].report.iterations);
+    step.set("product_converged", product[k].report.converged);
+    json::Value tubes;
+    for (std::size_t j = 0; j < gmr.size(); ++j) tubes.push_back(to_json(gmr[j][k].gaussian));
+    step.set("frames", std::move(tubes));
+    steps.push_back(std::move(step));
+  }
+  scene.polylines.push_back(polyline(std::move(reproduction), palette::yellow, 7.0f));
+  fig.panels.push_back(std::move(scene));
+  fig.numbers.set("new_start", to_json(s));
+  fig.numbers.set("new_end", to_json(e));
+  fig.numbers.set("distance_first_mean_to_new_start", S2::distance(product.front().gaussian.mean(), s));
+  fig.numbers.set("distance_last_mean_to_new_end", S2::distance(product.back().gaussian.mean(), e));
+  fig.numbers.set("steps", std::move(steps));
+  fig.numbers.set("product_converged_count", converged);
+  fig.numbers.set("step_count", static_cast<int>(product.size()));
+  return fig;
+}
+
+}  // namespace riemlab::figures

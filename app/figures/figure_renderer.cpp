@@ -1,0 +1,99 @@
+#include "app/figures/figure_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "app/figures/panel.hpp"
+
+namespace riemlab::figures {
+
+PanelRect panel_rect(int count, int index, int width, int height) {
+  const int x0 = width * index / count, x1 = width * (index + 1) / count;
+  return {x0, {x1 - x0, height}};
+}
+
+render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
+                         int image_height) {
+  const float s = static_cast<float>(image_height) / kDesignHeight;
+  render::Scene out = scene;
+  const double aspect = viewport.aspect();
+  if (aspect < 1.0) {
+    render::Camera& c = out.camera;
+    const double half = c.fov_deg * std::numbers::pi / 360.0;
+    c.fov_deg = 2.0 * std::atan(std::tan(half) / aspect) * 180.0 / std::numbers::pi;
+    c.ortho_height /= aspect;
+  }
+  for (render::Polyline& l : out.polylines)
+    if (l.width_unit == render::WidthUnit::pixels) l.width *= s;
+  for (render::Marker& m : out.markers) m.size *= s;
+  for (render::TangentPlane& p : out.tangent_planes) p.border_width *= s;
+  for (render::Frame& f : out.frames) f.width *= s;
+  for (render::Label& l : out.labels) {
+    l.size *= s;
+    l.offset *= s;
+    l.pixel *= s;
+  }
+  return out;
+}
+
+FigureRenderer::FigureRenderer() : renderer_(context_.gl()) {}
+FigureRenderer::~FigureRenderer() = default;
+
+render::OffscreenTarget& FigureRenderer::target(int width, int height, render::TargetFormat format) {
+  const auto key = std::make_tuple(width, height, static_cast<int>(format));
+  auto it = targets_.find(key);
+  if (it == targets_.end()) {
+    render::TargetSpec spec;
+    spec.width = width;
+    spec.height = height;
+    spec.format = format;
+    spec.samples = format == render::TargetFormat::rgba8 ? 4 : 1;
+    it = targets_.emplace(key, std::make_unique<render::OffscreenTarget>(context_.gl(), spec)).first;
+  }
+  return *it->second;
+}
+
+render::Image FigureRenderer::draw(const Figure& figure, int width, int height) {
+  const int count = static_cast<int>(figure.panels.size());
+  if (count < 1) throw std::invalid_argument("figure " + figure.name + " has no panels");
+  if (width < 16 * count || height < 16)
+    throw std::invalid_argument("figure size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is too small for " + figure.name);
+  render::Image picture;
+  picture.width = width;
+  picture.height = height;
+  picture.rgba.assign(static_cast<std::size_t>(width) * height * 4, 255);
+  for (int i = 0; i < count; ++i) {
+    const PanelRect rect = panel_rect(count, i, width, height);
+    render::OffscreenTarget& t =
+        target(rect.viewport.width, rect.viewport.height, render::TargetFormat::rgba8);
+    t.bind();
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    renderer_.draw(scene, scene.camera, rect.viewport);
+    const render::Image part = t.read_rgba();
+    for (int y = 0; y < height; ++y)
+      std::memcpy(picture.rgba.data() + (static_cast<std::size_t>(y) * width + rect.x) * 4,
+                  part.rgba.data() + static_cast<std::size_t>(y) * part.width * 4,
+                  static_cast<std::size_t>(part.width) * 4);
+  }
+  return picture;
+}
+
+render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel, int width,
+                                                int height) {
+  const int count = static_cast<int>(figure.panels.size());
+  if (panel < 0 || panel >= count) throw std::out_of_range("no panel " + std::to_string(panel));
+  const PanelRect rect = panel_rect(count, panel, width, height);
+  render::OffscreenTarget& t =
+      target(rect.viewport.width, rect.viewport.height, render::TargetFormat::r32f);
+  t.bind();
+  const render::Scene scene = fitted_for(figure.panels[panel], rect.viewport, height);
+  renderer_.draw_field_values(scene, scene.camera, rect.viewport);
+  return t.read_float();
+}
+
+}  // namespace riemlab::figures

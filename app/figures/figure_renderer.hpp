@@ -1,0 +1,56 @@
+// Draws a Figure into one image, headlessly: one OSMesa context and one Renderer for the whole
+// run, each panel rendered into its own share of the width (panels side by side, left to right)
+// and copied into the picture. Sizes in pixels in the scenes (widths, markers, fonts) are designed
+// for an image 1024 pixels high and scaled to the actual height.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "app/figures/figure.hpp"
+#include "render/camera.hpp"
+#include "render/image.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/osmesa_context.hpp"
+#include "render/renderer.hpp"
+
+namespace riemlab::figures {
+
+// Where panel `index` of a figure with `count` panels lies in a width x height picture.
+struct PanelRect {
+  int x = 0;  // left column, pixels
+  render::Viewport viewport;
+};
+PanelRect panel_rect(int count, int index, int width, int height);
+
+// The scene as drawn in `viewport`, part of a picture `image_height` pixels high: every pixel
+// size multiplied by image_height / 1024, and, for a panel narrower than it is high, the camera's
+// field of view widened so that the panel shows horizontally what a square one would (scene files
+// describe square views).
+render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
+                         int image_height);
+
+class FigureRenderer {
+ public:
+  FigureRenderer();  // creates the OSMesa context; throws std::runtime_error if it cannot
+  ~FigureRenderer();
+  FigureRenderer(const FigureRenderer&) = delete;
+  FigureRenderer& operator=(const FigureRenderer&) = delete;
+
+  // The whole figure, width x height (each at least 16 pixels).
+  render::Image draw(const Figure& figure, int width, int height);
+
+  // The raw heatmap values of one panel under each pixel of that panel's viewport (NaN off the
+  // sphere), for tests of what the colours mean.
+  render::FloatImage field_values(const Figure& figure, int panel, int width, int height);
+
+ private:
+  render::OffscreenTarget& target(int width, int height, render::TargetFormat format);
+
+  render::OsmesaContext context_;
+  render::Renderer renderer_;
+  std::map<std::tuple<int, int, int>, std::unique_ptr<render::OffscreenTarget>> targets_;
+};
+
+}  // namespace riemlab::figures

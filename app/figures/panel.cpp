@@ -1,0 +1,47 @@
+#include "app/figures/panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "app/figures/config_reader.hpp"
+#include "app/figures/sphere_drawing.hpp"
+
+namespace riemlab::figures {
+
+render::Camera frame_points(const std::vector<Eigen::Vector3d>& points) {
+  render::Camera camera;
+  camera.distance = 4.3;
+  camera.fov_deg = 38.0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) sum += p.normalized();
+  if (sum.norm() < 1e-9) return camera;
+  const Eigen::Vector3d d = sum.normalized();
+  camera.azimuth_deg = std::atan2(d.y(), d.x()) * 180.0 / std::numbers::pi;
+  camera.elevation_deg = std::asin(std::clamp(d.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  return camera;
+}
+
+render::Scene make_panel(const json::Value& config, const std::string& title,
+                         const std::vector<Eigen::Vector3d>& focus, int panel) {
+  render::Scene scene;
+  scene.background = palette::white;
+  if (const json::Value* c = config.find("camera"))
+    scene.camera = read_camera(*c);
+  else if (const json::Value* cs = config.find("cameras"))
+    scene.camera = read_camera(cs->at(static_cast<std::size_t>(panel)));
+  else if (!focus.empty())
+    scene.camera = frame_points(focus);
+  if (!title.empty()) scene.labels.push_back(pixel_label(title, 24.0f, 40.0f, 28.0f));
+  return scene;
+}
+
+json::Value numbers_header(const json::Value& config, const std::string& caption) {
+  json::Value out;
+  out.set("figure", config["figure"]);
+  out.set("caption", caption);
+  if (const json::Value* p = config.find("parameters")) out.set("configuration", *p);
+  return out;
+}
+
+}  // namespace riemlab::figures

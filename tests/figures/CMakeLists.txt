@@ -1,0 +1,8 @@
+# Image tests of the paper's figures: OSMesa only, no display needed. Goldens in golden/,
+# re-blessed with scripts/bless-goldens.sh (see test_figure_goldens.cpp).
+riemlab_add_test(figures_caption_test test_figure_captions.cpp LIBS riemlab_figures LABELS figures)
+riemlab_add_test(figures_golden_test test_figure_goldens.cpp LIBS riemlab_figures
+                 LABELS figures)
+riemlab_add_test(figures_cli_test test_figures_cli.cpp LIBS riemlab_figures LABELS figures)
+target_compile_definitions(figures_cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
+add_dependencies(figures_cli_test riemlab)
