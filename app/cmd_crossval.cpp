@@ -1,4 +1,4 @@
-// `riemlab crossval [--data CSV] [--out JSON] [--threads N]`: the bimanual cross-validation of
+// `riemlab crossval [--data CSV] [--out JSON] [--boxplot PNG] [--threads N]`: the bimanual cross-validation of
 // Sec. IV (Fig. 7). 2 demonstrations at each of the 6 locations, all C(12, 8) = 495 splits into 8
 // for training and 4 for validation; per split, a Gaussian on R3 x S3 x R3 x S3 (MLE) and the
 // error (1/N) sum_i ||Log_{q_hat_i}(q_i)|| of P(q_R | x_R, q_L, x_L) over the validation samples.
@@ -9,6 +9,9 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/figures/fig_bimanual.hpp"
+#include "app/figures/figure_config.hpp"
+#include "app/figures/figure_renderer.hpp"
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/crossval.hpp"
 #include "engine/bimanual/pouring_csv.hpp"
@@ -19,7 +22,7 @@ namespace riemlab::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: riemlab crossval [--data CSV] [--out JSON] [--threads N]\n"
+    "usage: riemlab crossval [--data CSV] [--out JSON] [--boxplot PNG] [--threads N]\n"
     "\n"
     "Cross-validation of the bimanual pouring model (Sec. IV, Fig. 7): 2 demonstrations at each\n"
     "of the 6 locations, every split of these 12 into 8 for training and 4 for validation\n"
@@ -28,6 +31,7 @@ constexpr const char* kUsage =
     "  --data CSV    demonstrations (default: assets/bimanual/pouring.csv); format in\n"
     "                docs/bimanual.md: demo,location,t,xL1..3,qLw,qLx,qLy,qLz,xR1..3,qRw..qRz\n"
     "  --out JSON    also write every split's error and the box statistics as JSON\n"
+    "  --boxplot PNG also draw the boxplot of the errors (Fig. 7, 1024x1024)\n"
     "  --threads N   worker threads (default: the number of cores)\n";
 
 std::string default_data_path() {
@@ -52,14 +56,31 @@ int parse_threads(std::string_view text) {
 
 std::string join_ids(const std::vector<int>& ids) {
   std::string s;
-  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  for (int id : ids) {  // (appending in two steps: GCC 12 warns -Wrestrict on "," + to_string)
+    if (!s.empty()) s += ',';
+    s += std::to_string(id);
+  }
   return s;
+}
+
+// Fig. 7 of these results (the figure's scene file gives its name and description), as a PNG.
+void write_boxplot(const std::string& path, const bimanual::CrossvalResult& result,
+                   const std::string& data_path) {
+  const json::Value config = figures::load_figure_config(figures::default_figure_dir(), "fig7");
+  const figures::Figure figure = figures::boxplot_figure(config, result, data_path);
+  figures::FigureRenderer renderer;
+  try {
+    render::write_png(path, renderer.draw(figure, 1024, 1024));
+  } catch (const std::exception& e) {
+    throw Error("--boxplot: cannot write '" + path + "': " + e.what());
+  }
+  std::printf("wrote %s\n", path.c_str());
 }
 
 }  // namespace
 
 int run_crossval(Args args) {
-  std::string data_path, out_path;
+  std::string data_path, out_path, boxplot_path;
   bimanual::CrossvalOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
@@ -74,6 +95,8 @@ int run_crossval(Args args) {
       data_path = value();
     } else if (a == "--out") {
       out_path = value();
+    } else if (a == "--boxplot") {
+      boxplot_path = value();
     } else if (a == "--threads") {
       options.threads = parse_threads(value());
     } else {
@@ -143,6 +166,7 @@ int run_crossval(Args args) {
     json::write_file_atomically(out_path, json::dump(doc) + "\n");
     std::printf("wrote %s\n", out_path.c_str());
   }
+  if (!boxplot_path.empty()) write_boxplot(boxplot_path, result, data_path);
   return 0;
 }
 

@@ -16,6 +16,9 @@ add_library(riemlab_figures STATIC
   fig_task_parameters.cpp
   fig_tpgmm.cpp
   fig_conditioning.cpp
+  fig_bimanual.cpp
+  fig_bimanual_charts.cpp
+  fig_bimanual_poses.cpp
 )
 target_include_directories(riemlab_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(riemlab_figures PRIVATE

@@ -1,6 +1,7 @@
 #include "app/figures/fig_bimanual.hpp"
 
 #include <filesystem>
+#include <span>
 
 #include "app/figures/figure_config.hpp"
 #include "app/figures/sphere_drawing.hpp"

@@ -21,6 +21,14 @@ constexpr std::array kFigures = {
                          "(K = 3) per frame", build_fig5a},
     FigureEntry{"fig5b", "TP-GMM toy: the frames and their GMMs moved to new places", build_fig5b},
     FigureEntry{"fig5c", "TP-GMM toy: GMR tubes per frame and their product (yellow)", build_fig5c},
+    FigureEntry{"fig6", "bimanual pouring: a demonstration beside its reproduction, q_R from "
+                        "P(q_R | x_R, q_L, x_L)", build_fig6},
+    FigureEntry{"fig7", "bimanual pouring: cross-validation boxplot of the rotation error, 495 "
+                        "train/validation splits", build_fig7},
+    FigureEntry{"fig8a", "bimanual pouring: mean poses of the two hands, position ellipsoids and "
+                         "covariance ellipses at the axis tips", build_fig8a},
+    FigureEntry{"fig8b", "bimanual pouring: correlation matrix on R3 x S3 x R3 x S3, blocks used "
+                         "by the reproduction outlined", build_fig8b},
     FigureEntry{"fig9", "conditioning N(x | t) on R x S^2 with and without parallel transport",
                 build_fig9},
 };

@@ -16,7 +16,8 @@
 namespace riemlab::gui {
 namespace {
 
-constexpr const char* kPointKeys[] = {"initial", "g", "h", "b", "point", "start", "x"};
+// Parameters that are points on S^2: drawn as ringed handles and dragged along the sphere.
+constexpr const char* kPointKeys[] = {"initial", "g", "h", "b", "point", "start", "x", "new_start", "new_end"};
 
 bool is_numbers(const json::Value& v, std::size_t n) {
   if (!v.is_array() || v.size() != n) return false;

@@ -78,7 +78,7 @@ int key_code(std::string_view name) {
 std::string key_name(int code) {
   if (code >= GLFW_KEY_A && code <= GLFW_KEY_Z) return std::string(1, static_cast<char>('a' + code - GLFW_KEY_A));
   if (code >= GLFW_KEY_0 && code <= GLFW_KEY_9) return std::string(1, static_cast<char>('0' + code - GLFW_KEY_0));
-  if (code >= GLFW_KEY_F1 && code < GLFW_KEY_F1 + 12) return "f" + std::to_string(code - GLFW_KEY_F1 + 1);
+  if (code >= GLFW_KEY_F1 && code < GLFW_KEY_F1 + 12) return std::string("f").append(std::to_string(code - GLFW_KEY_F1 + 1));
   for (const auto& [key, c] : kNamedKeys) {
     if (c == code) return std::string(key);
   }

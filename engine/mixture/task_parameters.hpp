@@ -35,7 +35,7 @@ class TaskParameters {
     if (!lu.isInvertible())
       throw DataError("TaskParameters on " + M::name() + ": A " + format(a) +
                       " is not invertible");
-    a_inverse_ = lu.inverse();
+    a_inverse_ = lu.solve(Matrix::Identity());
   }
 
   // The frame at b with A = I.

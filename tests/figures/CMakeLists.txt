@@ -6,3 +6,5 @@ riemlab_add_test(figures_golden_test test_figure_goldens.cpp LIBS riemlab_figure
 riemlab_add_test(figures_cli_test test_figures_cli.cpp LIBS riemlab_figures LABELS figures)
 target_compile_definitions(figures_cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(figures_cli_test riemlab)
+riemlab_add_test(figures_bimanual_test test_bimanual_figures.cpp LIBS riemlab_figures
+                 LABELS figures bimanual)

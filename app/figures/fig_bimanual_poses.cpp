@@ -1,0 +1,414 @@
+// The bimanual poses of Sec. IV in 3-D (metres, the robot's base frame: x forward, y to the
+// robot's left, z up):
+//   Fig. 8a  the pose Gaussian on B = R^3 x S^3 x R^3 x S^3 projected on the two end-effectors:
+//            gray ellipsoids of one standard deviation of Sigma_xL, Sigma_xR centred at mu_xL,
+//            mu_xR; the mean orientations as frames (x1 red, x2 green, x3 blue), and at each axis
+//            tip the ellipse of that tip's covariance induced by the orientation's covariance
+//            (figure_data.hpp, axis_tip_covariance).
+//   Fig. 6   snapshots of a demonstration (left panel) beside its reproduction (right panel): the
+//            same left pose and right position, the right orientation replaced by the mean of
+//            P(q_R | x_R, q_L, x_L) (eqs. 16-18). The reproduction's inputs can be moved (offsets
+//            of x_L and x_R, a turn of q_L about the vertical) to see q_R adapt (Sec. IV: "the
+//            orientation of the right hand correctly adapts to the position of the right hand and
+//            the pose of the left hand").
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "app/figures/config_reader.hpp"
+#include "app/figures/fig_bimanual.hpp"
+#include "app/figures/figures.hpp"
+#include "app/figures/numbers_json.hpp"
+#include "app/figures/panel.hpp"
+#include "app/figures/sphere_drawing.hpp"
+#include "engine/bimanual/bimanual_json.hpp"
+#include "engine/bimanual/figure_data.hpp"
+#include "engine/bimanual/pose_model.hpp"
+#include "engine/errors.hpp"
+
+namespace riemlab::figures {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using namespace riemlab::bimanual;
+
+const render::Color kEllipsoidGray = render::rgba(0.55f, 0.55f, 0.58f, 0.32f);
+
+double number_or(const json::Value& p, const char* key, double fallback, double low, double high) {
+  const json::Value* v = p.find(key);
+  return v ? read_number_in(*v, low, high) : fallback;
+}
+
+// The points tip + sqrt(l1) cos(a) v1 + sqrt(l2) sin(a) v2 of the two largest principal axes of
+// a (rank-2) 3x3 covariance: its one-standard-deviation ellipse.
+std::vector<Eigen::Vector3f> covariance_ellipse(const Vec3& centre, const Mat3& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(covariance);
+  const Vec3 a = std::sqrt(std::max(eig.eigenvalues()[2], 0.0)) * eig.eigenvectors().col(2);
+  const Vec3 b = std::sqrt(std::max(eig.eigenvalues()[1], 0.0)) * eig.eigenvectors().col(1);
+  std::vector<Eigen::Vector3f> points;
+  constexpr int kSegments = 48;
+  for (int i = 0; i < kSegments; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / kSegments;
+    points.push_back(to_float(centre + std::cos(t) * a + std::sin(t) * b));
+  }
+  return points;
+}
+
+// The symmetric square root V sqrt(D) V^T of a covariance (the ellipsoid's transform).
+Mat3 covariance_root(const Mat3& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(covariance);
+  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+         eig.eigenvectors().transpose();
+}
+
+render::Frame frame_at(const Vec3& origin, const Mat3& axes, double length, float width) {
+  render::Frame f;
+  f.origin = to_float(origin);
+  f.axes = (axes * length).cast<float>();
+  f.width = width;
+  return f;
+}
+
+// The default view: from behind the robot, above its right shoulder, so that the left hand is on
+// the left (Sec. IV: "left and right seen from the robot's perspective").
+render::Camera default_pose_camera(const Vec3& target) {
+  render::Camera c;
+  c.azimuth_deg = 200.0;
+  c.elevation_deg = 28.0;
+  c.distance = 1.6;
+  c.fov_deg = 38.0;
+  c.target = target;
+  return c;
+}
+
+void draw_hand(render::Scene& scene, const HandSummary& h, double length, double sigma,
+               const std::string& name) {
+  render::Ellipsoid e;
+  e.center = to_float(h.mean_position);
+  e.transform = (sigma * covariance_root(h.position_covariance)).cast<float>();
+  e.color = kEllipsoidGray;
+  scene.ellipsoids.push_back(e);
+  const render::Frame frame = frame_at(h.mean_position, h.axes, length, 5.0f);
+  scene.frames.push_back(frame);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 tip = h.mean_position + length * h.axes.col(k);
+    const Mat3 covariance = length * length * h.axis_tip_covariances[static_cast<std::size_t>(k)];
+    scene.polylines.push_back(polyline(covariance_ellipse(tip, covariance), frame.colors[k], 3.0f, false, true));
+  }
+  scene.markers.push_back(marker(h.mean_position, palette::black, 9.0f));
+  // The name beyond the ellipsoid's outer end (the left hand's +y end, the right hand's -y end).
+  const double side = h.mean_position.y() >= 0 ? 1.0 : -1.0;
+  const Vec3 end = h.mean_position + Vec3(0, side * (sigma * std::sqrt(h.position_covariance(1, 1)) + 0.03), 0);
+  render::Label l = label(name, end, 24.0f, palette::black);
+  if (side > 0) l.offset.x() = -6.0f - static_cast<float>(text_width(name, 24.0));
+  scene.labels.push_back(l);
+}
+
+json::Value hand_numbers(const HandSummary& h, double length, double sigma) {
+  json::Value v;
+  v.set("mean_position_m", to_json(h.mean_position));
+  v.set("ellipsoid_transform", to_json(Mat3(sigma * covariance_root(h.position_covariance))));
+  json::Value tips;
+  for (int k = 0; k < 3; ++k) {
+    json::Value t;
+    t.set("axis", "x" + std::to_string(k + 1));
+    t.set("tip_m", to_json(Vec3(h.mean_position + length * h.axes.col(k))));
+    const Mat3 c = length * length * h.axis_tip_covariances[static_cast<std::size_t>(k)];
+    t.set("tip_covariance_m2", to_json(c));
+    t.set("tip_standard_deviations_m", to_json(Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(c).eigenvalues().cwiseMax(0.0).cwiseSqrt())));
+    tips.push_back(std::move(t));
+  }
+  v.set("axis_tips", std::move(tips));
+  return v;
+}
+
+// ---- Fig. 6 ----
+
+struct Offsets {
+  Vec3 left = Vec3::Zero(), right = Vec3::Zero();
+  double left_yaw_deg = 0.0;
+  bool any() const { return left.norm() > 0 || right.norm() > 0 || left_yaw_deg != 0.0; }
+};
+
+Offsets read_offsets(const json::Value& p) {
+  Offsets o;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    o.left[i] = number_or(p, ("left_offset_" + std::string(axes[i])).c_str(), 0.0, -1.0, 1.0);
+    o.right[i] = number_or(p, ("right_offset_" + std::string(axes[i])).c_str(), 0.0, -1.0, 1.0);
+  }
+  o.left_yaw_deg = number_or(p, "left_yaw_deg", 0.0, -180.0, 180.0);
+  return o;
+}
+
+// The demonstration with the reproduction's inputs moved: x_L + dL, Rz(yaw) q_L, x_R + dR.
+Demonstration moved(const Demonstration& d, const Offsets& o) {
+  Demonstration out = d;
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(o.left_yaw_deg * std::numbers::pi / 180.0, Vec3::UnitZ()));
+  for (Pose& pose : out.poses) {
+    Bimanual::point<kLeftPosition>(pose) += o.left;
+    Bimanual::point<kRightPosition>(pose) += o.right;
+    const S3::Point q = left_orientation(pose);
+    const Eigen::Quaterniond turned = turn * Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    Bimanual::point<kLeftOrientation>(pose) << turned.w(), turned.x(), turned.y(), turned.z();
+  }
+  return out;
+}
+
+const Demonstration& find_demonstration(const std::vector<Demonstration>& demos, const json::Value& v) {
+  const int id = v.integer();
+  for (const Demonstration& d : demos)
+    if (d.id == id) return d;
+  throw json::TypeError(v.path() + ": no demonstration with id " + std::to_string(id) + " (the data hold " +
+                        std::to_string(demos.size()) + ")");
+}
+
+std::vector<std::size_t> snapshot_indices(const json::Value* v, const Demonstration& d) {
+  std::vector<double> times = {0.5, 3.0, 4.0, 5.0, 6.0, 7.0, 9.5};
+  if (v) times = v->numbers();
+  if (times.empty() || times.size() > 12)
+    throw json::TypeError((v ? v->path() : std::string("snapshot_times")) + ": expected 1 to 12 snapshot times (s)");
+  std::vector<std::size_t> out;
+  for (double t : times) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < d.time.size(); ++i)
+      if (std::abs(d.time[i] - t) < std::abs(d.time[best] - t)) best = i;
+    out.push_back(best);
+  }
+  return out;
+}
+
+std::string seconds(double t) {
+  char b[32];
+  std::snprintf(b, sizeof b, "t = %.1f s", t);
+  return b;
+}
+
+// A snapshot: one pose drawn as the two hands' frames, with a gray line between the hands.
+struct Snapshot {
+  Pose pose;            // what is drawn
+  S3::Point ghost;      // a second right orientation drawn thin and gray (the demonstrated one)
+  bool has_ghost = false;
+  std::string note;     // written at the left of the snapshot
+  float note_size = 20.0f;
+};
+
+// Columns of snapshots side by side in one panel, each column stacked down the screen `spacing`
+// metres apart, with a heading over each column; the camera (its viewing direction from the
+// scene file) is centred on them and sized to hold them. Returns the drawn hand positions per
+// column and snapshot.
+using Origins = std::vector<std::vector<std::pair<Vec3, Vec3>>>;
+Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapshot>>& columns,
+                     const std::vector<std::vector<std::string>>& headings, double length, double spacing) {
+  render::Camera& cam = scene.camera;
+  const Vec3 right = cam.right(), up = cam.up(), forward = cam.forward();
+  const auto screen = [&](const Vec3& x) { return Eigen::Vector2d(x.dot(right), x.dot(up)); };
+  // The bounds of one column on the screen (hands and frames), stacked but not moved sideways.
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double depth = 0.0;
+  int count = 0;
+  for (const std::vector<Snapshot>& column : columns)
+    for (std::size_t k = 0; k < column.size(); ++k)
+      for (const Vec3& x : {left_position(column[k].pose), right_position(column[k].pose)}) {
+        const Eigen::Vector2d c = screen(x) - Eigen::Vector2d(0, static_cast<double>(k) * spacing);
+        lo = lo.cwiseMin(c - Eigen::Vector2d::Constant(length));
+        hi = hi.cwiseMax(c + Eigen::Vector2d::Constant(length));
+        depth += x.dot(forward);
+        ++count;
+      }
+  depth /= std::max(count, 1);
+  // Widths in units of the view's size V: room for the notes (0.15 V) left of each column,
+  // 0.13 V at the top for the headings. Sizes in pixels are designed for a 1024 x 1024 panel.
+  const Eigen::Vector2d size = hi - lo;
+  const double n = static_cast<double>(columns.size());
+  const double view = std::max(n * size.x() / (1.0 - 0.17 * n - 0.03), 1.25 * size.y());
+  const double column_step = size.x() + 0.17 * view;
+  const double left_edge = lo.x() - 0.17 * view, top_edge = hi.y() + 0.13 * view;
+  const auto world = [&](double r, double u) { return Vec3(r * right + u * up + depth * forward); };
+  cam.target = world(left_edge + 0.5 * view - 0.01 * view, top_edge - 0.5 * view + 0.01 * view);
+  if (cam.orthographic) cam.ortho_height = view;
+  else cam.distance = 0.5 * view / std::tan(cam.fov_deg * std::numbers::pi / 360.0);
+
+  Origins origins(columns.size());
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    const double column_left = lo.x() + static_cast<double>(j) * column_step;
+    for (std::size_t l = 0; l < headings[j].size(); ++l) {
+      render::Label h = label(headings[j][l], world(column_left - 0.15 * view, top_edge - 0.01 * view),
+                              l == 0 ? 28.0f : 17.0f, l == 0 ? palette::black : palette::gray);
+      h.offset = Eigen::Vector2f(0.0f, l == 0 ? 30.0f : 30.0f + 26.0f * static_cast<float>(l));
+      scene.labels.push_back(h);
+    }
+    for (std::size_t k = 0; k < columns[j].size(); ++k) {
+      const Snapshot& shot = columns[j][k];
+      const Vec3 shift = static_cast<double>(j) * column_step * right - static_cast<double>(k) * spacing * up;
+      const Vec3 xl = left_position(shot.pose) + shift, xr = right_position(shot.pose) + shift;
+      origins[j].emplace_back(xl, xr);
+      scene.polylines.push_back(polyline({to_float(xl), to_float(xr)}, palette::light_gray, 2.0f, true));
+      if (shot.has_ghost) {
+        // Behind the drawn frame (pushed away from the eye), so that the coloured one is on top.
+        render::Frame g = frame_at(xr + 2.0 * length * forward, rotation_matrix(shot.ghost), length, 2.5f);
+        g.colors = {palette::light_gray, palette::light_gray, palette::light_gray};
+        scene.frames.push_back(g);
+      }
+      scene.frames.push_back(frame_at(xl, rotation_matrix(left_orientation(shot.pose)), length, 5.0f));
+      scene.frames.push_back(frame_at(xr, rotation_matrix(right_orientation(shot.pose)), length, 5.0f));
+      scene.markers.push_back(marker(xl, palette::black, 8.0f));
+      scene.markers.push_back(marker(xr, palette::black, 8.0f));
+      const double row = 0.5 * (screen(xl).y() + screen(xr).y());
+      render::Label note = label(shot.note, world(column_left - 0.015 * view, row), shot.note_size,
+                                 j == 0 ? palette::black : palette::gray);
+      note.offset = Eigen::Vector2f(-static_cast<float>(text_width(shot.note, shot.note_size)), 0.5f * shot.note_size);
+      scene.labels.push_back(note);
+    }
+  }
+  return origins;
+}
+
+}  // namespace
+
+Figure build_fig8a(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const BimanualData data = read_bimanual_data(p);
+  const double length = number_or(p, "axis_length", 0.08, 0.005, 1.0);
+  const double sigma = number_or(p, "ellipsoid_sigma", 1.0, 0.1, 5.0);
+  const PoseModelSummary s = summarize_pose_model(fit_bimanual_model(data.demonstrations));
+
+  render::Scene scene = make_panel(config, "Fig. 8a: mean poses of the two hands");
+  scene.sphere.visible = false;
+  if (!config.contains("camera")) scene.camera = default_pose_camera(0.5 * (s.left.mean_position + s.right.mean_position));
+  if (p.contains("show_demonstrations") ? p["show_demonstrations"].as_bool() : true) {
+    for (const Demonstration& d : data.demonstrations) {
+      std::vector<Eigen::Vector3f> l, r;
+      for (const Pose& pose : d.poses) {
+        l.push_back(to_float(left_position(pose)));
+        r.push_back(to_float(right_position(pose)));
+      }
+      scene.polylines.push_back(polyline(std::move(l), render::rgba(0.6f, 0.6f, 0.62f, 0.45f), 1.5f));
+      scene.polylines.push_back(polyline(std::move(r), render::rgba(0.6f, 0.6f, 0.62f, 0.45f), 1.5f));
+    }
+  }
+  draw_hand(scene, s.left, length, sigma, "left hand");
+  draw_hand(scene, s.right, length, sigma, "right hand");
+  scene.labels.push_back(pixel_label("gray: 1 sd of the position; frames x1 red, x2 green, x3 blue, "
+                                     "ellipses: 1 sd of the axis tips", 24.0f, 990.0f, 17.0f));
+  scene.labels.back().color = palette::gray;
+
+  Figure fig;
+  fig.name = config["figure"].string();
+  fig.panels.push_back(std::move(scene));
+  fig.numbers = numbers_header(config, "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
+                                       "end-effectors (Fig. 8a): position ellipsoids, mean "
+                                       "orientations, covariance ellipses at the axis tips.");
+  fig.numbers.set("data", data.path);
+  fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
+  fig.numbers.set("axis_length_m", length);
+  fig.numbers.set("ellipsoid_sigma", sigma);
+  fig.numbers.set("axis_colours", "x1 red, x2 green, x3 blue (the paper's text names both this "
+                                  "and x2 blue, x3 green)");
+  fig.numbers.set("summary", bimanual::to_json(s));
+  fig.numbers.set("left_drawn", hand_numbers(s.left, length, sigma));
+  fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
+  return fig;
+}
+
+Figure build_fig6(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const BimanualData data = read_bimanual_data(p);
+  const Demonstration& demo = find_demonstration(data.demonstrations, p["demonstration"]);
+  const bool leave_out = p.contains("leave_out") ? p["leave_out"].as_bool() : true;
+  const double length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
+  const double spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
+  const Offsets offsets = read_offsets(p);
+  const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
+
+  const RightOrientationModel model(fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1));
+  const Demonstration query = moved(demo, offsets);
+  const Reproduction reproduction = reproduce(model, query);
+
+  std::vector<Snapshot> shown, reproduced;
+  for (std::size_t i : indices) {
+    Snapshot a;
+    a.pose = demo.poses[i];
+    a.note = seconds(demo.time[i]);
+    shown.push_back(a);
+    Snapshot b;
+    b.pose = reproduction.reproduced[i];
+    b.ghost = right_orientation(query.poses[i]);
+    b.has_ghost = true;
+    char note[48];
+    std::snprintf(note, sizeof note, "error %.3f rad", reproduction.rotation_error[i]);
+    b.note = note;
+    b.note_size = 16.0f;
+    reproduced.push_back(b);
+  }
+  render::Scene scene = make_panel(config, "");
+  scene.sphere.visible = false;
+  if (!config.contains("camera")) {
+    scene.camera = default_pose_camera(Vec3::Zero());
+    scene.camera.orthographic = true;
+  }
+  const std::vector<std::vector<std::string>> headings = {
+      {"demonstration", "demo " + std::to_string(demo.id) + ", location " + std::to_string(demo.location)},
+      {"reproduction", "q_R = mean of P(q_R | x_R, q_L, x_L)",
+       offsets.any() ? "inputs moved; gray: demonstrated q_R" : "gray: the demonstrated q_R"}};
+  const Origins drawn = draw_columns(scene, {shown, reproduced}, headings, length, spacing);
+  const auto& drawn_demo = drawn[0];
+  const auto& drawn_repro = drawn[1];
+  json::Value snapshots;
+
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    const std::size_t i = indices[k];
+    const Estimate<S3> e = model.condition(query.poses[i]);
+    json::Value s;
+    s.set("index", static_cast<int>(i));
+    s.set("t_s", demo.time[i]);
+    s.set("demonstrated_pose", to_json(demo.poses[i]));
+    s.set("query_x_left", to_json(left_position(query.poses[i])));
+    s.set("query_q_left", to_json(left_orientation(query.poses[i])));
+    s.set("query_x_right", to_json(right_position(query.poses[i])));
+    s.set("demonstrated_q_right", to_json(right_orientation(demo.poses[i])));
+    s.set("reproduced_q_right", to_json(right_orientation(reproduction.reproduced[i])));
+    s.set("reproduced_q_right_covariance", to_json(reproduction.right_orientation_covariance[i]));
+    s.set("rotation_error_rad", reproduction.rotation_error[i]);
+    s.set("condition_report", to_json(e.report));
+    s.set("drawn_left_origin_demonstration", to_json(drawn_demo[k].first));
+    s.set("drawn_right_origin_demonstration", to_json(drawn_demo[k].second));
+    s.set("drawn_left_origin_reproduction", to_json(drawn_repro[k].first));
+    s.set("drawn_right_origin_reproduction", to_json(drawn_repro[k].second));
+    snapshots.push_back(std::move(s));
+  }
+  double mean_error = 0.0;
+  for (double e : reproduction.rotation_error) mean_error += e / static_cast<double>(reproduction.rotation_error.size());
+
+  Figure fig;
+  fig.name = config["figure"].string();
+  fig.panels.push_back(std::move(scene));
+  fig.numbers = numbers_header(config, "A demonstration (left) beside its reproduction (right): the "
+                                       "right orientation replaced by the mean of "
+                                       "P(q_R | x_R, q_L, x_L) (Fig. 6).");
+  fig.numbers.set("data", data.path);
+  fig.numbers.set("demonstration_id", demo.id);
+  fig.numbers.set("location", demo.location);
+  fig.numbers.set("model_excludes_demonstration", leave_out);
+  fig.numbers.set("axis_length_m", length);
+  fig.numbers.set("snapshot_spacing_m", spacing);
+  json::Value o;
+  o.set("left_position_m", to_json(offsets.left));
+  o.set("left_yaw_deg", offsets.left_yaw_deg);
+  o.set("right_position_m", to_json(offsets.right));
+  fig.numbers.set("input_offsets", std::move(o));
+  fig.numbers.set("mean_rotation_error_rad", mean_error);
+  fig.numbers.set("snapshots", std::move(snapshots));
+  fig.numbers.set("reproduction", bimanual::to_json(reproduction));
+  return fig;
+}
+
+}  // namespace riemlab::figures
