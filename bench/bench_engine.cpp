@@ -1,7 +1,9 @@
 // Engine workloads on S^2 and R^1 x S^2, timed against the Python reference library.
 //
 // Each benchmark does the full work a user would time, on fixed-seed random data, every iteration
-// (nothing is cached across iterations). Counters:
+// (nothing is cached across iterations: the batch functions validate every point and recompute
+// R_e^g on every call). Times are wall-clock (UseRealTime), so a busy machine shows in them; the
+// CPU column shows the calling thread's share. Counters:
 //   items_per_second  points (or inputs, or operations) per second of wall time
 //   x_reference       the reference library's time for the same workload divided by ours: the
 //                     speedup (goal: >= 50)
@@ -9,7 +11,13 @@
 // points 43 ms, Exp_g of 100,000 tangent vectors 33 ms, weighted MLE of 1,000 points 5.5 ms,
 // product of 2 Gaussians 0.7 ms, conditioning on R1 x S2 at 100 inputs 35 ms.
 //
-//   ./build-bench/bench/riemlab_bench --benchmark_filter=Engine
+// The *_PerPoint variants loop over the per-point maps, the *_Batch ones call the batch functions
+// (vectorised S^2 kernels, manifold/simd_sphere2.hpp) on 1 and 2 threads (a persistent pool,
+// parallel/thread_pool.hpp). The machine is shared: report medians of repetitions, and the load
+// average printed in the header.
+//
+//   ./build-perf/bench/riemlab_bench --benchmark_filter=Engine --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true        (one command line)
 #include <benchmark/benchmark.h>
 
 #include <cstddef>

@@ -1,11 +1,22 @@
 # The engine: manifolds, the Riemannian Gaussian and its Gauss-Newton operations, mixtures.
 # Header-only templates for the math (products of manifolds are composed at compile time), plus a
-# small compiled part for I/O (JSON, CSV).
+# small compiled part for I/O (JSON, CSV), the vectorised S^2 batch kernels and the thread pool
+# of the batch functions.
+find_package(Threads REQUIRED)
 add_library(riemlab_engine STATIC
   io/csv.cpp
   io/json.cpp
+  manifold/simd_sphere2.cpp
   mixture/toy_example.cpp
+  parallel/thread_pool.cpp
 )
 target_include_directories(riemlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen PRIVATE riemlab_warnings)
+target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE riemlab_warnings)
+# The S^2 kernels must be branch-free for GCC to vectorise them (without -fno-math-errno std::sqrt
+# keeps a branch to the errno-setting library call; without -fno-trapping-math a division selected
+# by a condition stays behind a branch), and must not fuse multiply-adds (their AVX-512 build could,
+# and the results would no longer be bit for bit the per-point maps'). None of the three flags
+# changes a computed value: no reassociation, no fast-math.
+set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 add_subdirectory(bimanual)

@@ -5,12 +5,16 @@
 // and after convergence Sigma = sum_i h_i Log_mu(x_i) Log_mu(x_i)^T / sum_i h_i.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "engine/gaussian/gauss_newton.hpp"
+#include "engine/manifold/batch.hpp"
+#include "engine/manifold/simd_sphere2.hpp"
 
 namespace riemlab {
 
@@ -70,6 +74,29 @@ inline std::vector<double> normalised_weights(std::span<const double> weights, s
   return h;
 }
 
+// logs[i] = Log_mu(x_i) for every i with h_i != 0 (the others are left as they are), for points
+// x_i already checked and projected. On S^2 the vectorised kernel (manifold/simd_sphere2.hpp)
+// computes whole blocks; the lanes it flags (x_i at mu or at its antipode) go to
+// MapsAt::log_unchecked, which returns 0 or raises the cut-locus DomainError. Either way
+// logs[i] is bit for bit at.log_unchecked(x[i]).
+template <Manifold M>
+void logs_at(const MapsAt<M>& at, std::span<const typename M::Point> x, std::span<const double> h,
+             std::span<typename M::Tangent> logs) {
+  if constexpr (std::is_same_v<M, Sphere2>) {
+    double flags[simd::kBlock];
+    for (std::size_t b = 0; b < x.size(); b += simd::kBlock) {
+      const std::size_t m = std::min(simd::kBlock, x.size() - b);
+      if (!simd::s2_log_block(at.rotation().data(), x[b].data(), logs[b].data(), m, false, flags))
+        continue;
+      for (std::size_t j = 0; j < m; ++j)
+        if (flags[j] != 0.0 && h[b + j] != 0.0) logs[b + j] = at.log_unchecked(x[b + j]);
+    }
+  } else {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (h[i] != 0.0) logs[i] = at.log_unchecked(x[i]);
+  }
+}
+
 }  // namespace detail
 
 template <Manifold M>
@@ -105,23 +132,29 @@ Estimate<M> mle(std::span<const typename M::Point> points, std::span<const doubl
   }
 
   // The x_i were checked above: Log_mu is taken without re-checking them (MapsAt::log_unchecked),
-  // and with what depends on mu alone (R_e^mu on S^2) computed once per iteration.
+  // with what depends on mu alone (R_e^mu on S^2) computed once per iteration, and on S^2 by the
+  // vectorised kernel (detail::logs_at). The sums run in index order, as a plain loop would.
+  std::vector<Tangent> logs(x.size(), Tangent::Zero());
   ConvergenceReport report;
   for (;;) {
     const MapsAt<M> at(mu);
+    detail::logs_at<M>(at, x, h, logs);
     Tangent delta = Tangent::Zero();
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (h[i] != 0.0) delta += h[i] * at.log_unchecked(x[i]);
+      if (h[i] != 0.0) delta += h[i] * logs[i];
+    // The step is recorded first: a non-finite one raises record_step's ConvergenceError (Exp
+    // would raise a DomainError for it).
+    const bool done = detail::record_step(report, delta.norm(), options.gauss_newton, op);
     mu = at.exp(delta);
-    if (detail::record_step(report, delta.norm(), options.gauss_newton, op)) break;
+    if (done) break;
   }
   detail::finish(report, options.gauss_newton, op);
 
   Matrix sigma = Matrix::Zero();
-  const MapsAt<M> at(mu);
+  detail::logs_at<M>(MapsAt<M>(mu), x, h, logs);
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (h[i] == 0.0) continue;
-    const Tangent v = at.log_unchecked(x[i]);
+    const Tangent& v = logs[i];
     sigma += h[i] * v * v.transpose();
   }
   sigma = options.regularization.apply(sigma);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
+#include "engine/manifold/manifold.hpp"
 
 namespace riemlab {
 
@@ -28,6 +29,7 @@ struct Euclidean {
 
   static Point exp(const Point& g, const Tangent& v) {
     check_point(g, "Exp_g: base point g");
+    check_tangent(v, "Exp_g");
     return g + v;
   }
   static Tangent log(const Point& g, const Point& x) {

@@ -21,6 +21,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/errors.hpp"
+
 namespace riemlab {
 
 // A point of a sphere is accepted when its norm is 1 within this tolerance; beyond it the engine
@@ -31,6 +33,14 @@ inline constexpr double kPointTolerance = 1e-6;
 // Log_g(x) on S^2 is undefined at the antipode x = -g (every direction is a shortest geodesic).
 // The engine raises DomainError when x is within this angle (radians) of -g.
 inline constexpr double kCutLocusTolerance = 1e-12;
+
+// Exp_g(v) needs a finite v: a NaN or infinite tangent vector raises DomainError naming it
+// (never a silent NaN point).
+template <class Derived>
+void check_tangent(const Eigen::MatrixBase<Derived>& v, std::string_view context) {
+  if (!v.allFinite())
+    throw DomainError(std::string(context) + ": tangent vector " + format(v) + " is not finite");
+}
 
 template <class M>
 concept Manifold = requires {

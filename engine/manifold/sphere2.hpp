@@ -92,6 +92,7 @@ struct Sphere2 {
   // Exp_g(v) = R_e^g Exp_e(v) (eq. 1).
   static Point exp(const Point& g, const Tangent& v) {
     check_point(g, "S2 Exp_g: base point g");
+    check_tangent(v, "S2 Exp_g");
     return rotation_from_origin(g) * exp_e(v);
   }
 
@@ -99,7 +100,12 @@ struct Sphere2 {
   static Tangent log(const Point& g, const Point& x) {
     check_point(g, "S2 Log_g: base point g");
     check_point(x, "S2 Log_g: argument x");
-    return log_e(rotation_from_origin(g).transpose() * x);
+    const Point y = rotation_from_origin(g).transpose() * x;
+    if (y.z() < 0.0 && planar_norm(y.x(), y.y()) <= kCutLocusTolerance)
+      throw DomainError("S2 Log_g: x = " + format(x) +
+                        " is the antipode of the base point (the cut locus) g = " + format(g) +
+                        ", where no unique logarithm exists");
+    return log_e(y);
   }
 
   // A_g^h(p) = R_e^h R_e^g^T p (Table I): p keeps its position relative to the base point.

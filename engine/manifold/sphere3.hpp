@@ -73,6 +73,7 @@ struct UnitQuaternion {
   // Exp_g(v) = g * Exp_e(v) (eq. 1).
   static Point exp(const Point& g, const Tangent& v) {
     check_point(g, "S3 Exp_g: base point g");
+    check_tangent(v, "S3 Exp_g");
     return multiply(g, exp_e(v));
   }
 

@@ -6,3 +6,5 @@ riemlab_add_test(test_reference_statistics test_reference_statistics.cpp)
 riemlab_add_test(test_manifold_properties test_manifold_properties.cpp)
 riemlab_add_test(test_paper_properties test_paper_properties.cpp)
 riemlab_add_test(test_errors test_errors.cpp)
+# The vectorised S^2 batch kernels and the fast trigonometry against the per-point functions.
+riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)

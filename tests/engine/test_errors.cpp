@@ -136,11 +136,25 @@ TEST_CASE("Log at the antipode of S2 raises DomainError naming the cut locus", "
                Contains("is the antipode of the base point (the cut locus)") &&
                    Contains("(0, 0, -1)"));
   const S2::Point g = S2::Point(0.3, -0.4, 0.5).normalized();
-  CHECK_RAISES(S2::log(g, S2::Point(-g)), DomainError, Contains("antipode"));
+  // The message names the caller's x and g, not the rotated point.
+  CHECK_RAISES(S2::log(g, S2::Point(-g)), DomainError,
+               Contains("x = " + format(S2::Point(-g))) && Contains("g = " + format(g)));
   CHECK_RAISES(S2::transport(g, S2::Point(-g)), DomainError, Contains("antipode"));
   // Through the Gaussian: the density at the antipode of the mean is not defined.
   const Gaussian<S2> gaussian(g, Eigen::Matrix2d::Identity());
   CHECK_RAISES(gaussian.log_density(S2::Point(-g)), DomainError, Contains("antipode"));
+}
+
+TEST_CASE("Exp of a non-finite tangent vector raises DomainError naming it", "[errors][domain]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_RAISES(S2::exp(S2::origin(), S2::Tangent(nan, 0.0)), DomainError,
+               Contains("S2 Exp_g: tangent vector") && Contains("not finite"));
+  CHECK_RAISES(S3::exp(S3::origin(), S3::Tangent(0.0, inf, 0.0)), DomainError,
+               Contains("S3 Exp_g: tangent vector") && Contains("not finite"));
+  CHECK_RAISES(R3::exp(R3::origin(), R3::Tangent(0.0, 0.0, nan)), DomainError, Contains("not finite"));
+  using P = Product<R1, S2>;
+  CHECK_RAISES(P::exp(P::origin(), P::Tangent(0.0, nan, 0.0)), DomainError, Contains("S2 Exp_g"));
 }
 
 // ---- Gauss-Newton that does not converge --------------------------------------------------
