@@ -1,10 +1,17 @@
 # The test suite: Catch2 v2 through ctest. One folder per layer; each registers its own binaries
-# with riemlab_add_test(). Reference numbers are read at test time from ../shared/reference/.
+# with riemlab_add_test(). Reference numbers are read at test time from ../shared/reference/
+# beside the repository, or from the snapshot in tests/reference/ when that is absent.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-set(RIEMLAB_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+if(EXISTS "${PROJECT_SOURCE_DIR}/../shared/reference/statistics.json")
+  set(riemlab_default_reference "${PROJECT_SOURCE_DIR}/../shared/reference")
+else()
+  set(riemlab_default_reference "${PROJECT_SOURCE_DIR}/tests/reference")
+endif()
+set(RIEMLAB_REFERENCE_DIR "${riemlab_default_reference}" CACHE PATH
     "Folder holding the independent reference numbers (manifold_maps.json, statistics.json)")
+message(STATUS "riemlab tests: reference numbers from ${RIEMLAB_REFERENCE_DIR}")
 
 add_library(riemlab_test_support STATIC support/reference.cpp)
 target_link_libraries(riemlab_test_support PUBLIC riemlab_engine Catch2::Catch2 PRIVATE riemlab_warnings)
