@@ -5,7 +5,9 @@
 // (b) The frames moved to a new start and a new end, each GMM moved with its frame (eqs. 26-27).
 // (c) Time-based GMR in each frame (eqs. 19-25) gives a 'tube' of Gaussians P_j(x | t) per frame
 //     (red, blue); their product at every time step (eqs. 12-15) is the reproduction (yellow).
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
@@ -44,6 +46,30 @@ toy::ToyExampleOptions read_options(const json::Value& p) {
   if (const json::Value* v = p.find("new_end")) o.new_end = read_sphere_point(*v);
   if (const json::Value* v = p.find("reproduction_steps")) o.reproduction_steps = read_integer_in(*v, 2, 2000);
   return o;
+}
+
+// Whether two option sets learn the same models (every option learn_toy_example reads that the
+// scene file can set; the EM and reproduction settings are the defaults).
+bool same_learning(const toy::ToyExampleOptions& a, const toy::ToyExampleOptions& b) {
+  return a.demonstrations == b.demonstrations &&
+         a.points_per_demonstration == b.points_per_demonstration &&
+         a.components == b.components && a.duration == b.duration && a.seed == b.seed &&
+         a.nominal_start == b.nominal_start && a.nominal_end == b.nominal_end &&
+         a.endpoint_spread == b.endpoint_spread && a.bump == b.bump &&
+         a.timing_variation == b.timing_variation;
+}
+
+// The toy example for these options. The explorer rebuilds the figure on every frame of a drag of
+// the new start or end frame; that needs no new EM, so the models learnt last are kept and only
+// the reproduction is redone (the result equals make_toy_example(options)).
+toy::ToyExample toy_example(const json::Value& parameters) {
+  const toy::ToyExampleOptions options = read_options(parameters);
+  static std::optional<std::pair<toy::ToyExampleOptions, toy::ToyExample>> learnt;
+  if (!learnt || !same_learning(learnt->first, options))
+    learnt.emplace(options, toy::learn_toy_example(options));
+  toy::ToyExample out = learnt->second;
+  toy::reproduce_toy_example(out, options);
+  return out;
 }
 
 Vec3 sphere_part(const Manifold::Point& x) { return x.tail<3>(); }
@@ -102,7 +128,7 @@ Figure start(const json::Value& config, const std::string& caption) {
 }  // namespace
 
 Figure build_fig5a(const json::Value& config) {
-  const toy::ToyExample toy = toy::make_toy_example(read_options(config["parameters"]));
+  const toy::ToyExample toy = toy_example(config["parameters"]);
   Figure fig = start(config, "TP-GMM toy example: the demonstrations seen from the start frame "
                              "(left, red) and the end frame (right, blue), with the K = 3 GMM "
                              "learnt in each frame.");
@@ -138,7 +164,7 @@ Figure build_fig5a(const json::Value& config) {
 }
 
 Figure build_fig5b(const json::Value& config) {
-  const toy::ToyExample toy = toy::make_toy_example(read_options(config["parameters"]));
+  const toy::ToyExample toy = toy_example(config["parameters"]);
   Figure fig = start(config, "TP-GMM toy example: the frames moved to a new start and end, each "
                              "GMM moved with its frame (eqs. 26-27): start red, end blue.");
   const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
@@ -163,7 +189,7 @@ Figure build_fig5b(const json::Value& config) {
 
 Figure build_fig5c(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const toy::ToyExample toy = toy::make_toy_example(read_options(p));
+  const toy::ToyExample toy = toy_example(p);
   const int every = p.contains("tube_every") ? read_integer_in(p["tube_every"], 1, 1000) : 8;
   Figure fig = start(config, "TP-GMM toy example: GMR in each frame gives a tube of Gaussians "
                              "P_j(x | t) (start red, end blue); their product at each t is the "

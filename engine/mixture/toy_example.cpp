@@ -49,6 +49,12 @@ S2::Point path_point(const S2::Point& a, const S2::Tangent& d, double bump, doub
 }  // namespace
 
 ToyExample make_toy_example(const ToyExampleOptions& options) {
+  ToyExample out = learn_toy_example(options);
+  reproduce_toy_example(out, options);
+  return out;
+}
+
+ToyExample learn_toy_example(const ToyExampleOptions& options) {
   check_options(options);
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -91,17 +97,21 @@ ToyExample make_toy_example(const ToyExampleOptions& options) {
     out.local_models.push_back(std::move(fit.gmm));
     out.em_reports.push_back(std::move(fit.report));
   }
+  return out;
+}
 
+void reproduce_toy_example(ToyExample& toy, const ToyExampleOptions& options) {
+  check_options(options);
   // The new situation and the reproduction.
-  out.new_frames = start_and_end_frames(options.new_start, options.new_end);
+  toy.new_frames = start_and_end_frames(options.new_start, options.new_end);
+  toy.times.clear();
   std::vector<R1::Point> inputs;
   for (int s = 0; s < options.reproduction_steps; ++s) {
-    out.times.push_back(options.duration * s / (options.reproduction_steps - 1));
-    inputs.push_back(R1::Point::Constant(out.times.back()));
+    toy.times.push_back(options.duration * s / (options.reproduction_steps - 1));
+    inputs.push_back(R1::Point::Constant(toy.times.back()));
   }
-  const Model model(out.local_models, options.reproduction);
-  out.reproduction = model.reproduce(out.new_frames, inputs);
-  return out;
+  const Model model(toy.local_models, options.reproduction);
+  toy.reproduction = model.reproduce(toy.new_frames, inputs);
 }
 
 }  // namespace riemlab::toy

@@ -80,6 +80,14 @@ TaskParameters<Manifold> frame_at(const S2::Point& origin, const S2::Tangent& di
 std::vector<TaskParameters<Manifold>> start_and_end_frames(const S2::Point& start,
                                                            const S2::Point& end);
 
+// The whole example: learn_toy_example, then reproduce_toy_example.
 ToyExample make_toy_example(const ToyExampleOptions& options = {});
+
+// Its two halves. learn: the demonstrations, the local data and a GMM per frame (EM), from every
+// option but new_start, new_end and reproduction_steps. reproduce: the frames moved to new_start
+// and new_end and the TP-GMM reproduction, from those three (and the models in `toy`). Moving the
+// frames (as the explorer does while dragging) needs only the second.
+ToyExample learn_toy_example(const ToyExampleOptions& options);
+void reproduce_toy_example(ToyExample& toy, const ToyExampleOptions& options);
 
 }  // namespace riemlab::toy

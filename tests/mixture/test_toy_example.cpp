@@ -108,5 +108,25 @@ TEST_CASE("toy example: bad options are rejected") {
   CHECK_THROWS_AS(toy::make_toy_example(o), DomainError);
 }
 
+TEST_CASE("toy example: models learnt once, then reproduced for moved frames, equal the whole run") {
+  toy::ToyExampleOptions learnt_for;
+  const toy::ToyExample learnt = toy::learn_toy_example(learnt_for);
+  toy::ToyExampleOptions moved = learnt_for;
+  moved.new_start = S2::exp_e(S2::Tangent(0.1, 0.6));
+  moved.new_end = S2::exp_e(S2::Tangent(0.7, 0.2));
+  moved.reproduction_steps = 40;
+  toy::ToyExample reused = learnt;
+  toy::reproduce_toy_example(reused, moved);
+  const toy::ToyExample whole = toy::make_toy_example(moved);
+  REQUIRE(reused.reproduction.product.size() == 40);
+  REQUIRE(whole.reproduction.product.size() == 40);
+  for (std::size_t k = 0; k < 40; ++k) {
+    CHECK(reused.times[k] == whole.times[k]);
+    CHECK(reused.reproduction.product[k].gaussian.mean() == whole.reproduction.product[k].gaussian.mean());
+    CHECK(reused.reproduction.product[k].gaussian.covariance() ==
+          whole.reproduction.product[k].gaussian.covariance());
+  }
+}
+
 }  // namespace
 }  // namespace riemlab
