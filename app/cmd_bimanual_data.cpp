@@ -2,10 +2,12 @@
 // synthetic bimanual pouring demonstrations (engine/bimanual/pouring_generator.hpp) as CSV.
 // With the defaults it reproduces assets/bimanual/pouring.csv byte for byte.
 #include <cstdio>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "engine/bimanual/pouring_csv.hpp"
 #include "engine/bimanual/pouring_generator.hpp"
@@ -25,48 +27,27 @@ constexpr const char* kUsage =
     "  --samples N        samples per demonstration (default: 100)\n"
     "  --per-location N   demonstrations per location (default: 3)\n";
 
-unsigned long long parse_unsigned(std::string_view flag, std::string_view text,
-                                  unsigned long long max) {
-  unsigned long long v = 0;
-  bool ok = !text.empty() && text.size() <= 20;
-  for (char c : text) {
-    if (c < '0' || c > '9') { ok = false; break; }
-    const unsigned digit = static_cast<unsigned>(c - '0');
-    if (v > (max - digit) / 10) { ok = false; break; }
-    v = v * 10 + digit;
-  }
-  if (!ok)
-    throw Error(std::string(flag) + ": '" + std::string(text) +
-                "' is not an integer in [0, " + std::to_string(max) + "]");
-  return v;
-}
-
 }  // namespace
 
-int run_bimanual_data(Args args) {
+int run_bimanual_data(Args all) {
   std::string out_path = "assets/bimanual/pouring.csv";
   bimanual::PouringGeneratorOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    auto value = [&]() -> std::string_view {
-      if (i + 1 >= args.size()) throw Error(std::string(a) + " needs a value");
-      return args[++i];
-    };
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
     } else if (a == "--out") {
-      out_path = value();
+      out_path = args.value();
     } else if (a == "--seed") {
-      options.seed = parse_unsigned(a, value(), std::numeric_limits<std::uint64_t>::max());
+      options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
+                                          std::numeric_limits<std::uint64_t>::max());
     } else if (a == "--samples") {
-      options.samples_per_demonstration = static_cast<int>(parse_unsigned(a, value(), 100000));
+      options.samples_per_demonstration = cli::parse_integer(a, args.value(), 2, 100000);
     } else if (a == "--per-location") {
-      options.demonstrations_per_location = static_cast<int>(parse_unsigned(a, value(), 1000));
+      options.demonstrations_per_location = cli::parse_integer(a, args.value(), 1, 1000);
     } else {
-      std::fprintf(stderr, "riemlab bimanual-data: unknown argument '%.*s'\n\n%s",
-                   static_cast<int>(a.size()), a.data(), kUsage);
-      return 2;
+      throw cli::unknown_argument(a);
     }
   }
   const auto demos = bimanual::generate_pouring_demonstrations(options);

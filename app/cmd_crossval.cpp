@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "app/figures/fig_bimanual.hpp"
 #include "app/figures/figure_config.hpp"
@@ -40,20 +41,6 @@ std::string default_data_path() {
   return bimanual::bundled_pouring_csv_path();
 }
 
-int parse_threads(std::string_view text) {
-  int n = 0;
-  try {
-    std::size_t used = 0;
-    n = std::stoi(std::string(text), &used);
-    if (used != text.size()) n = 0;
-  } catch (const std::exception&) {
-    n = 0;
-  }
-  if (n < 1 || n > 256)
-    throw Error("--threads: '" + std::string(text) + "' is not a thread count in [1, 256]");
-  return n;
-}
-
 std::string join_ids(const std::vector<int>& ids) {
   std::string s;
   for (int id : ids) {  // (appending in two steps: GCC 12 warns -Wrestrict on "," + to_string)
@@ -79,30 +66,24 @@ void write_boxplot(const std::string& path, const bimanual::CrossvalResult& resu
 
 }  // namespace
 
-int run_crossval(Args args) {
+int run_crossval(Args all) {
   std::string data_path, out_path, boxplot_path;
   bimanual::CrossvalOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    auto value = [&]() -> std::string_view {
-      if (i + 1 >= args.size()) throw Error(std::string(a) + " needs a value");
-      return args[++i];
-    };
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
     } else if (a == "--data") {
-      data_path = value();
+      data_path = args.value();
     } else if (a == "--out") {
-      out_path = value();
+      out_path = args.value();
     } else if (a == "--boxplot") {
-      boxplot_path = value();
+      boxplot_path = args.value();
     } else if (a == "--threads") {
-      options.threads = parse_threads(value());
+      options.threads = cli::parse_integer(a, args.value(), 1, 256);
     } else {
-      std::fprintf(stderr, "riemlab crossval: unknown argument '%.*s'\n\n%s",
-                   static_cast<int>(a.size()), a.data(), kUsage);
-      return 2;
+      throw cli::unknown_argument(a);
     }
   }
   if (data_path.empty()) data_path = default_data_path();

@@ -9,11 +9,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figure_renderer.hpp"
@@ -33,10 +33,6 @@ struct Options {
   bool list = false, help = false, quiet = false;
 };
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 void print_usage(std::FILE* out) {
   std::fprintf(out,
                "usage: riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scenes DIR]\n"
@@ -50,35 +46,21 @@ void print_usage(std::FILE* out) {
                figures::default_figure_dir().c_str());
 }
 
-void parse_size(std::string_view text, Options& o) {
-  const std::string s(text);
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 32 || h < 32 || w > 8192 || h > 8192)
-    throw UsageError("--size expects WxH with 32 <= W, H <= 8192 (e.g. 1024x1024), got '" + s + "'");
-  o.width = w;
-  o.height = h;
-}
-
-Options parse(Args args) {
+Options parse(Args all) {
   Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    auto value = [&](std::string_view flag) {
-      if (i + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++i];
-    };
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view a = args.next();
     if (a == "--out" || a == "-o") {
-      o.out = std::string(value(a));
+      o.out = std::string(args.value());
     } else if (a == "--scenes") {
-      o.scenes = std::string(value(a));
+      o.scenes = std::string(args.value());
     } else if (a == "--size") {
-      parse_size(value(a), o);
+      const cli::Size size = cli::parse_size(a, args.value(), 32, 8192);
+      o.width = size.width;
+      o.height = size.height;
     } else if (a == "--only") {
-      const std::size_t before = o.only.size();
-      while (i + 1 < args.size() && !args[i + 1].starts_with("--")) o.only.emplace_back(args[++i]);
-      if (o.only.size() == before) throw UsageError("--only needs at least one figure name");
+      if (!args.value_follows()) throw cli::UsageError("--only needs at least one figure name");
+      while (args.value_follows()) o.only.emplace_back(args.value());
     } else if (a == "--list") {
       o.list = true;
     } else if (a == "--quiet") {
@@ -86,7 +68,7 @@ Options parse(Args args) {
     } else if (a == "--help" || a == "-h") {
       o.help = true;
     } else {
-      throw UsageError("unknown argument '" + std::string(a) + "'");
+      throw cli::unknown_argument(a);
     }
   }
   return o;
@@ -107,7 +89,7 @@ std::vector<const figures::FigureEntry*> select(const Options& o) {
   }
   for (const std::string& name : o.only) {
     const figures::FigureEntry* f = figures::find_figure(name);
-    if (!f) throw UsageError("unknown figure '" + name + "' (known: " + known_names() + ")");
+    if (!f) throw cli::UsageError("unknown figure '" + name + "' (known: " + known_names() + ")");
     out.push_back(f);
   }
   return out;
@@ -116,20 +98,12 @@ std::vector<const figures::FigureEntry*> select(const Options& o) {
 }  // namespace
 
 int run_figures(Args args) {
-  Options o;
-  std::vector<const figures::FigureEntry*> chosen;
-  try {
-    o = parse(args);
-    if (o.help) {
-      print_usage(stdout);
-      return 0;
-    }
-    chosen = select(o);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "riemlab figures: %s\n\n", e.what());
-    print_usage(stderr);
-    return 2;
+  const Options o = parse(args);
+  if (o.help) {
+    print_usage(stdout);
+    return 0;
   }
+  const std::vector<const figures::FigureEntry*> chosen = select(o);
   if (o.list) {
     for (const figures::FigureEntry& f : figures::registry())
       std::printf("%-6.*s %.*s\n", static_cast<int>(f.name.size()), f.name.data(),

@@ -1,7 +1,6 @@
 // `riemlab gui`: the interactive explorer (app/gui/). Parses the command line and runs the window
 // loop; without a display it explains what to do instead and exits.
 #include <cstdio>
-#include <exception>
 
 #include "app/commands.hpp"
 #include "app/gui/gui_app.hpp"
@@ -10,13 +9,7 @@
 namespace riemlab::app {
 
 int run_gui(Args args) {
-  gui::GuiOptions options;
-  try {
-    options = gui::parse_gui_options(args);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "riemlab gui: %s\n\n%s", e.what(), gui::gui_usage());
-    return 2;
-  }
+  const gui::GuiOptions options = gui::parse_gui_options(args);
   if (options.help) {
     std::fputs(gui::gui_usage(), stdout);
     return 0;

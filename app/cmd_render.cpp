@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <ctime>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "app/scenes/scene_file.hpp"
 #include "render/image.hpp"
@@ -48,51 +48,30 @@ struct Options {
   int bench_frames = 0;
 };
 
-render::Viewport parse_size(std::string_view text) {
-  const std::size_t x = text.find('x');
-  const auto number = [&](std::string_view s) {
-    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string_view::npos) {
-      throw std::invalid_argument("--size: expected WxH (e.g. 1024x768), got '" + std::string(text) + "'");
-    }
-    const int n = std::stoi(std::string(s));
-    if (n < 1 || n > 8192) throw std::invalid_argument("--size: sides must lie in [1, 8192]");
-    return n;
-  };
-  if (x == std::string_view::npos) number("");
-  return {number(text.substr(0, x)), number(text.substr(x + 1))};
-}
-
 // Returns nothing if help was asked for.
-std::optional<Options> parse(Args args) {
+std::optional<Options> parse(Args all) {
   Options o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view a = args[i];
-    const auto value = [&]() -> std::string_view {
-      if (i + 1 >= args.size()) throw std::invalid_argument(std::string(a) + " needs a value");
-      return args[++i];
-    };
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view a = args.next();
     if (a == "-h" || a == "--help") return std::nullopt;
     if (a == "-o" || a == "--output") {
-      o.output = value();
+      o.output = args.value();
     } else if (a == "--size") {
-      o.size = parse_size(value());
+      const cli::Size size = cli::parse_size(a, args.value(), 1, 8192);
+      o.size = render::Viewport{size.width, size.height};
     } else if (a == "--bench") {
-      const std::string n(value());
-      if (n.empty() || n.size() > 6 || n.find_first_not_of("0123456789") != std::string::npos) {
-        throw std::invalid_argument("--bench: expected a number of frames, got '" + n + "'");
-      }
-      o.bench_frames = std::stoi(n);
-    } else if (!a.empty() && a[0] == '-') {
-      throw std::invalid_argument("unknown option '" + std::string(a) + "'\n" + kUsage);
+      o.bench_frames = cli::parse_integer(a, args.value(), 0, 100000);
+    } else if (a.starts_with('-')) {
+      throw cli::unknown_argument(a);
     } else if (o.scene.empty()) {
       o.scene = a;
     } else {
-      throw std::invalid_argument("more than one scene file given ('" + o.scene + "', '" +
-                                  std::string(a) + "')");
+      throw cli::UsageError("more than one scene file given ('" + o.scene + "', '" +
+                            std::string(a) + "')");
     }
   }
-  if (o.scene.empty()) throw std::invalid_argument(std::string("no scene file given\n") + kUsage);
-  if (o.output.empty()) throw std::invalid_argument(std::string("no output given (-o OUT.png)\n") + kUsage);
+  if (o.scene.empty()) throw cli::UsageError("no scene file given");
+  if (o.output.empty()) throw cli::UsageError("no output given (-o OUT.png)");
   return o;
 }
 

@@ -1,9 +1,12 @@
-// riemlab: one program, several subcommands (`riemlab help` lists them).
+// riemlab: one program, several subcommands (`riemlab help` lists them). Exit codes: 0 done,
+// 1 an error while running (a malformed scene file, a non-converged estimate, ...), 2 a mistake on
+// the command line.
 #include <cstdio>
 #include <exception>
 #include <string_view>
 #include <vector>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 
 namespace {
@@ -54,6 +57,11 @@ int main(int argc, char** argv) {
     if (c.name != name) continue;
     try {
       return c.run(args);
+    } catch (const riemlab::cli::UsageError& e) {
+      std::fprintf(stderr, "riemlab %.*s: %s\n(riemlab %.*s --help lists the options)\n",
+                   static_cast<int>(name.size()), name.data(), e.what(),
+                   static_cast<int>(name.size()), name.data());
+      return 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "riemlab %.*s: error: %s\n", static_cast<int>(name.size()), name.data(),
                    e.what());

@@ -5,7 +5,10 @@
 find_package(Threads REQUIRED)
 add_library(riemlab_engine STATIC
   io/csv.cpp
-  io/json.cpp
+  io/json_files.cpp
+  io/json_parse.cpp
+  io/json_value.cpp
+  io/json_write.cpp
   manifold/simd_sphere2.cpp
   mixture/toy_example.cpp
   parallel/thread_pool.cpp

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev                        # engine
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   catch2 libbenchmark-dev              # tests, benchmarks
-  xvfb xauth                           # GUI tests under a virtual display
+  xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)
 )
 
 missing=()

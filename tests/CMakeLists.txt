@@ -19,13 +19,23 @@ target_compile_definitions(riemlab_test_support PUBLIC
   RIEMLAB_REFERENCE_DIR="${RIEMLAB_REFERENCE_DIR}"
   RIEMLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# riemlab_add_test(NAME SOURCES... [LIBS libs...]): a Catch2 binary whose test cases each become a
-# ctest test.
+# riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]): a
+# Catch2 binary whose test cases each become a ctest test, run with ENVIRONMENT if given.
 function(riemlab_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE riemlab_test_support Catch2::Catch2WithMain riemlab_warnings ${ARG_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}")
+  set(properties "")
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  # --warn NoTests: a ctest test whose name matches no test case fails instead of passing empty
+  # (a ';' in a test case's name splits it into two names that match nothing).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests
+                       PROPERTIES ${properties})
 endfunction()
 
 foreach(area engine mixture render figures gui bimanual app)

@@ -158,12 +158,10 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
                   std::to_string(result.design.demonstrations_per_location) + " per location)",
               24, 1000, 16.0f, palette::gray, 0.0, 0.5);
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(canvas.take());
-  fig.numbers = numbers_header(config, "Cross-validation (Sec. IV): the boxplot of the mean "
-                                       "rotation error of P(q_R | x_R, q_L, x_L) over every split "
-                                       "of the demonstrations into training and validation.");
+  Figure fig = make_figure(config, canvas.take(),
+                           "Cross-validation (Sec. IV): the boxplot of the mean "
+                           "rotation error of P(q_R | x_R, q_L, x_L) over every split "
+                           "of the demonstrations into training and validation.");
   fig.numbers.set("data", data_path);
   fig.numbers.set("crossval", bimanual::to_json(result));
   json::Value axis;
@@ -271,12 +269,10 @@ Figure build_fig8b(const json::Value& config) {
   canvas.text("on the block diagonal: within a manifold; off it: between manifolds", left + 60, ly + 36,
               18.0f, palette::gray);
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(canvas.take());
-  fig.numbers = numbers_header(config, "The correlation matrix of the bimanual pose Gaussian "
-                                       "(Fig. 8b): manifold blocks, and in gray the blocks the "
-                                       "reproduction P(q_R | x_R, q_L, x_L) uses.");
+  Figure fig = make_figure(config, canvas.take(),
+                           "The correlation matrix of the bimanual pose Gaussian "
+                           "(Fig. 8b): manifold blocks, and in gray the blocks the "
+                           "reproduction P(q_R | x_R, q_L, x_L) uses.");
   fig.numbers.set("data", data.path);
   fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
   fig.numbers.set("colormap", std::string(render::colormap_name(map)) + ": -1 blue, 0 green, 1 red");

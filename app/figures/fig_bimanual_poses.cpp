@@ -301,12 +301,10 @@ Figure build_fig8a(const json::Value& config) {
                                      "ellipses: 1 sd of the axis tips", 24.0f, 990.0f, 17.0f));
   scene.labels.back().color = palette::gray;
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
-                                       "end-effectors (Fig. 8a): position ellipsoids, mean "
-                                       "orientations, covariance ellipses at the axis tips.");
+  Figure fig = make_figure(config, std::move(scene),
+                           "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
+                           "end-effectors (Fig. 8a): position ellipsoids, mean "
+                           "orientations, covariance ellipses at the axis tips.");
   fig.numbers.set("data", data.path);
   fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
   fig.numbers.set("axis_length_m", length);
@@ -388,12 +386,10 @@ Figure build_fig6(const json::Value& config) {
   double mean_error = 0.0;
   for (double e : reproduction.rotation_error) mean_error += e / static_cast<double>(reproduction.rotation_error.size());
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "A demonstration (left) beside its reproduction (right): the "
-                                       "right orientation replaced by the mean of "
-                                       "P(q_R | x_R, q_L, x_L) (Fig. 6).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "A demonstration (left) beside its reproduction (right): the "
+                           "right orientation replaced by the mean of "
+                           "P(q_R | x_R, q_L, x_L) (Fig. 6).");
   fig.numbers.set("data", data.path);
   fig.numbers.set("demonstration_id", demo.id);
   fig.numbers.set("location", demo.location);

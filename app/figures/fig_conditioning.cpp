@@ -164,12 +164,9 @@ Figure build_fig9(const json::Value& config) {
     closed_form_error = std::max(closed_form_error, S2::distance(expected, *c.mean));
   }
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config,
-                               "Conditioning N(x | t), x on S^2, t in R, with (yellow) and without "
-                               "(blue) parallel transport; marginal N(x) in gray.");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Conditioning N(x | t), x on S^2, t in R, with (yellow) and without "
+                           "(blue) parallel transport; marginal N(x) in gray.");
   fig.numbers.set("joint", to_json(joint));
   fig.numbers.set("marginal_x", to_json(marginal_x));
   fig.numbers.set("t", to_json(Eigen::Map<const Eigen::VectorXd>(times.data(), steps)));

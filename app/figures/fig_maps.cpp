@@ -60,11 +60,9 @@ Figure build_fig1a(const json::Value& config) {
     points.push_back(std::move(e));
   }
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "Exp and Log between S^2 and its tangent space at g "
-                                       "(red: geodesics on the sphere, blue: their images in T_g).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Exp and Log between S^2 and its tangent space at g "
+                           "(red: geodesics on the sphere, blue: their images in T_g).");
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("tangent_basis_at_g", to_json(S2::tangent_basis(g)));
   fig.numbers.set("points", std::move(points));
@@ -92,11 +90,9 @@ Figure build_fig1b(const json::Value& config) {
   scene.labels.push_back(label("p_g", pg, 28.0f, palette::red));
   scene.labels.push_back(label("p_h = A_g^h(p_g)", ph, 28.0f, palette::blue));
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "The action A_g^h(p_g) moves p_g to p_h along a geodesic "
-                                       "(dotted) so that d(p_h, h) = d(p_g, g) (black lines).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "The action A_g^h(p_g) moves p_g to p_h along a geodesic "
+                           "(dotted) so that d(p_h, h) = d(p_g, g) (black lines).");
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("p_g", to_json(pg));

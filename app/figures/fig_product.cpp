@@ -158,10 +158,7 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
   right.polylines.push_back(polyline(tangent_ellipse(mode, sigma), palette::white, 3.0f, true, true));
   right.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels = {std::move(left), std::move(right)};
-  fig.numbers = numbers_header(config, caption);
+  Figure fig = make_figure(config, {std::move(left), std::move(right)}, caption);
   json::Value gaussians;
   for (const Gaussian<S2>& g : f.gaussians) gaussians.push_back(to_json(g));
   fig.numbers.set("gaussians", std::move(gaussians));

@@ -73,11 +73,9 @@ Figure build_fig4a(const json::Value& config) {
   scene.labels.push_back(label("N(mu, Sigma)", f.local.mean(), 24.0f, palette::gray));
   scene.labels.push_back(label("A applied", rotated.mean(), 24.0f, palette::blue));
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "Task parameters on S^2: the rotation A in T_e (gray: the "
-                                       "Gaussian, blue: rotated by A).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Task parameters on S^2: the rotation A in T_e (gray: the "
+                           "Gaussian, blue: rotated by A).");
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   for (auto& [k, v] : n.as_object()) fig.numbers.set(k, v);
@@ -102,11 +100,9 @@ Figure build_fig4b(const json::Value& config) {
   scene.labels.push_back(label("b", f.b, 28.0f));
   scene.labels.push_back(label("N(mu_A,b, Sigma_A,b)", moved.mean(), 24.0f, palette::red));
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "Task parameters on S^2: the result of (a) moved to b, "
-                                       "the covariance transported from b to mu_A,b (eqs. 26-27).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Task parameters on S^2: the result of (a) moved to b, "
+                           "the covariance transported from b to mu_A,b (eqs. 26-27).");
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   n.set("moved_gaussian", to_json(moved));

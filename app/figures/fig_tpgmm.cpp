@@ -118,9 +118,7 @@ json::Value frame_numbers(const TaskParameters<Manifold>& f) {
 }
 
 Figure start(const json::Value& config, const std::string& caption) {
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.numbers = numbers_header(config, caption);
+  Figure fig = make_figure(config, std::vector<render::Scene>{}, caption);
   fig.numbers.set("manifold", Manifold::name() + " (t, x, y, z); tangent (dt, v1, v2)");
   return fig;
 }

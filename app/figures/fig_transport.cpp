@@ -58,11 +58,9 @@ Figure build_fig2a(const json::Value& config) {
     entry.set("transport_from_e", to_json(S2::transport(e, g)));
     points.push_back(std::move(entry));
   }
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "Tangent bases R_e^g B2 (red: first, green: second basis "
-                                       "vector) aligned with respect to e along geodesics from e.");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Tangent bases R_e^g B2 (red: first, green: second basis "
+                           "vector) aligned with respect to e along geodesics from e.");
   fig.numbers.set("basis_at_e", to_json(S2::tangent_basis(e)));
   fig.numbers.set("points", std::move(points));
   return fig;
@@ -98,12 +96,10 @@ Figure build_fig2b(const json::Value& config) {
   scene.labels.push_back(label("A||_g^h(p)", h + bh * moved, 26.0f, palette::orange));
   scene.labels.push_back(label("p, same coordinates", h + bh * v, 22.0f, palette::gray));
 
-  Figure fig;
-  fig.name = config["figure"].string();
-  fig.panels.push_back(std::move(scene));
-  fig.numbers = numbers_header(config, "Misalignment of the bases of T_g and T_h (same coordinates "
-                                       "p in gray) and the parallel transport compensating it "
-                                       "(orange).");
+  Figure fig = make_figure(config, std::move(scene),
+                           "Misalignment of the bases of T_g and T_h (same coordinates "
+                           "p in gray) and the parallel transport compensating it "
+                           "(orange).");
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("basis_at_g", to_json(bg));

@@ -44,4 +44,19 @@ json::Value numbers_header(const json::Value& config, const std::string& caption
   return out;
 }
 
+Figure make_figure(const json::Value& config, std::vector<render::Scene> panels,
+                   const std::string& caption) {
+  Figure fig;
+  fig.name = config["figure"].string();
+  fig.panels = std::move(panels);
+  fig.numbers = numbers_header(config, caption);
+  return fig;
+}
+
+Figure make_figure(const json::Value& config, render::Scene panel, const std::string& caption) {
+  std::vector<render::Scene> panels;
+  panels.push_back(std::move(panel));
+  return make_figure(config, std::move(panels), caption);
+}
+
 }  // namespace riemlab::figures

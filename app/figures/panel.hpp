@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "app/figures/figure.hpp"
 #include "engine/io/json.hpp"
 #include "render/scene.hpp"
 
@@ -28,5 +29,11 @@ render::Camera frame_points(const std::vector<Eigen::Vector3d>& points);
 
 // {"figure": name, "caption": ..., "configuration": the parameters it was built from}.
 json::Value numbers_header(const json::Value& config, const std::string& caption);
+
+// A figure named config["figure"], drawn as `panels` (left to right), whose numbers start with
+// numbers_header(config, caption); the builder adds what its picture shows.
+Figure make_figure(const json::Value& config, std::vector<render::Scene> panels,
+                   const std::string& caption);
+Figure make_figure(const json::Value& config, render::Scene panel, const std::string& caption);
 
 }  // namespace riemlab::figures

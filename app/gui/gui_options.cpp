@@ -1,23 +1,10 @@
 #include "app/gui/gui_options.hpp"
 
-#include <charconv>
-#include <stdexcept>
 #include <string>
 
+#include "app/cli/arguments.hpp"
+
 namespace riemlab::gui {
-namespace {
-
-int parse_positive(std::string_view text, std::string_view what) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value <= 0) {
-    throw std::invalid_argument(std::string(what) + " must be a positive integer, got '" +
-                                std::string(text) + "'");
-  }
-  return value;
-}
-
-}  // namespace
 
 const char* gui_usage() {
   return "usage: riemlab gui [--scene FILE] [--size WxH]\n"
@@ -30,7 +17,7 @@ const char* gui_usage() {
          "or write the figures offscreen with `riemlab figures`.\n"
          "\n"
          "  --scene FILE           a scene file (assets/figures/*.json); default: the product heatmap\n"
-         "  --size WxH             window size in pixels (default 1280x800)\n"
+         "  --size WxH             window size in pixels, 64 to 8192 a side (default 1280x800)\n"
          "  --frames N             draw N frames, then exit (with the files below written)\n"
          "  --events FILE          replay a JSON list of input events (docs/gui.md)\n"
          "  --record-events FILE   write the live input as such a list when the window closes\n"
@@ -41,30 +28,21 @@ const char* gui_usage() {
          "  --report-frame-times   print the mean, p95 and max frame time at exit\n";
 }
 
-GuiOptions parse_gui_options(app::Args args) {
+GuiOptions parse_gui_options(app::Args all) {
   GuiOptions options;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view arg = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) {
-        throw std::invalid_argument("option " + std::string(arg) + " needs a value");
-      }
-      return std::string(args[++i]);
-    };
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view arg = args.next();
+    const auto value = [&]() { return std::string(args.value()); };
     if (arg == "--help" || arg == "-h") {
       options.help = true;
     } else if (arg == "--scene") {
       options.scene = value();
     } else if (arg == "--size") {
-      const std::string size = value();
-      const std::size_t x = size.find('x');
-      if (x == std::string::npos) {
-        throw std::invalid_argument("--size must be WxH (e.g. 1280x800), got '" + size + "'");
-      }
-      options.width = parse_positive(std::string_view(size).substr(0, x), "--size width");
-      options.height = parse_positive(std::string_view(size).substr(x + 1), "--size height");
+      const cli::Size size = cli::parse_size(arg, args.value(), 64, 8192);
+      options.width = size.width;
+      options.height = size.height;
     } else if (arg == "--frames") {
-      options.frames = parse_positive(value(), "--frames");
+      options.frames = cli::parse_integer(arg, args.value(), 1, 10'000'000);
     } else if (arg == "--events") {
       options.events = value();
     } else if (arg == "--record-events") {
@@ -80,7 +58,7 @@ GuiOptions parse_gui_options(app::Args args) {
     } else if (arg == "--report-frame-times") {
       options.report_frame_times = true;
     } else {
-      throw std::invalid_argument("unknown argument '" + std::string(arg) + "' (riemlab gui --help)");
+      throw cli::unknown_argument(arg);
     }
   }
   return options;

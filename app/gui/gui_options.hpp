@@ -22,7 +22,7 @@ struct GuiOptions {
   bool help = false;
 };
 
-// Throws std::invalid_argument naming the bad argument.
+// Throws cli::UsageError (app/cli/arguments.hpp) naming the bad argument and its value.
 GuiOptions parse_gui_options(app::Args args);
 
 const char* gui_usage();

@@ -10,7 +10,9 @@ std::string JsonPath::text() const {
     if (const std::string* key = std::get_if<std::string>(&step)) {
       out += (out.empty() ? "" : ".") + *key;
     } else {
-      out += "[" + std::to_string(std::get<std::size_t>(step)) + "]";
+      out += '[';  // (appending in steps: GCC 12 warns -Wrestrict on "[" + to_string)
+      out += std::to_string(std::get<std::size_t>(step));
+      out += ']';
     }
   }
   return out;

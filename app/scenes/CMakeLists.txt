@@ -1,6 +1,7 @@
 # Scene files (JSON) -> render::Scene, with the engine for the geometry and the heatmap's field.
 add_library(riemlab_scenes STATIC
   camera_json.cpp
+  chart_json.cpp
   json_fields.cpp
   scene_file.cpp
   sphere_curves.cpp

@@ -139,7 +139,7 @@ TEST_CASE("fig3a: the hottest pixel of the true heatmap is at the product's mode
   }
 }
 
-TEST_CASE("fig3b: several modes and a saddle; Gauss-Newton reaches each from some start", "[figures]") {
+TEST_CASE("fig3b: several modes and a saddle, and Gauss-Newton reaches each from some start", "[figures]") {
   const Rendered& r = rendered("fig3b");
   const json::Value& starts = r.figure.numbers["gauss_newton_starts"];
   std::vector<Eigen::Vector3d> modes, saddles;

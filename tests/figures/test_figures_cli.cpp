@@ -4,31 +4,21 @@
 // separate process (its path comes from the build: RIEMLAB_BINARY).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/figures/figure_config.hpp"
+#include "tests/support/process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using riemlab::test::ProcessRun;
+using riemlab::test::read_text;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("riemlab_figures_cli_" + name + "_" +
@@ -38,25 +28,15 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-Run run(const std::string& arguments, const fs::path& dir) {
-  const std::string command = std::string(RIEMLAB_BINARY) + " figures " + arguments + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "stdout");
-  r.err = slurp(dir / "stderr");
-  return r;
+ProcessRun run(const std::string& arguments) {
+  return riemlab::test::run_process(std::string(RIEMLAB_BINARY) + " figures " + arguments);
 }
 
-// Files in `dir` other than the captured stdout/stderr.
+// The names of the files in `dir`.
 std::vector<std::string> written(const fs::path& dir) {
   std::vector<std::string> names;
   if (!fs::exists(dir)) return names;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n != "stdout" && n != "stderr") names.push_back(n);
-  }
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
   return names;
 }
 
@@ -64,7 +44,7 @@ std::vector<std::string> written(const fs::path& dir) {
 
 TEST_CASE("figures: a good run writes NAME.png and NAME.json and nothing else", "[figures][cli]") {
   const fs::path dir = scratch("good");
-  const Run r = run("--only fig1b --size 96x96 --out " + (dir / "out").string(), dir);
+  const ProcessRun r = run("--only fig1b --size 96x96 --out " + (dir / "out").string());
   INFO(r.err);
   CHECK(r.exit_code == 0);
   std::vector<std::string> files = written(dir / "out");
@@ -76,7 +56,7 @@ TEST_CASE("figures: a good run writes NAME.png and NAME.json and nothing else", 
 
 TEST_CASE("figures: an unknown figure name", "[figures][cli]") {
   const fs::path dir = scratch("unknown");
-  const Run r = run("--only fig1a fig42 --out " + (dir / "out").string(), dir);
+  const ProcessRun r = run("--only fig1a fig42 --out " + (dir / "out").string());
   CHECK(r.exit_code != 0);
   CHECK(r.err.find("unknown figure 'fig42'") != std::string::npos);
   CHECK(r.err.find("fig1a") != std::string::npos);  // the known names are listed
@@ -87,20 +67,20 @@ TEST_CASE("figures: an unknown figure name", "[figures][cli]") {
 TEST_CASE("figures: an output folder that cannot be written", "[figures][cli]") {
   const fs::path dir = scratch("unwritable");
   SECTION("a folder that cannot be created") {
-    const Run r = run("--only fig1b --size 64x64 --out /proc/forbidden/figures", dir);
+    const ProcessRun r = run("--only fig1b --size 64x64 --out /proc/forbidden/figures");
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("/proc/forbidden/figures") != std::string::npos);
   }
   SECTION("a path that is a file") {
     std::ofstream(dir / "a_file") << "not a folder";
-    const Run r = run("--only fig1b --size 64x64 --out " + (dir / "a_file").string(), dir);
+    const ProcessRun r = run("--only fig1b --size 64x64 --out " + (dir / "a_file").string());
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("is not a folder") != std::string::npos);
-    CHECK(slurp(dir / "a_file") == "not a folder");
+    CHECK(read_text(dir / "a_file") == "not a folder");
   }
   SECTION("a final name that cannot be replaced: no half-written pair is left") {
     fs::create_directories(dir / "out" / "fig1b.png");  // a folder where the PNG should go
-    const Run r = run("--only fig1b --size 64x64 --out " + (dir / "out").string(), dir);
+    const ProcessRun r = run("--only fig1b --size 64x64 --out " + (dir / "out").string());
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("fig1b") != std::string::npos);
     CHECK(written(dir / "out") == std::vector<std::string>{"fig1b.png"});  // only the folder
@@ -120,18 +100,18 @@ TEST_CASE("figures: a malformed scene file", "[figures][cli]") {
 
   SECTION("not JSON") {
     std::ofstream(scenes / "fig3a.json") << "{\"kind\": \"figure\",\n \"figure\": \"fig3a\",, }";
-    const Run r = run(args, dir);
+    const ProcessRun r = run(args);
     CHECK(r.exit_code != 0);
     // file:line:column of the error
     CHECK(r.err.find((scenes / "fig3a.json").string() + ":2:") != std::string::npos);
   }
   SECTION("a covariance that is not positive definite") {
-    std::string text = slurp(scenes / "fig3a.json");
+    std::string text = read_text(scenes / "fig3a.json");
     const std::string from = "[[0.12, 0.04], [0.04, 0.06]]";
     REQUIRE(text.find(from) != std::string::npos);
     text.replace(text.find(from), from.size(), "[[0.12, 0.5], [0.5, 0.06]]");
     std::ofstream(scenes / "fig3a.json") << text;
-    const Run r = run(args, dir);
+    const ProcessRun r = run(args);
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("fig3a.json") != std::string::npos);
     CHECK(r.err.find("gaussians[0].covariance") != std::string::npos);
@@ -139,13 +119,13 @@ TEST_CASE("figures: a malformed scene file", "[figures][cli]") {
   }
   SECTION("a missing parameter") {
     std::ofstream(scenes / "fig3a.json") << R"({"kind": "figure", "figure": "fig3a", "parameters": {}})";
-    const Run r = run(args, dir);
+    const ProcessRun r = run(args);
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("missing key 'gaussians'") != std::string::npos);
   }
   SECTION("a scene file of another figure") {
     fs::copy_file(scenes / "fig1b.json", scenes / "fig3a.json", fs::copy_options::overwrite_existing);
-    const Run r = run(args, dir);
+    const ProcessRun r = run(args);
     CHECK(r.exit_code != 0);
     CHECK(r.err.find("expected 'fig3a'") != std::string::npos);
   }
@@ -155,10 +135,9 @@ TEST_CASE("figures: a malformed scene file", "[figures][cli]") {
 }
 
 TEST_CASE("figures: bad arguments", "[figures][cli]") {
-  const fs::path dir = scratch("arguments");
-  CHECK(run("--size 10x", dir).exit_code == 2);
-  CHECK(run("--size 10x", dir).err.find("--size expects WxH") != std::string::npos);
-  CHECK(run("--bogus", dir).err.find("unknown argument '--bogus'") != std::string::npos);
-  CHECK(run("--only", dir).exit_code == 2);
-  fs::remove_all(dir);
+  const ProcessRun size = run("--size 10x");
+  CHECK(size.exit_code == 2);
+  CHECK(size.err.find("--size: expected WxH with sides in [32, 8192]") != std::string::npos);
+  CHECK(run("--bogus").err.find("unknown argument '--bogus'") != std::string::npos);
+  CHECK(run("--only").exit_code == 2);
 }

@@ -11,6 +11,24 @@ riemlab_add_test(test_gui_parts
   test_figure_model.cpp
   LIBS riemlab_gui)
 
-riemlab_add_test(test_gui_window test_gui_window.cpp LIBS riemlab_gui)
+# Under the sanitizers: Mesa's GLX driver (swrast_dri.so, from libgl1-mesa-dri) is dlclose'd when
+# GLFW terminates, while blocks it allocated are still pointed to from its globals. LeakSanitizer
+# then no longer sees those globals and reports the blocks as leaks in "<unknown module>", which
+# GCC 12's LeakSanitizer cannot suppress. Preloading the driver keeps it mapped until exit: the
+# blocks stay reachable, nothing is reported and nothing needs suppressing. (make sanitize passes
+# verify_asan_link_order=0, which a preload before libasan needs.)
+set(gui_window_environment "")
+if(RIEMLAB_SANITIZE)
+  find_file(RIEMLAB_MESA_GLX_DRIVER swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(RIEMLAB_MESA_GLX_DRIVER)
+    set(gui_window_environment "LD_PRELOAD=${RIEMLAB_MESA_GLX_DRIVER}")
+  else()
+    message(WARNING "swrast_dri.so not found: under the sanitizers, test_gui_window will report "
+                    "Mesa's allocations as leaks in <unknown module>")
+  endif()
+endif()
+riemlab_add_test(test_gui_window test_gui_window.cpp LIBS riemlab_gui
+                 ENVIRONMENT "${gui_window_environment}")
 target_compile_definitions(test_gui_window PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(test_gui_window riemlab)

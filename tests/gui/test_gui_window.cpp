@@ -12,11 +12,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "app/scenes/camera_json.hpp"
 #include "engine/io/json.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/reference.hpp"
 
 using namespace riemlab;
@@ -35,15 +35,11 @@ struct Run {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+// Runs `command`; its output is also kept in `log` for a look after a failure.
 Run run(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " > " + quoted(log.string()) + " 2>&1").c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.output = s.str();
-  return r;
+  const test::ProcessRun p = test::run_process(command + " 2>&1");
+  std::ofstream(log) << p.out;
+  return {p.exit_code, p.out};
 }
 
 fs::path work_dir(const std::string& name) {

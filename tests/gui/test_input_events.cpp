@@ -87,7 +87,8 @@ TEST_CASE("the gui command line", "[gui][options]") {
   const std::vector<std::string_view> bad_size = {"--size", "800"};
   CHECK_THROWS_WITH(parse_gui_options(bad_size), Catch::Contains("WxH"));
   const std::vector<std::string_view> bad_frames = {"--frames", "0"};
-  CHECK_THROWS_WITH(parse_gui_options(bad_frames), Catch::Contains("positive integer"));
+  CHECK_THROWS_WITH(parse_gui_options(bad_frames),
+                    Catch::Contains("--frames: expected an integer in [1, 10000000], got '0'"));
   const std::vector<std::string_view> unknown = {"--fast"};
   CHECK_THROWS_WITH(parse_gui_options(unknown), Catch::Contains("unknown argument '--fast'"));
   const std::vector<std::string_view> missing = {"--scene"};

@@ -169,7 +169,7 @@ TEST_CASE("EM with shrinkage on curve-like R1 x S2 data: a decreasing step is re
   CHECK(fit.gmm.average_log_likelihood(data) == Approx(l.back()).epsilon(1e-14));
 }
 
-TEST_CASE("init_time_based: equal-width bins along t; the closed last bin holds t_max") {
+TEST_CASE("init_time_based: equal-width bins along t, and the closed last bin holds t_max") {
   std::vector<R1S2::Point> x;
   for (int n = 0; n <= 6; ++n) {  // t = 0, 1, ..., 6: bins [0,2) [2,4) [4,6]
     R1S2::Point p;

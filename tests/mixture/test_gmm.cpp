@@ -72,7 +72,7 @@ std::vector<S2::Point> three_clusters_on_s2(std::mt19937& rng) {
   return x;
 }
 
-TEST_CASE("kmeans on S2 separates three clusters; the GMM it initialises has their sizes as priors") {
+TEST_CASE("kmeans on S2 separates three clusters, and the GMM it initialises has their sizes as priors") {
   std::mt19937 rng(7);
   const auto x = three_clusters_on_s2(rng);
   const KMeansResult<S2> r = kmeans<S2>(x, 3, rng);

@@ -96,7 +96,7 @@ TEST_CASE("GMR on R1 x S2: far outside the data the answer is finite (log-sum-ex
   }
 }
 
-TEST_CASE("GMR: the batch call equals one call per input; marginal_below = 0 conditions every component") {
+TEST_CASE("GMR: the batch call equals one call per input, and marginal_below = 0 conditions every component") {
   const Gmm<R1S2> g = curve_gmm();
   const Gmr<R1S2, 0> gmr(g);
   std::vector<R1::Point> ts;
@@ -116,7 +116,7 @@ TEST_CASE("GMR: the batch call equals one call per input; marginal_below = 0 con
   CHECK_THAT(dense(r.gaussian.covariance()), IsNear(c.gaussian.covariance(), 1e-14));
 }
 
-TEST_CASE("GMR with an S2 input: a non-unit input is a DomainError; bad options are rejected") {
+TEST_CASE("GMR with an S2 input: a non-unit input is a DomainError, bad options are rejected") {
   using S2R1 = Product<S2, R1>;
   S2R1::Point m;
   m << S2::origin(), 0.0;

@@ -37,7 +37,7 @@ TEST_CASE("Task parameters on R^3: A mu + b and A Sigma A^T (the Euclidean case 
   CHECK_THAT(dense(frame.to_local(frame.to_global(R3::Point(1, 2, -1)))), IsNear(R3::Point(1, 2, -1), 1e-15));
 }
 
-TEST_CASE("Task parameters on R1 x S2: to_local inverts to_global; identity at e changes nothing") {
+TEST_CASE("Task parameters on R1 x S2: to_local inverts to_global, and the identity at e changes nothing") {
   R1S2::Point b;
   b << 0.0, S2::exp_e(S2::Tangent(0.7, -0.4));
   const TaskParameters<R1S2> frame(rotation_in_tangent_plane(0.9), b);

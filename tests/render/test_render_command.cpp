@@ -67,7 +67,7 @@ TEST_CASE("riemlab render refuses bad arguments and malformed scene files") {
   CHECK_THROWS_WITH(run_command({}), Contains("no scene file"));
   CHECK_THROWS_WITH(run_command({"x.json"}), Contains("no output"));
   CHECK_THROWS_WITH(run_command({"x.json", "-o", out, "--size", "12y4"}), Contains("--size"));
-  CHECK_THROWS_WITH(run_command({"x.json", "-o", out, "--frobnicate"}), Contains("unknown option"));
+  CHECK_THROWS_WITH(run_command({"x.json", "-o", out, "--frobnicate"}), Contains("unknown argument '--frobnicate'"));
   CHECK(run_command({"--help"}) == 0);
 
   const auto bad = (dir / "riemlab_cli_test_bad.json").string();

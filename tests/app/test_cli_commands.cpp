@@ -1,0 +1,68 @@
+// Every `riemlab` subcommand, run as a separate process on a command-line mistake: exit code 2,
+// and on stderr the subcommand, the option, the value and where the options are listed. A mistake
+// is caught before anything runs (no display, no OpenGL, no file written).
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "tests/support/process.hpp"
+
+namespace {
+
+using riemlab::test::ProcessRun;
+
+ProcessRun run_riemlab(const std::string& arguments) {
+  return riemlab::test::run_process(std::string(RIEMLAB_BINARY) + " " + arguments);
+}
+
+void check_usage_error(const std::string& arguments, const std::string& message) {
+  INFO("riemlab " << arguments);
+  const ProcessRun r = run_riemlab(arguments);
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(message) != std::string::npos);
+  const std::string command = arguments.substr(0, arguments.find(' '));
+  CHECK(r.err.find("riemlab " + command + ": ") == 0);
+  CHECK(r.err.find("riemlab " + command + " --help lists the options") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("each subcommand: a bad number, a bad size, a missing value, an unknown option",
+          "[cli]") {
+  check_usage_error("crossval --threads 0", "--threads: expected an integer in [1, 256], got '0'");
+  check_usage_error("crossval --threads two", "got 'two'");
+  check_usage_error("crossval --data", "--data needs a value");
+  check_usage_error("crossval --fast", "unknown argument '--fast'");
+
+  check_usage_error("bimanual-data --seed -1", "--seed: expected an integer in [0, 18446744073709551615], got '-1'");
+  check_usage_error("bimanual-data --samples 1", "--samples: expected an integer in [2, 100000], got '1'");
+  check_usage_error("bimanual-data --per-location 3.5", "got '3.5'");
+
+  check_usage_error("render x.json -o x.png --size 0x10", "--size: expected WxH with sides in [1, 8192]");
+  check_usage_error("render x.json -o x.png --bench many", "--bench: expected an integer in [0, 100000], got 'many'");
+  check_usage_error("render x.json", "no output given (-o OUT.png)");
+  check_usage_error("render -o x.png", "no scene file given");
+  check_usage_error("render a.json b.json -o x.png", "more than one scene file given ('a.json', 'b.json')");
+
+  check_usage_error("figures --size 1024", "--size: expected WxH with sides in [32, 8192] (e.g. 1024x768), got '1024'");
+  check_usage_error("figures --only", "--only needs at least one figure name");
+  check_usage_error("figures --only fig99", "unknown figure 'fig99' (known: fig1a, ");
+
+  check_usage_error("gui --size 1280", "--size: expected WxH with sides in [64, 8192]");
+  check_usage_error("gui --frames -5", "--frames: expected an integer in [1, 10000000], got '-5'");
+  check_usage_error("gui --scene", "--scene needs a value");
+}
+
+TEST_CASE("help is not a mistake, an unknown subcommand is", "[cli]") {
+  for (const char* command : {"crossval", "bimanual-data", "render", "figures", "gui"}) {
+    INFO(command);
+    const ProcessRun r = run_riemlab(std::string(command) + " --help");
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find("usage: riemlab " + std::string(command)) == 0);
+    CHECK(r.err.empty());
+  }
+  const ProcessRun r = run_riemlab("frobnicate");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("unknown command 'frobnicate'") != std::string::npos);
+}
