@@ -9,6 +9,7 @@
 #include "app/gui/display_settings.hpp"
 #include "app/gui/figure_model.hpp"
 #include "engine/gaussian/product.hpp"
+#include "tests/gui/conditioned_curve.hpp"
 #include "tests/support/reference.hpp"
 
 using namespace riemlab;
@@ -133,13 +134,7 @@ TEST_CASE("the conditioning figure's transport switch changes the conditioned cu
   const json::Value without = model.numbers()["explorer_conditioning"];
   CHECK_FALSE(without["parallel_transport"].as_bool());
   REQUIRE(with["curve"].size() == without["curve"].size());
-  double largest = 0.0;
-  for (std::size_t i = 0; i < with["curve"].size(); ++i) {
-    if (!with["curve"].at(i).contains("mean") || !without["curve"].at(i).contains("mean")) continue;
-    largest = std::max(largest, (test::vec<3>(with["curve"].at(i)["mean"]) -
-                                 test::vec<3>(without["curve"].at(i)["mean"])).norm());
-  }
-  CHECK(largest > 1e-3);
+  CHECK(test::largest_mean_gap(with["curve"], without["curve"]) > 1e-3);
   // With transport, the curve matches the figure's own yellow means.
   const json::Value figure_means = model.numbers()["with_transport"]["means"];
   for (std::size_t i = 0; i < figure_means.size(); ++i) {

@@ -17,6 +17,7 @@
 #include "app/scenes/camera_json.hpp"
 #include "engine/io/json.hpp"
 #include "tests/support/process.hpp"
+#include "tests/gui/conditioned_curve.hpp"
 #include "tests/support/reference.hpp"
 
 using namespace riemlab;
@@ -267,13 +268,7 @@ TEST_CASE("toggling parallel transport changes the conditioned curve", "[gui][wi
   CHECK(with["parallel_transport"].as_bool());
   CHECK_FALSE(without["parallel_transport"].as_bool());
   REQUIRE(with["curve"].size() == without["curve"].size());
-  double largest = 0.0;
-  for (std::size_t i = 0; i < with["curve"].size(); ++i) {
-    if (!with["curve"].at(i).contains("mean") || !without["curve"].at(i).contains("mean")) continue;
-    largest = std::max(largest, (test::vec<3>(with["curve"].at(i)["mean"]) -
-                                 test::vec<3>(without["curve"].at(i)["mean"])).norm());
-  }
-  CHECK(largest > 1e-3);
+  CHECK(test::largest_mean_gap(with["curve"], without["curve"]) > 1e-3);
   // And the picture changed with it.
   const Picture a = read_png(dir / "with.png"), b = read_png(dir / "without.png");
   REQUIRE(a.rgb.size() == b.rgb.size());
