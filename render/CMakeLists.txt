@@ -42,6 +42,7 @@ add_library(riemlab_render STATIC
   gl_context.cpp
   gl_functions.cpp
   image.cpp
+  label_layout.cpp
   offscreen_target.cpp
   osmesa_api.cpp
   osmesa_context.cpp
@@ -49,6 +50,8 @@ add_library(riemlab_render STATIC
   flat_batch.cpp
   renderer.cpp
   shader.cpp
+  svg_writer.cpp
+  text_metrics.cpp
   ${RIEMLAB_EMBEDDED_SHADERS}
 )
 target_include_directories(riemlab_render PUBLIC ${PROJECT_SOURCE_DIR})

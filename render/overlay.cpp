@@ -6,20 +6,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 
 #include "render/colormap.hpp"
+#include "render/label_layout.hpp"
+#include "render/text_metrics.hpp"
 
 namespace riemlab::render {
 namespace {
 
 constexpr float kFontSizes[3] = {16.0f, 24.0f, 36.0f};
-// Basic Latin + Latin-1, Greek, general punctuation, super- and subscripts, arrows, math operators.
-constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F,
-                                    0x2190, 0x21FF, 0x2200, 0x22FF, 0};
-constexpr const char* kFontFiles[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                                      "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf"};
+// The font file and its code points are shared with the layout's metrics (text_metrics.hpp).
+static_assert(sizeof(ImWchar) == sizeof(kGlyphRanges[0]), "ImWchar is 16 bits in Debian's ImGui");
 
 ImU32 to_u32(const Color& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3])); }
 ImU32 to_u32(const Eigen::Vector3f& c) { return to_u32(Color(c[0], c[1], c[2], 1.0f)); }
@@ -60,16 +58,11 @@ Overlay::Overlay(const GlFunctions& gl) : gl_(gl) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.LogFilename = nullptr;
-    const char* font_file = nullptr;
-    for (const char* f : kFontFiles) {
-      if (std::filesystem::exists(f)) {
-        font_file = f;
-        break;
-      }
-    }
+    const std::string& font_file = overlay_font_file();
     for (int i = 0; i < 3; ++i) {
-      if (font_file != nullptr) {
-        fonts_[i] = io.Fonts->AddFontFromFileTTF(font_file, kFontSizes[i], nullptr, kGlyphRanges);
+      if (!font_file.empty()) {
+        fonts_[i] = io.Fonts->AddFontFromFileTTF(font_file.c_str(), kFontSizes[i], nullptr,
+                                                 reinterpret_cast<const ImWchar*>(kGlyphRanges));
       } else {
         ImFontConfig config;
         config.SizePixels = kFontSizes[i];
@@ -130,30 +123,35 @@ void Overlay::draw(const Scene& scene, const Camera& camera, const Viewport& vie
   if (scene.sphere.visible && scene.sphere.heatmap && scene.sphere.heatmap->colorbar) {
     draw_colorbar(list, *scene.sphere.heatmap, viewport);
   }
-  for (const Label& label : scene.labels) draw_label(list, scene, label, camera, viewport);
+  const std::vector<PlacedLabel> placed = layout_labels(scene, camera, viewport);
+  for (std::size_t i = 0; i < scene.labels.size(); ++i) draw_label(list, scene.labels[i], placed[i]);
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-void Overlay::draw_label(ImDrawList& list, const Scene& scene, const Label& label,
-                         const Camera& camera, const Viewport& viewport) const {
-  Eigen::Vector2d at = label.pixel.cast<double>();
-  if (label.anchor_world) {
-    const Eigen::Vector3d p = label.anchor_world->cast<double>();
-    const auto pixel = camera.project(p, viewport);
-    if (!pixel) return;
-    const bool opaque_sphere = scene.sphere.visible && scene.sphere.color.w() >= 0.99f;
-    if (label.hide_behind_sphere && opaque_sphere) {
-      const Eigen::Vector3d eye = camera.eye();
-      const Ray ray = camera.orthographic ? Ray{p - 100.0 * camera.forward(), camera.forward()}
-                                          : Ray{eye, (p - eye).normalized()};
-      const auto hit = intersect_sphere(ray);
-      if (hit && (*hit - ray.origin).norm() < (p - ray.origin).norm() - 1e-3) return;
-    }
-    at = *pixel;
+void Overlay::draw_label(ImDrawList& list, const Label& label, const PlacedLabel& placed) const {
+  if (!placed.shown) return;
+  if (placed.leader) {
+    Color thin = label.color;
+    thin.w() *= 0.7f;
+    list.AddLine(ImVec2(placed.leader->first.x(), placed.leader->first.y()),
+                 ImVec2(placed.leader->second.x(), placed.leader->second.y()), to_u32(thin),
+                 std::max(1.0f, 0.06f * label.size));
   }
-  text(list, label.size, static_cast<float>(at.x()) + label.offset.x(),
-       static_cast<float>(at.y()) + label.offset.y(), label.color, label.text.c_str(), 0.0f, 1.0f);
+  // The runs (main line, sub- and superscripts) where the layout put them, over their halo.
+  if (label.halo.w() > 0.0f) {
+    const float d = std::max(1.0f, 0.07f * label.size);
+    for (int k = 0; k < 8; ++k) {
+      const float a = 0.25f * 3.14159265f * static_cast<float>(k);
+      for (const PlacedRun& run : placed.text.runs)
+        text(list, run.size, placed.origin.x() + run.x + d * std::cos(a), placed.origin.y() + run.y + d * std::sin(a),
+             label.halo, run.text.c_str(), 0.0f, 0.0f);
+    }
+  }
+  for (const PlacedRun& run : placed.text.runs) {
+    text(list, run.size, placed.origin.x() + run.x, placed.origin.y() + run.y, label.color,
+         run.text.c_str(), 0.0f, 0.0f);
+  }
 }
 
 void Overlay::draw_colorbar(ImDrawList& list, const Heatmap& heatmap,

@@ -6,6 +6,7 @@
 
 #include "render/camera.hpp"
 #include "render/gl_functions.hpp"
+#include "render/label_layout.hpp"
 #include "render/scene.hpp"
 
 struct ImGuiContext;
@@ -28,8 +29,7 @@ class Overlay {
 
  private:
   ImFont* font_for(float size) const;
-  void draw_label(ImDrawList& list, const Scene& scene, const Label& label, const Camera& camera,
-                  const Viewport& viewport) const;
+  void draw_label(ImDrawList& list, const Label& label, const PlacedLabel& placed) const;
   void draw_colorbar(ImDrawList& list, const Heatmap& heatmap, const Viewport& viewport) const;
   void draw_chart(ImDrawList& list, const Chart& chart) const;
   void draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& matrix) const;

@@ -119,7 +119,14 @@ struct Ellipsoid {
 
 // ---- 2-D overlay (drawn with Dear ImGui's draw lists, in both contexts) ----
 
-// Text at a 3-D point (projected) or at a pixel position.
+// How a label finds its place. fixed: the text's bottom-left corner (of its main line) is at
+// anchor + offset. automatic (world-anchored labels only): the overlay places the text next to its
+// anchor where it covers no other label, marker or line, if there is such a place nearby, with a
+// thin leader line when it had to go further (render/label_layout.hpp); offset is ignored.
+enum class LabelPlacement { fixed, automatic };
+
+// Text at a 3-D point (projected) or at a pixel position. The text is UTF-8 and may write
+// subscripts and superscripts as in TeX: "μ_{A,b}", "A∥_g^h(p)" (render/text_metrics.hpp).
 struct Label {
   std::string text;
   std::optional<Eigen::Vector3f> anchor_world;  // if set, the label follows this point
@@ -128,6 +135,9 @@ struct Label {
   Color color = rgba(0.05f, 0.05f, 0.05f);
   float size = 18.0f;         // font height in pixels
   bool hide_behind_sphere = true;  // world-anchored labels hidden when the opaque sphere covers them
+  LabelPlacement placement = LabelPlacement::fixed;
+  Color halo = rgba(1.0f, 1.0f, 1.0f, 0.0f);  // an outline around the glyphs (alpha 0: none), for
+                                              // text over a heatmap
 };
 
 struct ChartLine {

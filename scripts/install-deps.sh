@@ -9,6 +9,7 @@ packages=(
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   catch2 libbenchmark-dev              # tests, benchmarks
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)
+  fonts-dejavu-core                    # the figures' font (Greek, sub- and superscripts, maths)
 )
 
 missing=()

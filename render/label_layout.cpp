@@ -1,0 +1,312 @@
+#include "render/label_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace riemlab::render {
+namespace {
+
+using Box = Eigen::AlignedBox2f;
+using Vec2 = Eigen::Vector2f;
+
+// The candidates: 16 directions (the first towards the upper right; y grows downwards) at these
+// distances beyond the anchor's marker, in units of the label's size.
+constexpr int kDirections = 16;
+constexpr float kRings[] = {0.15f, 0.45f, 0.9f, 1.5f, 2.3f, 3.3f, 4.5f, 6.0f};
+constexpr int kRingsWithoutLeader = 2;
+constexpr float kPadding = 0.15f;  // margin kept around a label's box, of its size
+
+// Costs, per unit of covered area in units of the label's size squared.
+constexpr float kLabelWeight = 40.0f;
+constexpr float kMarkerWeight = 20.0f;
+constexpr float kInkWeight = 8.0f;
+constexpr float kColorbarWeight = 20.0f;
+constexpr float kRingPenalty = 0.06f;       // per ring further out
+constexpr float kDirectionPenalty = 0.02f;  // at the direction opposite the preferred one
+
+Box box_of(const Vec2& origin, const TextLayout& t) {
+  return Box(Vec2(origin.x(), origin.y() + t.top), Vec2(origin.x() + t.width, origin.y() + t.bottom));
+}
+
+Box padded(const Box& b, float pad) {
+  return Box(b.min() - Vec2::Constant(pad), b.max() + Vec2::Constant(pad));
+}
+
+// Ink of the lines, as short pieces bucketed on a grid for box queries.
+class InkGrid {
+ public:
+  InkGrid(const std::vector<InkSegment>& segments, const Viewport& viewport)
+      : cell_(std::max(4.0f, static_cast<float>(viewport.height) / 32.0f)),
+        cols_(static_cast<int>(std::ceil(viewport.width / cell_)) + 1),
+        rows_(static_cast<int>(std::ceil(viewport.height / cell_)) + 1),
+        cells_(static_cast<std::size_t>(cols_) * rows_) {
+    for (const InkSegment& s : segments) add(s);
+  }
+  void add(const InkSegment& s) {
+    Piece p{0.5f * (s.a + s.b), s.width, s.width * std::max((s.b - s.a).norm(), 0.5f)};
+    max_width_ = std::max(max_width_, s.width);
+    const int cx = std::clamp(static_cast<int>(p.at.x() / cell_), 0, cols_ - 1);
+    const int cy = std::clamp(static_cast<int>(p.at.y() / cell_), 0, rows_ - 1);
+    cells_[static_cast<std::size_t>(cy) * cols_ + cx].push_back(p);
+  }
+  // The ink area within `pad` of the box (each piece counted where its width reaches).
+  float covered(const Box& box, float pad) const {
+    const float reach = pad + 0.5f * max_width_ + cell_;
+    const int x0 = std::clamp(static_cast<int>((box.min().x() - reach) / cell_), 0, cols_ - 1);
+    const int x1 = std::clamp(static_cast<int>((box.max().x() + reach) / cell_), 0, cols_ - 1);
+    const int y0 = std::clamp(static_cast<int>((box.min().y() - reach) / cell_), 0, rows_ - 1);
+    const int y1 = std::clamp(static_cast<int>((box.max().y() + reach) / cell_), 0, rows_ - 1);
+    float sum = 0.0f;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        for (const Piece& p : cells_[static_cast<std::size_t>(y) * cols_ + x]) {
+          const float r = pad + 0.5f * p.width;
+          if (p.at.x() >= box.min().x() - r && p.at.x() <= box.max().x() + r && p.at.y() >= box.min().y() - r &&
+              p.at.y() <= box.max().y() + r)
+            sum += p.area;
+        }
+    return sum;
+  }
+
+ private:
+  struct Piece {
+    Vec2 at;
+    float width;
+    float area;
+  };
+  float cell_;
+  int cols_, rows_;
+  std::vector<std::vector<Piece>> cells_;
+  float max_width_ = 0.0f;
+};
+
+Vec2 to_vec2(const Eigen::Vector2d& p) { return p.cast<float>(); }
+
+}  // namespace
+
+float overlap_area(const Box& a, const Box& b) {
+  const float w = std::min(a.max().x(), b.max().x()) - std::max(a.min().x(), b.min().x());
+  const float h = std::min(a.max().y(), b.max().y()) - std::max(a.min().y(), b.min().y());
+  return w > 0.0f && h > 0.0f ? w * h : 0.0f;
+}
+
+bool box_meets_disc(const Box& box, const Vec2& c, float r) {
+  const Vec2 nearest = c.cwiseMax(box.min()).cwiseMin(box.max());
+  return (nearest - c).squaredNorm() < r * r;
+}
+
+float distance_box_to_segment(const Box& box, const Vec2& a, const Vec2& b) {
+  // Liang-Barsky: does the segment enter the box?
+  float t0 = 0.0f, t1 = 1.0f;
+  const Vec2 d = b - a;
+  bool inside = true;
+  for (int k = 0; k < 2 && inside; ++k) {
+    const float p[2] = {-d[k], d[k]};
+    const float q[2] = {a[k] - box.min()[k], box.max()[k] - a[k]};
+    for (int j = 0; j < 2; ++j) {
+      if (p[j] == 0.0f) {
+        if (q[j] < 0.0f) inside = false;
+      } else {
+        const float t = q[j] / p[j];
+        if (p[j] < 0.0f) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+      }
+    }
+  }
+  if (inside && t0 <= t1) return 0.0f;
+  const auto point_to_box = [&](const Vec2& p) { return (p.cwiseMax(box.min()).cwiseMin(box.max()) - p).norm(); };
+  const auto point_to_segment = [&](const Vec2& p) {
+    const float len2 = d.squaredNorm();
+    const float t = len2 > 0.0f ? std::clamp((p - a).dot(d) / len2, 0.0f, 1.0f) : 0.0f;
+    return (a + t * d - p).norm();
+  };
+  float best = std::min(point_to_box(a), point_to_box(b));
+  for (const Vec2& corner : {box.min(), box.max(), Vec2(box.min().x(), box.max().y()), Vec2(box.max().x(), box.min().y())})
+    best = std::min(best, point_to_segment(corner));
+  return best;
+}
+
+bool point_visible(const Scene& scene, const Camera& camera, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d eye = camera.eye();
+  if (!camera.orthographic && (p - eye).dot(camera.forward()) <= 0.0) return false;
+  const bool opaque_sphere = scene.sphere.visible && scene.sphere.color.w() >= 0.99f;
+  if (!opaque_sphere) return true;
+  const Ray ray = camera.orthographic ? Ray{p - 100.0 * camera.forward(), camera.forward()}
+                                      : Ray{eye, (p - eye).normalized()};
+  const auto hit = intersect_sphere(ray);
+  return !(hit && (*hit - ray.origin).norm() < (p - ray.origin).norm() - 1e-3);
+}
+
+std::vector<MarkerDisc> visible_markers(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+  std::vector<MarkerDisc> out;
+  for (const Marker& m : scene.markers) {
+    const Eigen::Vector3d p = m.position.cast<double>();
+    if (!point_visible(scene, camera, p)) continue;
+    const auto pixel = camera.project(p, viewport);
+    if (pixel) out.push_back({to_vec2(*pixel), 0.5f * m.size});
+  }
+  return out;
+}
+
+std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                                         float max_length) {
+  std::vector<InkSegment> out;
+  const auto piece = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, float width, bool world_width) {
+    const auto pa = camera.project(a, viewport), pb = camera.project(b, viewport);
+    if (!pa || !pb) return;
+    float w = width;
+    if (world_width) {
+      const auto pw = camera.project(a + static_cast<double>(width) * camera.up(), viewport);
+      w = pw ? static_cast<float>((*pw - *pa).norm()) : width;
+    }
+    const double length = (*pb - *pa).norm();
+    const int n = std::clamp(static_cast<int>(std::ceil(length / max_length)), 1, 4096);
+    bool prev_visible = point_visible(scene, camera, a);
+    Vec2 prev_pixel = to_vec2(*pa);
+    for (int i = 1; i <= n; ++i) {
+      const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(i) / n);
+      const bool visible = point_visible(scene, camera, x);
+      const auto px = camera.project(x, viewport);
+      if (!px) return;
+      if (visible && prev_visible) out.push_back({prev_pixel, to_vec2(*px), w});
+      prev_visible = visible;
+      prev_pixel = to_vec2(*px);
+    }
+  };
+  for (const Polyline& l : scene.polylines) {
+    const std::size_t n = l.points.size();
+    if (n < 2) continue;
+    const bool world = l.width_unit == WidthUnit::world;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      piece(l.points[i].cast<double>(), l.points[i + 1].cast<double>(), l.width, world);
+    if (l.closed && n > 2) piece(l.points[n - 1].cast<double>(), l.points[0].cast<double>(), l.width, world);
+  }
+  for (const Frame& f : scene.frames)
+    for (int k = 0; k < 3; ++k)
+      piece(f.origin.cast<double>(), (f.origin + f.axes.col(k)).cast<double>(), f.width, false);
+  return out;
+}
+
+std::optional<Box> colorbar_box(const Scene& scene, const Viewport& viewport) {
+  if (!(scene.sphere.visible && scene.sphere.heatmap && scene.sphere.heatmap->colorbar)) return std::nullopt;
+  // As Overlay::draw_colorbar lays it out: the bar, its tick values at the right, its title above.
+  const float h = static_cast<float>(viewport.height), w = static_cast<float>(viewport.width);
+  const float font = std::clamp(h / 48.0f, 12.0f, 28.0f);
+  const float bar_w = std::max(12.0f, font * 1.1f);
+  const float x0 = w - font * 4.5f - bar_w;
+  return Box(Vec2(x0 - 3.0f * font, 0.18f * h - 1.8f * font), Vec2(w, 0.82f * h + 0.6f * font));
+}
+
+std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                                       const TextMetrics& metrics) {
+  const std::size_t count = scene.labels.size();
+  std::vector<PlacedLabel> placed(count);
+  std::vector<Vec2> anchors(count, Vec2::Zero());
+  std::vector<bool> automatic(count, false);
+
+  // Anchors, visibility, fixed boxes.
+  for (std::size_t i = 0; i < count; ++i) {
+    const Label& l = scene.labels[i];
+    PlacedLabel& p = placed[i];
+    p.text = layout_text(l.text, l.size, metrics);
+    Vec2 anchor = l.pixel;
+    if (l.anchor_world) {
+      const Eigen::Vector3d world = l.anchor_world->cast<double>();
+      const auto pixel = camera.project(world, viewport);
+      if (!pixel) continue;
+      const bool opaque_sphere = scene.sphere.visible && scene.sphere.color.w() >= 0.99f;
+      if (l.hide_behind_sphere && opaque_sphere && !point_visible(scene, camera, world)) continue;
+      anchor = to_vec2(*pixel);
+    }
+    p.shown = true;
+    anchors[i] = anchor;
+    automatic[i] = l.anchor_world.has_value() && l.placement == LabelPlacement::automatic;
+    p.origin = anchor + l.offset - Vec2(0.0f, l.size);  // offset: the main line's bottom-left corner
+    p.box = box_of(p.origin, p.text);
+  }
+  bool any_automatic = false;
+  for (std::size_t i = 0; i < count; ++i) any_automatic = any_automatic || (placed[i].shown && automatic[i]);
+  if (!any_automatic) return placed;
+
+  const float step = std::max(0.5f, static_cast<float>(viewport.height) / 400.0f);
+  const std::vector<MarkerDisc> markers = visible_markers(scene, camera, viewport);
+  InkGrid ink(visible_segments(scene, camera, viewport, step), viewport);
+  const std::optional<Box> colorbar = colorbar_box(scene, viewport);
+  const Box frame(Vec2::Constant(2.0f), Vec2(viewport.width - 2.0f, viewport.height - 2.0f));
+
+  // Leaders of the labels placed so far: obstacles for the others.
+  std::vector<std::optional<InkSegment>> leaders(count);
+
+  const auto place = [&](std::size_t i, bool final_pass) {
+    const Label& l = scene.labels[i];
+    PlacedLabel& p = placed[i];
+    const float size = std::max(l.size, 1.0f), pad = kPadding * size, unit = size * size;
+    // The anchor's own marker: start beyond it.
+    float r0 = 0.0f;
+    for (const MarkerDisc& m : markers)
+      if ((m.centre - anchors[i]).norm() < 1.5f) r0 = std::max(r0, m.radius);
+    float best = std::numeric_limits<float>::infinity();
+    Vec2 best_origin = p.origin;
+    int best_ring = 0;
+    bool best_inside = false;
+    for (int ring = 0; ring < static_cast<int>(std::size(kRings)); ++ring) {
+      const float d = r0 + kRings[ring] * size;
+      for (int k = 0; k < kDirections; ++k) {
+        const float angle = -0.25f * std::numbers::pi_v<float> + 2.0f * std::numbers::pi_v<float> * k / kDirections;
+        const Vec2 u(std::cos(angle), std::sin(angle));
+        const float stretch = 1.0f / std::max(std::abs(u.x()), std::abs(u.y()));
+        const Vec2 half(0.5f * p.text.width, 0.5f * (p.text.bottom - p.text.top));
+        const Vec2 centre = anchors[i] + d * u + stretch * u.cwiseProduct(half);
+        const Vec2 origin = centre - Vec2(half.x(), p.text.top + half.y());
+        const Box box = box_of(origin, p.text);
+        const bool inside = frame.contains(box);
+        const Box wide = padded(box, pad);
+        float cost = 0.0f;
+        for (std::size_t j = 0; j < count; ++j) {
+          if (j == i || !placed[j].shown || (automatic[j] && !final_pass && j > i)) continue;
+          cost += kLabelWeight * overlap_area(wide, placed[j].box) / unit;
+        }
+        for (const MarkerDisc& m : markers) {
+          const Box square(m.centre - Vec2::Constant(m.radius), m.centre + Vec2::Constant(m.radius));
+          cost += kMarkerWeight * overlap_area(wide, square) / unit;
+        }
+        cost += kInkWeight * ink.covered(box, pad) / unit;
+        for (std::size_t j = 0; j < count; ++j)
+          if (j != i && leaders[j] && distance_box_to_segment(wide, leaders[j]->a, leaders[j]->b) < 1.0f)
+            cost += kInkWeight * 0.5f;
+        if (colorbar) cost += kColorbarWeight * overlap_area(wide, *colorbar) / unit;
+        cost += kRingPenalty * ring;
+        const float turn = std::abs(std::remainder(angle + 0.25f * std::numbers::pi_v<float>, 2.0f * std::numbers::pi_v<float>));
+        cost += kDirectionPenalty * turn / std::numbers::pi_v<float>;
+        if (!inside) cost += box.volume() - overlap_area(box, frame);  // compared among outside ones
+        if ((inside && !best_inside) || (inside == best_inside && cost < best)) {
+          best = cost;
+          best_origin = origin;
+          best_ring = ring;
+          best_inside = inside;
+        }
+      }
+    }
+    p.origin = best_origin;
+    p.box = box_of(best_origin, p.text);
+    p.leader.reset();
+    leaders[i].reset();
+    if (best_ring >= kRingsWithoutLeader) {
+      const Vec2 nearest = anchors[i].cwiseMax(p.box.min()).cwiseMin(p.box.max());
+      const Vec2 along = nearest - anchors[i];
+      if (along.norm() > r0 + 2.0f) {
+        const Vec2 from = anchors[i] + along.normalized() * (r0 + 1.0f);
+        p.leader = std::make_pair(from, nearest);
+        leaders[i] = InkSegment{from, nearest, 1.0f};
+      }
+    }
+  };
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < count; ++i)
+      if (placed[i].shown && automatic[i]) place(i, pass == 1);
+  return placed;
+}
+
+}  // namespace riemlab::render

@@ -1,0 +1,69 @@
+// Where a scene's labels go: every label's text box in pixels, for the overlay to draw and for
+// tests to check. A fixed label is where its anchor and offset put it. An automatic one
+// (LabelPlacement::automatic) is tried at 16 directions and 8 distances around its projected
+// anchor, and goes where its box (with a margin) covers the least of: the other labels' boxes,
+// the visible markers' discs, the visible lines' ink (polylines and frame axes, by width), the
+// heatmap's colour bar; inside the viewport; nearer and to the upper right being preferred. A
+// label placed beyond the first ring of distances gets a thin leader line to its anchor. Labels
+// are placed in the scene's order, twice (the second pass moves each with all others known).
+// Everything is in the viewport's pixels, so the layout scales with the picture: the same scene
+// fitted to another size (figure_renderer.hpp) lays out the same way.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+#include "render/text_metrics.hpp"
+
+namespace riemlab::render {
+
+struct PlacedLabel {
+  bool shown = false;          // false: behind the sphere, or its anchor behind the eye
+  Eigen::Vector2f origin = Eigen::Vector2f::Zero();  // top-left corner of the text's main line
+  Eigen::AlignedBox2f box;     // the whole text (scripts included), pixels
+  TextLayout text;             // the runs, relative to origin
+  std::optional<std::pair<Eigen::Vector2f, Eigen::Vector2f>> leader;  // from the anchor to the box
+};
+
+// One per scene label, in order.
+std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
+                                       const Viewport& viewport,
+                                       const TextMetrics& metrics = TextMetrics::overlay());
+
+// ---- what a label must not cover (also what tests check the layout against) ----
+
+// Whether a world point is seen: not behind the eye, and not hidden by the scene's opaque sphere.
+bool point_visible(const Scene& scene, const Camera& camera, const Eigen::Vector3d& point);
+
+struct MarkerDisc {
+  Eigen::Vector2f centre;
+  float radius = 0.0f;
+};
+// The visible markers as discs in pixels.
+std::vector<MarkerDisc> visible_markers(const Scene& scene, const Camera& camera,
+                                        const Viewport& viewport);
+
+struct InkSegment {
+  Eigen::Vector2f a, b;
+  float width = 0.0f;  // pixels
+};
+// The visible parts of the scene's polylines and frame axes, as pixel segments about
+// `max_length` pixels long or shorter (a line going behind the sphere is cut there).
+std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camera,
+                                         const Viewport& viewport, float max_length = 3.0f);
+
+// The box the overlay's colour bar (ticks and title included) occupies, if the scene has one.
+std::optional<Eigen::AlignedBox2f> colorbar_box(const Scene& scene, const Viewport& viewport);
+
+// Geometry used by the layout and its tests.
+float overlap_area(const Eigen::AlignedBox2f& a, const Eigen::AlignedBox2f& b);
+bool box_meets_disc(const Eigen::AlignedBox2f& box, const Eigen::Vector2f& centre, float radius);
+float distance_box_to_segment(const Eigen::AlignedBox2f& box, const Eigen::Vector2f& a,
+                              const Eigen::Vector2f& b);
+
+}  // namespace riemlab::render
