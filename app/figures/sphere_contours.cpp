@@ -1,11 +1,11 @@
-#include "app/gui/contours.hpp"
+#include "app/figures/sphere_contours.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <unordered_map>
 
-namespace riemlab::gui {
+namespace riemlab::figures {
 
 std::vector<float> evenly_spaced_levels(float low, float high, int count) {
   std::vector<float> levels;
@@ -103,4 +103,4 @@ std::vector<std::vector<Eigen::Vector3f>> sphere_contours(
   return lines;
 }
 
-}  // namespace riemlab::gui
+}  // namespace riemlab::figures

@@ -1,5 +1,6 @@
 // Contour lines of a scalar field on the unit sphere: marching squares on a latitude-longitude
-// grid, crossings joined into polylines.
+// grid, crossings joined into polylines. Used by the figures (Fig. 3's contours of the true and
+// the approximated log-likelihood) and by the explorer's display settings.
 #pragma once
 
 #include <functional>
@@ -7,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace riemlab::gui {
+namespace riemlab::figures {
 
 // `count` levels evenly inside (low, high), excluding the ends.
 std::vector<float> evenly_spaced_levels(float low, float high, int count);
@@ -17,4 +18,4 @@ std::vector<std::vector<Eigen::Vector3f>> sphere_contours(
     const std::function<float(const Eigen::Vector3f&)>& f, const std::vector<float>& levels,
     int rows = 90);
 
-}  // namespace riemlab::gui
+}  // namespace riemlab::figures

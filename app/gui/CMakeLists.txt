@@ -4,7 +4,6 @@ add_library(riemlab_gui STATIC
   camera_controller.cpp
   camera_text.cpp
   conditioning_lens.cpp
-  contours.cpp
   covariance_2d.cpp
   display_settings.cpp
   explorer.cpp

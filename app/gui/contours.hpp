@@ -1,0 +1,10 @@
+// Contour lines on the sphere: the figures' own (app/figures/sphere_contours.hpp), which the
+// explorer's display settings draw too.
+#pragma once
+
+#include "app/figures/sphere_contours.hpp"
+
+namespace riemlab::gui {
+using figures::evenly_spaced_levels;
+using figures::sphere_contours;
+}  // namespace riemlab::gui
