@@ -80,6 +80,81 @@ void check_options(const PouringGeneratorOptions& o) {
     throw Error("pouring generator: the location grid is empty");
   if (!(m.duration > 0.0))
     throw Error("pouring generator: duration must be > 0 (got " + format(m.duration) + ")");
+  if (!(m.lateral_scale > 0.0))
+    throw Error("pouring generator: lateral_scale must be > 0 (got " + format(m.lateral_scale) + ")");
+}
+
+// One demonstration at `centre` (the model of the header), its draws from `normal` in a fixed
+// order: per demonstration the offsets and warps, then per sample the noise.
+Demonstration demonstration_at(const Vector3d& centre, const PouringGeneratorOptions& options, Normal& normal,
+                               int id, int location) {
+  const PouringModel& m = options.model;
+  const Quaterniond rest = about(Vector3d::UnitY(), kPi / 2);  // R0: x1 down, x2 left, x3 forward
+  const int n = options.samples_per_demonstration;
+  // Per demonstration: where the hands are put, how the two users time their motions, how the
+  // bowl is turned, and how far the bottle is tipped (fixed draw order).
+  const Vector3d delta_left = normal.vector(m.placement_sd);
+  const Vector3d delta_right = normal.vector(m.placement_sd);
+  const double warp_left = std::clamp(normal(m.warp_sd), -0.6, 0.6);
+  const double warp_right = std::clamp(normal(m.warp_sd), -0.6, 0.6);
+  const double warp_tilt = std::clamp(warp_right + normal(m.tilt_warp_sd), -0.8, 0.8);
+  // The location's bowl yaw (facing the left demonstrator at x_p), and this demonstration's.
+  const double location_bowl_yaw = m.bowl_yaw_gain * std::atan2(centre.y(), centre.x() - m.bowl_pivot_x);
+  const double bowl_yaw = location_bowl_yaw + normal(m.bowl_yaw_sd);
+  const double bowl_tilt_x2 = normal(m.bowl_tilt_sd);
+  const double bowl_tilt_x3 = normal(m.bowl_tilt_sd);
+  const double right_yaw_offset = normal(m.right_yaw_sd);
+  const double tilt_offset = normal(m.tilt_amplitude_sd);
+  const double side = centre.y() / m.lateral_scale;
+  const double bowl_height = m.bowl_side_height * side * side;  // the bowl held higher at the sides
+
+  // The pour (s = 1): the horizontal gap between the hands and the right hand's side.
+  const Vector3d left_at_pour = centre + Vector3d(0, m.half_gap_in, 0) + delta_left;
+  const Vector3d right_at_pour = centre + Vector3d(0, -m.half_gap_in, 0) + delta_right;
+  const double gap = (left_at_pour - right_at_pour).head<2>().norm();
+  const double tilt_max = m.tilt_0 + m.tilt_gap_gain * (gap - m.reference_gap) +
+                          m.tilt_side_gain * right_at_pour.y() + m.tilt_bowl_gain * location_bowl_yaw +
+                          tilt_offset;
+  const Quaterniond left_base = about(Vector3d::UnitZ(), bowl_yaw) * rest *
+                                about(Vector3d::UnitY(), bowl_tilt_x2) * about(Vector3d::UnitZ(), bowl_tilt_x3);
+
+  Demonstration demo;
+  demo.id = id;
+  demo.location = location;
+  for (int k = 0; k < n; ++k) {
+    const double u = static_cast<double>(k) / (n - 1);
+    const double s_left = approach_profile(warp(u, warp_left));
+    const double s_right = approach_profile(warp(u, warp_right));
+    const double tilt = tilt_max * tilt_profile(warp(u, warp_tilt));
+
+    const Vector3d x_left =
+        centre + Vector3d(0, m.half_gap_out - (m.half_gap_out - m.half_gap_in) * s_left, bowl_height) + delta_left;
+    const Vector3d x_right =
+        centre +
+        Vector3d(0, -(m.half_gap_out - (m.half_gap_out - m.half_gap_in) * s_right),
+                 m.right_height + bowl_height + m.right_lift * s_right) +
+        delta_right;
+    // x3 of the bottle across the pouring direction (the heading to the bowl, minus pi/2).
+    const Vector3d to_left = x_left - x_right;
+    const double heading = std::atan2(to_left.y(), to_left.x()) - kPi / 2;
+    const double right_yaw =
+        heading + m.right_yaw_gain * location_bowl_yaw + m.side_yaw * side * side + right_yaw_offset;
+    const Quaterniond right_q = about(Vector3d::UnitZ(), right_yaw) * rest * about(Vector3d::UnitZ(), tilt);
+
+    // Sensor noise, in the order: left position, right position, left rotation, right.
+    Vector3d noisy_left = x_left + normal.vector(m.position_noise_sd);
+    if (m.bowl_height_noise_sd > 0.0) noisy_left.z() += normal(m.bowl_height_noise_sd);
+    const Vector3d noisy_right = x_right + normal.vector(m.position_noise_sd);
+    const double yaw_noise = normal(m.rotation_noise_sd);
+    const double x2_noise = normal(m.bowl_rotation_noise_sd);
+    const double x3_noise = normal(m.bowl_rotation_noise_sd);
+    const Quaterniond left_q = left_base * rotation_vector(Vector3d(yaw_noise, x2_noise, x3_noise));
+    const Quaterniond right_noisy = right_q * rotation_vector(normal.vector(m.rotation_noise_sd));
+
+    demo.time.push_back(m.duration * u);
+    demo.poses.push_back(make_pose(noisy_left, w_first_positive(left_q), noisy_right, w_first_positive(right_noisy)));
+  }
+  return demo;
 }
 
 }  // namespace
@@ -88,84 +163,25 @@ std::vector<Demonstration> generate_pouring_demonstrations(const PouringGenerato
   check_options(options);
   const PouringModel& m = options.model;
   Normal normal(options.seed);
-  const Quaterniond rest = about(Vector3d::UnitY(), kPi / 2);  // R0: x1 down, x2 left, x3 forward
-  const int n = options.samples_per_demonstration;
-
   std::vector<Demonstration> demos;
   int location = 0;
   for (double depth : m.location_depths) {
     for (double lateral : m.location_laterals) {
       const Vector3d centre(depth, lateral, m.location_height);
-      for (int rep = 0; rep < options.demonstrations_per_location; ++rep) {
-        // Per demonstration: where the hands are put, how the two users time their motions, how
-        // the bowl is turned, and how far the bottle is tipped (fixed draw order).
-        const Vector3d delta_left = normal.vector(m.placement_sd);
-        const Vector3d delta_right = normal.vector(m.placement_sd);
-        const double warp_left = std::clamp(normal(m.warp_sd), -0.6, 0.6);
-        const double warp_right = std::clamp(normal(m.warp_sd), -0.6, 0.6);
-        const double warp_tilt = std::clamp(warp_right + normal(m.tilt_warp_sd), -0.8, 0.8);
-        const double bowl_yaw =
-            m.bowl_yaw_gain * std::atan2(lateral, depth) + normal(m.bowl_yaw_sd);
-        const double bowl_tilt_x2 = normal(m.bowl_tilt_sd);
-        const double bowl_tilt_x3 = normal(m.bowl_tilt_sd);
-        const double right_yaw_offset = normal(m.right_yaw_sd);
-        const double tilt_offset = normal(m.tilt_amplitude_sd);
-
-        // The pour (s = 1): the horizontal gap between the hands and the right hand's side.
-        const Vector3d left_at_pour = centre + Vector3d(0, m.half_gap_in, 0) + delta_left;
-        const Vector3d right_at_pour = centre + Vector3d(0, -m.half_gap_in, 0) + delta_right;
-        const double gap = (left_at_pour - right_at_pour).head<2>().norm();
-        const double tilt_max = m.tilt_0 + m.tilt_gap_gain * (gap - m.reference_gap) +
-                                m.tilt_side_gain * right_at_pour.y() +
-                                m.tilt_bowl_gain * bowl_yaw + tilt_offset;
-        const Quaterniond left_base = about(Vector3d::UnitZ(), bowl_yaw) * rest *
-                                      about(Vector3d::UnitY(), bowl_tilt_x2) *
-                                      about(Vector3d::UnitZ(), bowl_tilt_x3);
-
-        Demonstration demo;
-        demo.id = static_cast<int>(demos.size());
-        demo.location = location;
-        for (int k = 0; k < n; ++k) {
-          const double u = static_cast<double>(k) / (n - 1);
-          const double s_left = approach_profile(warp(u, warp_left));
-          const double s_right = approach_profile(warp(u, warp_right));
-          const double tilt = tilt_max * tilt_profile(warp(u, warp_tilt));
-
-          const Vector3d x_left = centre +
-                                  Vector3d(0, m.half_gap_out - (m.half_gap_out - m.half_gap_in) * s_left, 0) +
-                                  delta_left;
-          const Vector3d x_right =
-              centre +
-              Vector3d(0, -(m.half_gap_out - (m.half_gap_out - m.half_gap_in) * s_right),
-                       m.right_height + m.right_lift * s_right) +
-              delta_right;
-          // x3 of the bottle across the pouring direction (the heading to the bowl, minus pi/2).
-          const Vector3d to_left = x_left - x_right;
-          const double heading = std::atan2(to_left.y(), to_left.x()) - kPi / 2;
-          const double right_yaw = heading + m.right_yaw_gain * bowl_yaw + right_yaw_offset;
-          const Quaterniond right_q =
-              about(Vector3d::UnitZ(), right_yaw) * rest * about(Vector3d::UnitZ(), tilt);
-
-          // Sensor noise, in the order: left position, right position, left rotation, right.
-          const Vector3d noisy_left = x_left + normal.vector(m.position_noise_sd);
-          const Vector3d noisy_right = x_right + normal.vector(m.position_noise_sd);
-          const double yaw_noise = normal(m.rotation_noise_sd);
-          const double x2_noise = normal(m.bowl_rotation_noise_sd);
-          const double x3_noise = normal(m.bowl_rotation_noise_sd);
-          const Quaterniond left_q =
-              left_base * rotation_vector(Vector3d(yaw_noise, x2_noise, x3_noise));
-          const Quaterniond right_noisy = right_q * rotation_vector(normal.vector(m.rotation_noise_sd));
-
-          demo.time.push_back(m.duration * u);
-          demo.poses.push_back(make_pose(noisy_left, w_first_positive(left_q), noisy_right,
-                                         w_first_positive(right_noisy)));
-        }
-        demos.push_back(std::move(demo));
-      }
+      for (int rep = 0; rep < options.demonstrations_per_location; ++rep)
+        demos.push_back(demonstration_at(centre, options, normal, static_cast<int>(demos.size()), location));
       ++location;
     }
   }
   return demos;
+}
+
+Demonstration generate_pouring_demonstration_at(const Eigen::Vector3d& centre, std::uint64_t seed, int id,
+                                                int location, const PouringGeneratorOptions& options) {
+  check_options(options);
+  if (!centre.allFinite()) throw Error("pouring generator: the location " + format(centre) + " is not finite");
+  Normal normal(seed);
+  return demonstration_at(centre, options, normal, id, location);
 }
 
 }  // namespace riemlab::bimanual
