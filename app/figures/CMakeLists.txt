@@ -7,9 +7,12 @@ add_library(riemlab_figures STATIC
   figure_renderer.cpp
   figure_writer.cpp
   numbers_json.cpp
+  canvas.cpp
+  convergence.cpp
   panel.cpp
   registry.cpp
   sphere_drawing.cpp
+  sphere_contours.cpp
   fig_maps.cpp
   fig_transport.cpp
   fig_product.cpp

@@ -17,6 +17,7 @@
 #include "app/figures/figures.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
+#include "engine/gaussian/gauss_newton.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/figure_data.hpp"
@@ -81,7 +82,7 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   const double step = tick_step(box.maximum - box.minimum);
   const double lo = std::floor((box.minimum - 0.3 * step) / step) * step;
   const double hi = std::ceil((box.maximum + 0.3 * step) / step) * step;
-  constexpr double L = 170, R = 980, T = 170, B = 840;
+  constexpr double L = 170, R = 980, T = 170, B = 830;
   const auto py = [&](double v) { return B - (v - lo) / (hi - lo) * (B - T); };
   const double box_x = L + 0.32 * (R - L), strip_x = L + 0.75 * (R - L), half = 95;
 
@@ -89,13 +90,13 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   const render::Color ink = palette::black;
   const render::Color box_blue = render::rgba(0.1f, 0.25f, 0.8f);
   const render::Color box_fill = render::rgba(0.88f, 0.92f, 1.0f);
-  canvas.text("Fig. 7: cross-validation, " + std::to_string(result.splits.size()) + " splits", 24, 40,
+  canvas.text("Fig. 7: cross-validation, " + std::to_string(result.splits.size()) + " train/validation splits", 24, 42,
               28.0f, ink, 0.0, 1.0);
-  canvas.text("each split: a Gaussian on R3 x S3 x R3 x S3 fitted to " + std::to_string(training) +
+  canvas.text("each split: a Gaussian on ℝ³ × S³ × ℝ³ × S³ fitted to " + std::to_string(training) +
                   " demonstrations, tested on the other " + std::to_string(n - training),
-              24, 78, 18.0f, palette::gray, 0.0, 1.0);
-  canvas.text("error (rad): mean over validation samples of ||Log_q^(q_R)||, q^ = E[P(q_R | x_R, q_L, x_L)]",
-              24, 106, 18.0f, palette::gray, 0.0, 1.0);
+              24, 80, 19.0f, palette::gray, 0.0, 1.0);
+  canvas.text("error (rad): mean over the validation samples of ‖Log_{q̂}(q_R)‖, q̂ = E[P(q_R | x_R, q_L, x_L)]",
+              24, 110, 19.0f, palette::gray, 0.0, 1.0);
 
   // Axes, ticks and grid.
   for (double v = lo; v <= hi + 1e-9 * step; v += step) {
@@ -119,17 +120,27 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
     canvas.line({{box_x, py(from)}, {box_x, py(to)}}, ink, 2.0f, 1, true);
     canvas.line({{box_x - 0.4 * half, py(to)}, {box_x + 0.4 * half, py(to)}}, ink, 2.5f, 2);
   }
+  // The far outliers, and whether their validation locations are absent from training (Sec. IV:
+  // "The far outliers ... correspond to combinations in which the workspace areas covered by the
+  // training set and validation set are disjoint").
+  int far = 0, far_disjoint = 0;
+  double far_low = 0.0, far_high = 0.0;
   for (const auto& o : box.outliers) {
     plus_marker(canvas, box_x, py(o.value), palette::red);
-    if (o.far) canvas.marker(box_x, py(o.value), palette::red, 20.0f, render::MarkerShape::ring, 3);
+    if (!o.far) continue;
+    canvas.marker(box_x, py(o.value), palette::red, 20.0f, render::MarkerShape::ring, 3);
+    far_low = far == 0 ? o.value : std::min(far_low, o.value);
+    far_high = far == 0 ? o.value : std::max(far_high, o.value);
+    ++far;
+    far_disjoint += result.splits[o.index].disjoint_locations;
   }
-  place_side_labels(canvas,
-                    {{py(box.median), "median " + fixed(box.median), palette::red},
-                     {py(box.upper_quartile), "Q3 " + fixed(box.upper_quartile), box_blue},
-                     {py(box.lower_quartile), "Q1 " + fixed(box.lower_quartile), box_blue},
-                     {py(box.upper_whisker), "whisker " + fixed(box.upper_whisker), ink},
-                     {py(box.lower_whisker), "whisker " + fixed(box.lower_whisker), ink}},
-                    x1 + 14, 24);
+  std::vector<SideLabel> side = {{py(box.median), "median " + fixed(box.median), palette::red},
+                                 {py(box.upper_quartile), "Q3 " + fixed(box.upper_quartile), box_blue},
+                                 {py(box.lower_quartile), "Q1 " + fixed(box.lower_quartile), box_blue},
+                                 {py(box.upper_whisker), "whisker " + fixed(box.upper_whisker), ink},
+                                 {py(box.lower_whisker), "whisker " + fixed(box.lower_whisker), ink}};
+  if (far > 0) side.push_back({py(far_high), "far outliers", palette::red});
+  place_side_labels(canvas, side, x1 + 14, 24);
 
   // Every split's error, spread sideways by a deterministic low-discrepancy jitter.
   int disjoint = 0;
@@ -142,7 +153,7 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   }
 
   // Legend, two rows.
-  const double ly = 925;
+  const double ly = 905;
   plus_marker(canvas, 40, ly, palette::red);
   canvas.text("outlier (beyond 1.5 IQR)", 58, ly, 18.0f, ink);
   canvas.marker(330, ly, palette::red, 20.0f, render::MarkerShape::ring, 3);
@@ -153,10 +164,18 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   canvas.marker(330, ly + 34, palette::orange, 11.0f, render::MarkerShape::diamond, 3);
   canvas.text("a split whose validation locations are absent from training (" + std::to_string(disjoint) + ")",
               352, ly + 34, 18.0f, ink);
+  if (far > 0) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "far outliers: %d, at %.2f-%.2f rad (%.1f-%.1f × the median); %d of them with validation "
+                  "locations absent from training",
+                  far, far_low, far_high, far_low / box.median, far_high / box.median, far_disjoint);
+    canvas.text(text, 24, ly + 68, 18.0f, far_disjoint == far ? palette::orange : ink);
+  }
   canvas.text("data: " + std::filesystem::path(data_path).filename().string() + ", " +
                   std::to_string(n) + " demonstrations (" +
                   std::to_string(result.design.demonstrations_per_location) + " per location)",
-              24, 1000, 16.0f, palette::gray, 0.0, 0.5);
+              24, 1006, 16.0f, palette::gray, 0.0, 0.5);
 
   Figure fig = make_figure(config, canvas.take(),
                            "Cross-validation (Sec. IV): the boxplot of the mean "
@@ -177,6 +196,27 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   layout.set("box_fill_colour", to_json(Eigen::Vector3d(box_fill.head<3>().cast<double>())));
   fig.numbers.set("layout_design_pixels", std::move(layout));
   fig.numbers.set("disjoint_split_count", disjoint);
+  json::Value far_numbers;
+  far_numbers.set("count", far);
+  far_numbers.set("disjoint", far_disjoint);
+  far_numbers.set("lowest", far_low);
+  far_numbers.set("highest", far_high);
+  far_numbers.set("lowest_over_median", far > 0 ? far_low / box.median : 0.0);
+  fig.numbers.set("far_outliers", std::move(far_numbers));
+  std::vector<ConvergenceReport> mle, conditioning;
+  for (const bimanual::SplitResult& split : result.splits) {
+    ConvergenceReport r;
+    r.iterations = split.mle_iterations;
+    r.steps = split.mle_steps;
+    r.converged = true;  // run_crossval throws for a loop that does not converge
+    mle.push_back(r);
+    r.iterations = split.max_condition_iterations;
+    r.steps.clear();
+    conditioning.push_back(r);
+  }
+  record_convergence(fig, "MLE", "the Gaussian on B of each split's 800 training poses", mle, kBimanualMleNote);
+  record_convergence(fig, "conditioning", "P(q_R | x_R, q_L, x_L) of each split (the most any sample took)",
+                     conditioning);
   return fig;
 }
 
@@ -196,7 +236,8 @@ Figure build_fig8b(const json::Value& config) {
   const json::Value& p = config["parameters"];
   const BimanualData data = read_bimanual_data(p);
   const bool values = p.contains("show_values") ? p["show_values"].as_bool() : true;
-  const bimanual::PoseModelSummary s = bimanual::summarize_pose_model(fit_bimanual_model(data.demonstrations));
+  const Estimate<bimanual::Bimanual> fit = fit_bimanual_model(data.demonstrations);
+  const bimanual::PoseModelSummary s = bimanual::summarize_pose_model(fit.gaussian);
   const render::Colormap map = render::Colormap::paper;
 
   constexpr double left = 170, top = 190, cell = 54;
@@ -204,9 +245,9 @@ Figure build_fig8b(const json::Value& config) {
   const auto cy = [&](int r) { return top + r * cell; };
   Canvas canvas;
   const render::Color ink = palette::black;
-  canvas.text("Fig. 8b: correlations of the pose Gaussian on B", 24, 40, 28.0f, ink, 0.0, 1.0);
-  canvas.text("rho_ij = Sigma_ij / (sigma_i sigma_j) over the tangent coordinates (dx_L, ω_L, dx_R, ω_R)",
-              24, 78, 18.0f, palette::gray, 0.0, 1.0);
+  canvas.text("Fig. 8b: correlations of the pose Gaussian on ℬ = ℝ³ × S³ × ℝ³ × S³", 24, 42, 28.0f, ink, 0.0, 1.0);
+  canvas.text("ρ_{ij} = Σ_{ij} / (σ_iσ_j) over the tangent coordinates (dx_L, ω_L, dx_R, ω_R)",
+              24, 80, 19.0f, palette::gray, 0.0, 1.0);
 
   json::Value cells;
   for (int r = 0; r < 12; ++r) {
@@ -228,7 +269,7 @@ Figure build_fig8b(const json::Value& config) {
       canvas.line({{cx(b.offset), top}, {cx(b.offset), bottom}}, ink, 3.0f, 1);
       canvas.line({{left, cy(b.offset)}, {right, cy(b.offset)}}, ink, 3.0f, 1);
     }
-    std::string name = b.name;
+    std::string name = b.name;  // "x_L": x with the subscript L
     if (name.rfind("omega", 0) == 0) name = "ω" + name.substr(5);
     const double mid = b.offset + 0.5 * b.size;
     canvas.text(name, left - 34, cy(0) + mid * cell, 22.0f, ink, 1.0, 0.5);
@@ -258,7 +299,7 @@ Figure build_fig8b(const json::Value& config) {
     canvas.line({{bx1, y}, {bx1 + 8, y}}, ink, 1.5f, 1);
     canvas.text(fixed(v, 1), bx1 + 12, y, 18.0f, ink, 0.0, 0.5);
   }
-  canvas.text("rho", 0.5 * (bx0 + bx1), top - 10, 20.0f, ink, 0.5, 1.0);
+  canvas.text("ρ", 0.5 * (bx0 + bx1), top - 10, 22.0f, ink, 0.5, 1.0);
 
   // Legend.
   const double ly = bottom + 48;
@@ -268,6 +309,14 @@ Figure build_fig8b(const json::Value& config) {
               left + 60, ly, 18.0f, ink);
   canvas.text("on the block diagonal: within a manifold; off it: between manifolds", left + 60, ly + 36,
               18.0f, palette::gray);
+  // Sec. IV: the left hand held horizontal, so its rotations about x2 and x3 correlate with nothing.
+  double level = 0.0;
+  for (int r : {4, 5})
+    for (int c = 0; c < 12; ++c)
+      if (c < 3 || c > 5) level = std::max(level, std::abs(s.correlation(r, c)));
+  canvas.text("the left hand held level: its ω_2, ω_3 have |ρ| ≤ " + fixed(level, 2) +
+                  " with every variable outside ω_L",
+              left + 60, ly + 72, 18.0f, palette::gray);
 
   Figure fig = make_figure(config, canvas.take(),
                            "The correlation matrix of the bimanual pose Gaussian "
@@ -285,6 +334,9 @@ Figure build_fig8b(const json::Value& config) {
   const json::Value summary = bimanual::to_json(s);
   for (const char* key : {"blocks", "reproduction_blocks", "correlation", "covariance"})
     fig.numbers.set(key, summary[key]);
+  fig.numbers.set("left_level_rotations_max_abs_correlation_outside_omega_L", level);
+  record_convergence(fig, "MLE", "the Gaussian on B of all 1,800 poses", {fit.report},
+                     kBimanualMleNote);
   return fig;
 }
 

@@ -5,12 +5,14 @@
 //            mu_xR; the mean orientations as frames (x1 red, x2 green, x3 blue), and at each axis
 //            tip the ellipse of that tip's covariance induced by the orientation's covariance
 //            (figure_data.hpp, axis_tip_covariance).
-//   Fig. 6   snapshots of a demonstration (left panel) beside its reproduction (right panel): the
-//            same left pose and right position, the right orientation replaced by the mean of
+//   Fig. 6   snapshots of a demonstration (left column) beside its reproduction (middle column):
+//            the same left pose and right position, the right orientation replaced by the mean of
 //            P(q_R | x_R, q_L, x_L) (eqs. 16-18). The reproduction's inputs can be moved (offsets
 //            of x_L and x_R, a turn of q_L about the vertical) to see q_R adapt (Sec. IV: "the
 //            orientation of the right hand correctly adapts to the position of the right hand and
-//            the pose of the left hand").
+//            the pose of the left hand"). Right column: a reproduction at a location outside the
+//            demonstrated area ("This behavior generalizes outside the demonstration area"), the
+//            inputs and the reference q_R drawn by the data's generator there, with its error.
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -31,6 +33,7 @@
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/figure_data.hpp"
 #include "engine/bimanual/pose_model.hpp"
+#include "engine/bimanual/pouring_generator.hpp"
 #include "engine/errors.hpp"
 
 namespace riemlab::figures {
@@ -107,9 +110,7 @@ void draw_hand(render::Scene& scene, const HandSummary& h, double length, double
   // The name beyond the ellipsoid's outer end (the left hand's +y end, the right hand's -y end).
   const double side = h.mean_position.y() >= 0 ? 1.0 : -1.0;
   const Vec3 end = h.mean_position + Vec3(0, side * (sigma * std::sqrt(h.position_covariance(1, 1)) + 0.03), 0);
-  render::Label l = label(name, end, 24.0f, palette::black);
-  if (side > 0) l.offset.x() = -6.0f - static_cast<float>(text_width(name, 24.0));
-  scene.labels.push_back(l);
+  scene.labels.push_back(label(name, end, 26.0f, palette::black));
 }
 
 json::Value hand_numbers(const HandSummary& h, double length, double sigma) {
@@ -199,6 +200,7 @@ struct Snapshot {
   bool has_ghost = false;
   std::string note;     // written at the left of the snapshot
   float note_size = 20.0f;
+  bool name_hands = false;  // label the hands L and R
 };
 
 // Columns of snapshots side by side in one panel, each column stacked down the screen `spacing`
@@ -207,48 +209,59 @@ struct Snapshot {
 // column and snapshot.
 using Origins = std::vector<std::vector<std::pair<Vec3, Vec3>>>;
 Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapshot>>& columns,
-                     const std::vector<std::vector<std::string>>& headings, double length, double spacing) {
+                     const std::vector<std::vector<std::string>>& headings, double length, double spacing,
+                     double aspect) {
   render::Camera& cam = scene.camera;
   const Vec3 right = cam.right(), up = cam.up(), forward = cam.forward();
   const auto screen = [&](const Vec3& x) { return Eigen::Vector2d(x.dot(right), x.dot(up)); };
-  // The bounds of one column on the screen (hands and frames), stacked but not moved sideways.
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  // The bounds of each column on the screen (hands and frames), stacked but not moved sideways;
+  // the columns may be at different places of the workspace (the new location).
+  const std::size_t n_columns = columns.size();
+  std::vector<Eigen::Vector2d> lo(n_columns, Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity())),
+      hi(n_columns, -Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()));
   double depth = 0.0;
   int count = 0;
-  for (const std::vector<Snapshot>& column : columns)
-    for (std::size_t k = 0; k < column.size(); ++k)
-      for (const Vec3& x : {left_position(column[k].pose), right_position(column[k].pose)}) {
+  for (std::size_t j = 0; j < n_columns; ++j)
+    for (std::size_t k = 0; k < columns[j].size(); ++k)
+      for (const Vec3& x : {left_position(columns[j][k].pose), right_position(columns[j][k].pose)}) {
         const Eigen::Vector2d c = screen(x) - Eigen::Vector2d(0, static_cast<double>(k) * spacing);
-        lo = lo.cwiseMin(c - Eigen::Vector2d::Constant(length));
-        hi = hi.cwiseMax(c + Eigen::Vector2d::Constant(length));
+        lo[j] = lo[j].cwiseMin(c - Eigen::Vector2d::Constant(length));
+        hi[j] = hi[j].cwiseMax(c + Eigen::Vector2d::Constant(length));
         depth += x.dot(forward);
         ++count;
       }
   depth /= std::max(count, 1);
-  // Widths in units of the view's size V: room for the notes (0.15 V) left of each column,
-  // 0.13 V at the top for the headings. Sizes in pixels are designed for a 1024 x 1024 panel.
-  const Eigen::Vector2d size = hi - lo;
-  const double n = static_cast<double>(columns.size());
-  const double view = std::max(n * size.x() / (1.0 - 0.17 * n - 0.03), 1.25 * size.y());
-  const double column_step = size.x() + 0.17 * view;
-  const double left_edge = lo.x() - 0.17 * view, top_edge = hi.y() + 0.13 * view;
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  for (std::size_t j = 0; j < n_columns; ++j) size = size.cwiseMax(hi[j] - lo[j]);
+  // Sizes in units of the view's height V (the panel is aspect V wide; pixel sizes are designed
+  // for a panel 1024 high): room for the notes (0.17 V) left of each column, 0.15 V at the top for
+  // the headings, margins. V is the least that holds the columns; spare width spreads them.
+  const double n = static_cast<double>(n_columns);
+  const double view = std::max(n * size.x() / std::max(aspect - 0.17 * n - 0.06, 0.1), size.y() / 0.81);
+  const double column_step = (aspect * view - 0.06 * view) / n;
   const auto world = [&](double r, double u) { return Vec3(r * right + u * up + depth * forward); };
-  cam.target = world(left_edge + 0.5 * view - 0.01 * view, top_edge - 0.5 * view + 0.01 * view);
+  // The picture's frame in screen coordinates: [0, aspect V] x [-V, 0], the top at 0.
+  cam.target = world(0.5 * aspect * view, -0.5 * view);
   if (cam.orthographic) cam.ortho_height = view;
   else cam.distance = 0.5 * view / std::tan(cam.fov_deg * std::numbers::pi / 360.0);
+  const double content_top = -0.15 * view;
 
   Origins origins(columns.size());
   for (std::size_t j = 0; j < columns.size(); ++j) {
-    const double column_left = lo.x() + static_cast<double>(j) * column_step;
+    // The column's slot: notes from its left edge, then the hands, centred in what is left.
+    const double slot = 0.02 * view + static_cast<double>(j) * column_step;
+    const double column_left = slot + 0.17 * view + 0.5 * (column_step - 0.17 * view - (hi[j].x() - lo[j].x()));
+    const Vec3 place = (column_left - lo[j].x()) * right + (content_top - hi[j].y()) * up;
     for (std::size_t l = 0; l < headings[j].size(); ++l) {
-      render::Label h = label(headings[j][l], world(column_left - 0.15 * view, top_edge - 0.01 * view),
+      render::Label h = label(headings[j][l], world(slot, -0.01 * view),
                               l == 0 ? 28.0f : 17.0f, l == 0 ? palette::black : palette::gray);
       h.offset = Eigen::Vector2f(0.0f, l == 0 ? 30.0f : 30.0f + 26.0f * static_cast<float>(l));
+      h.placement = render::LabelPlacement::fixed;
       scene.labels.push_back(h);
     }
     for (std::size_t k = 0; k < columns[j].size(); ++k) {
       const Snapshot& shot = columns[j][k];
-      const Vec3 shift = static_cast<double>(j) * column_step * right - static_cast<double>(k) * spacing * up;
+      const Vec3 shift = place - static_cast<double>(k) * spacing * up;
       const Vec3 xl = left_position(shot.pose) + shift, xr = right_position(shot.pose) + shift;
       origins[j].emplace_back(xl, xr);
       scene.polylines.push_back(polyline({to_float(xl), to_float(xr)}, palette::light_gray, 2.0f, true));
@@ -262,10 +275,15 @@ Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapsho
       scene.frames.push_back(frame_at(xr, rotation_matrix(right_orientation(shot.pose)), length, 5.0f));
       scene.markers.push_back(marker(xl, palette::black, 8.0f));
       scene.markers.push_back(marker(xr, palette::black, 8.0f));
+      if (shot.name_hands) {
+        scene.labels.push_back(label("L", xl, 24.0f));
+        scene.labels.push_back(label("R", xr, 24.0f));
+      }
       const double row = 0.5 * (screen(xl).y() + screen(xr).y());
       render::Label note = label(shot.note, world(column_left - 0.015 * view, row), shot.note_size,
                                  j == 0 ? palette::black : palette::gray);
       note.offset = Eigen::Vector2f(-static_cast<float>(text_width(shot.note, shot.note_size)), 0.5f * shot.note_size);
+      note.placement = render::LabelPlacement::fixed;
       scene.labels.push_back(note);
     }
   }
@@ -279,9 +297,10 @@ Figure build_fig8a(const json::Value& config) {
   const BimanualData data = read_bimanual_data(p);
   const double length = number_or(p, "axis_length", 0.08, 0.005, 1.0);
   const double sigma = number_or(p, "ellipsoid_sigma", 1.0, 0.1, 5.0);
-  const PoseModelSummary s = summarize_pose_model(fit_bimanual_model(data.demonstrations));
+  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations);
+  const PoseModelSummary s = summarize_pose_model(fit.gaussian);
 
-  render::Scene scene = make_panel(config, "Fig. 8a: mean poses of the two hands");
+  render::Scene scene = make_panel(config, figure_title(config, "the pose Gaussian on ℬ projected on the two hands"));
   scene.sphere.visible = false;
   if (!config.contains("camera")) scene.camera = default_pose_camera(0.5 * (s.left.mean_position + s.right.mean_position));
   if (p.contains("show_demonstrations") ? p["show_demonstrations"].as_bool() : true) {
@@ -295,11 +314,10 @@ Figure build_fig8a(const json::Value& config) {
       scene.polylines.push_back(polyline(std::move(r), render::rgba(0.6f, 0.6f, 0.62f, 0.45f), 1.5f));
     }
   }
-  draw_hand(scene, s.left, length, sigma, "left hand");
-  draw_hand(scene, s.right, length, sigma, "right hand");
-  scene.labels.push_back(pixel_label("gray: 1 sd of the position; frames x1 red, x2 green, x3 blue, "
-                                     "ellipses: 1 sd of the axis tips", 24.0f, 990.0f, 17.0f));
-  scene.labels.back().color = palette::gray;
+  draw_hand(scene, s.left, length, sigma, "left hand, μ_{x_L}");
+  draw_hand(scene, s.right, length, sigma, "right hand, μ_{x_R}");
+  add_note(scene, "gray: 1 σ of Σ_{x_L}, Σ_{x_R}; frames: the mean orientations, x_1 red, x_2 green, x_3 blue; "
+                  "ellipses: 1 σ of the axis tips");
 
   Figure fig = make_figure(config, std::move(scene),
                            "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
@@ -314,6 +332,9 @@ Figure build_fig8a(const json::Value& config) {
   fig.numbers.set("summary", bimanual::to_json(s));
   fig.numbers.set("left_drawn", hand_numbers(s.left, length, sigma));
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
+  fig.aspect = 1.6;
+  record_convergence(fig, "MLE", "the Gaussian on B of all 1,800 poses", {fit.report},
+                     kBimanualMleNote);
   return fig;
 }
 
@@ -327,9 +348,36 @@ Figure build_fig6(const json::Value& config) {
   const Offsets offsets = read_offsets(p);
   const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
 
-  const RightOrientationModel model(fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1));
+  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1);
+  const RightOrientationModel model(fit.gaussian);
   const Demonstration query = moved(demo, offsets);
   const Reproduction reproduction = reproduce(model, query);
+
+  // A reproduction outside the demonstrated area, by the Gaussian fitted to every demonstration:
+  // the generator's demonstration at the new location supplies the inputs and the reference q_R.
+  Eigen::Vector3d outside(0.92, -0.30, 0.10);
+  if (const json::Value* v = p.find("new_location")) outside = read_vector(*v, 3);
+  const int outside_seed = p.contains("new_location_seed") ? read_integer_in(p["new_location_seed"], 0, 1 << 30) : 6;
+  const Demonstration far_demo = generate_pouring_demonstration_at(outside, static_cast<std::uint64_t>(outside_seed),
+                                                                   1000, -1);
+  const Estimate<Bimanual> full = fit_bimanual_model(data.demonstrations);
+  const RightOrientationModel full_model(full.gaussian);
+  const Reproduction far = reproduce(full_model, far_demo);
+  double far_error = 0.0, inside_error = 0.0;
+  for (double e : far.rotation_error) far_error += e / static_cast<double>(far.rotation_error.size());
+  {
+    std::vector<const Demonstration*> all;
+    for (const Demonstration& d : data.demonstrations) all.push_back(&d);
+    inside_error = mean_rotation_error(full_model, all);
+  }
+  // How far outside: the distance from the grid of demonstrated locations (its bounding box).
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  for (const Demonstration& d : data.demonstrations) {
+    const Eigen::Vector2d c = 0.5 * (left_position(d.poses.front()) + right_position(d.poses.front())).head<2>();
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const double beyond = (outside.head<2>() - outside.head<2>().cwiseMax(lo).cwiseMin(hi)).norm();
 
   std::vector<Snapshot> shown, reproduced;
   for (std::size_t i : indices) {
@@ -347,17 +395,37 @@ Figure build_fig6(const json::Value& config) {
     b.note_size = 16.0f;
     reproduced.push_back(b);
   }
+  std::vector<Snapshot> outside_shots;
+  for (std::size_t i : indices) {
+    Snapshot c;
+    c.pose = far.reproduced[std::min(i, far.reproduced.size() - 1)];
+    c.ghost = right_orientation(far_demo.poses[std::min(i, far_demo.poses.size() - 1)]);
+    c.has_ghost = true;
+    char note[48];
+    std::snprintf(note, sizeof note, "error %.3f rad", far.rotation_error[std::min(i, far.rotation_error.size() - 1)]);
+    c.note = note;
+    c.note_size = 16.0f;
+    outside_shots.push_back(c);
+  }
+  shown.front().name_hands = reproduced.front().name_hands = outside_shots.front().name_hands = true;
   render::Scene scene = make_panel(config, "");
   scene.sphere.visible = false;
   if (!config.contains("camera")) {
     scene.camera = default_pose_camera(Vec3::Zero());
     scene.camera.orthographic = true;
   }
+  char where[96], errors[96];
+  std::snprintf(where, sizeof where, "at (%.2f, %.2f) m, %.0f cm outside the demonstrated area", outside.x(),
+                outside.y(), 100.0 * beyond);
+  std::snprintf(errors, sizeof errors, "mean error %.3f rad (%.3f inside)", far_error, inside_error);
   const std::vector<std::vector<std::string>> headings = {
-      {"demonstration", "demo " + std::to_string(demo.id) + ", location " + std::to_string(demo.location)},
+      {"Fig. 6: demonstration", "demo " + std::to_string(demo.id) + ", location " + std::to_string(demo.location),
+       "L: left hand (bowl), R: right hand (bottle)"},
       {"reproduction", "q_R = mean of P(q_R | x_R, q_L, x_L)",
-       offsets.any() ? "inputs moved; gray: demonstrated q_R" : "gray: the demonstrated q_R"}};
-  const Origins drawn = draw_columns(scene, {shown, reproduced}, headings, length, spacing);
+       offsets.any() ? "inputs moved; gray: demonstrated q_R" : "gray: the demonstrated q_R"},
+      {"at a new location", where, errors}};
+  constexpr double kAspect = 1.5;
+  const Origins drawn = draw_columns(scene, {shown, reproduced, outside_shots}, headings, length, spacing, kAspect);
   const auto& drawn_demo = drawn[0];
   const auto& drawn_repro = drawn[1];
   json::Value snapshots;
@@ -402,6 +470,21 @@ Figure build_fig6(const json::Value& config) {
   o.set("right_position_m", to_json(offsets.right));
   fig.numbers.set("input_offsets", std::move(o));
   fig.numbers.set("mean_rotation_error_rad", mean_error);
+  json::Value n;
+  n.set("location_m", to_json(outside));
+  n.set("seed", outside_seed);
+  n.set("distance_outside_demonstrated_area_m", beyond);
+  n.set("reference", "the demonstration the data's generator draws there (engine/bimanual/pouring_generator.hpp)");
+  n.set("model", "the Gaussian fitted to every demonstration");
+  n.set("mean_rotation_error_rad", far_error);
+  n.set("mean_rotation_error_inside_rad", inside_error);
+  n.set("reproduction", bimanual::to_json(far));
+  fig.numbers.set("new_location", std::move(n));
+  fig.aspect = kAspect;
+  record_convergence(fig, "MLE", "the Gaussian on B of the other 17 demonstrations", {fit.report},
+                     kBimanualMleNote);
+  record_convergence(fig, "conditioning", "P(q_R | x_R, q_L, x_L) at every sample of the reproduction",
+                     reproduction.condition_reports);
   fig.numbers.set("snapshots", std::move(snapshots));
   fig.numbers.set("reproduction", bimanual::to_json(reproduction));
   return fig;

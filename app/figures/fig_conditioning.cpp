@@ -136,13 +136,14 @@ Figure build_fig9(const json::Value& config) {
   std::vector<Vec3> focus{marginal_x.mean()};
   focus.insert(focus.end(), yellow.means.begin(), yellow.means.end());
   focus.insert(focus.end(), blue.means.begin(), blue.means.end());
-  render::Scene scene = make_panel(config, "conditioning N(x | t): with and without transport", focus);
+  render::Scene scene =
+      make_panel(config, figure_title(config, "conditioning N(x | t), x ∈ S², t ∈ ℝ, with and without transport"), focus);
   scene.sphere.color = render::rgba(0.93f, 0.93f, 0.95f, 1.0f);
   for (double k : {1.0, 2.0})
     scene.polylines.push_back(polyline(sphere_ellipse(marginal_x, k), palette::gray,
                                        k == 1.0 ? 5.0f : 3.0f, false, true));
   scene.markers.push_back(marker(marginal_x.mean(), palette::gray, 14.0f));
-  scene.labels.push_back(label("N(x)", marginal_x.mean(), 24.0f, palette::gray));
+  scene.labels.push_back(label("N(x)", marginal_x.mean(), 26.0f, palette::dark_gray));
   if (blue.means.size() >= 2)
     scene.polylines.push_back(polyline(geodesic_arc(blue.means.front(), blue.means.back(), 128),
                                        palette::blue, 3.0f, true));
@@ -151,9 +152,10 @@ Figure build_fig9(const json::Value& config) {
   for (const Vec3& m : blue.means) scene.markers.push_back(marker(m, palette::blue, 13.0f));
   for (const Vec3& m : yellow.means) scene.markers.push_back(marker(m, palette::yellow, 13.0f));
   if (!yellow.means.empty())
-    scene.labels.push_back(label("with transport", yellow.means.back(), 24.0f, render::rgba(0.55f, 0.42f, 0.0f)));
+    scene.labels.push_back(label("with transport, Λ∥", yellow.means.back(), 26.0f, render::rgba(0.55f, 0.42f, 0.0f)));
   if (!blue.means.empty())
-    scene.labels.push_back(label("without transport", blue.means.back(), 24.0f, palette::blue));
+    scene.labels.push_back(label("without transport, Λ", blue.means.back(), 26.0f, palette::blue));
+  add_note(scene, "gray: the marginal N(x), 1 and 2 σ; dotted blue: the geodesic through the outer blue means");
 
   // The closed form with transport and a Euclidean input (NOTES.md).
   const Eigen::Matrix3d& sigma = joint.covariance();
@@ -173,6 +175,17 @@ Figure build_fig9(const json::Value& config) {
   yellow.numbers.set("max_distance_to_closed_form", closed_form_error);
   fig.numbers.set("with_transport", std::move(yellow.numbers));
   fig.numbers.set("without_transport", std::move(blue.numbers));
+  std::vector<ConvergenceReport> with_reports, without_reports;
+  for (const ConditionedMean& c : with) with_reports.push_back(c.report);
+  for (const ConditionedMean& c : without)
+    if (c.mean) without_reports.push_back(c.report);
+  record_convergence(fig, "conditioning", "N(x | t) with transport (Λ∥), at every t", with_reports,
+                     "with transport and a Euclidean input the first step reaches the closed form (NOTES.md) and "
+                     "the second confirms it; at t = μ_t the first step is already 0: 1 iteration");
+  record_convergence(fig, "conditioning", "N(x | t) without transport (Λ, previous work), at every t",
+                     without_reports,
+                     "without transport the fixed point is not the closed form and the loop converges linearly, the "
+                     "slower the further t is from μ_t (NOTES.md: it can fail to converge)");
   return fig;
 }
 

@@ -22,9 +22,10 @@ Figure build_fig1a(const json::Value& config) {
   const Vec3 g = read_sphere_point(p["g"]);
   const double half = p.contains("plane_half_size") ? read_number_in(p["plane_half_size"], 0.1, 3.0) : 1.0;
 
-  render::Scene scene = make_panel(config, "Exp and Log between S2 and its tangent space at g", {g});
+  render::Scene scene =
+      make_panel(config, figure_title(config, "Exp and Log between S² and its tangent space at g"), {g});
   scene.tangent_planes.push_back(tangent_plane(g, half));
-  scene.labels.push_back(label("T_g M", tangent_point(g, Eigen::Vector2d(0.75 * half, 0.8 * half)), 26.0f));
+  scene.labels.push_back(label("T_gℳ", tangent_point(g, Eigen::Vector2d(0.75 * half, 0.8 * half)), 26.0f));
   scene.markers.push_back(marker(g, palette::black, 16.0f));
   scene.labels.push_back(label("g", g, 28.0f));
 
@@ -42,10 +43,7 @@ Figure build_fig1a(const json::Value& config) {
     scene.polylines.push_back(polyline({to_float(x), to_float(in_plane)}, palette::gray, 3.0f, true));
     scene.markers.push_back(marker(x, palette::red, 16.0f));
     scene.markers.push_back(marker(in_plane, palette::blue, 16.0f));
-    std::string p_name = "p", log_name = "Log_g(p";
-    p_name += n;
-    log_name += n;
-    log_name += ")";
+    const std::string p_name = "p_" + n, log_name = "Log_g(p_" + n + ")";
     scene.labels.push_back(label(p_name, x, 26.0f, palette::red));
     scene.labels.push_back(label(log_name, in_plane, 26.0f, palette::blue));
 
@@ -76,7 +74,7 @@ Figure build_fig1b(const json::Value& config) {
   const Vec3 pg = read_sphere_point(p["p_g"]);
   const Vec3 ph = S2::action(g, h, pg);
 
-  render::Scene scene = make_panel(config, "the action A_g^h(p_g)", {g, h, pg, ph});
+  render::Scene scene = make_panel(config, figure_title(config, "the action A_g^h(p_g)"), {g, h, pg, ph});
   scene.polylines.push_back(polyline(geodesic_arc(g, h), palette::gray, 3.5f, true));
   scene.polylines.push_back(polyline(geodesic_arc(pg, ph), palette::gray, 3.5f, true));
   scene.polylines.push_back(polyline(geodesic_arc(g, pg), palette::black, 5.0f));
@@ -89,6 +87,7 @@ Figure build_fig1b(const json::Value& config) {
   scene.labels.push_back(label("h", h, 28.0f));
   scene.labels.push_back(label("p_g", pg, 28.0f, palette::red));
   scene.labels.push_back(label("p_h = A_g^h(p_g)", ph, 28.0f, palette::blue));
+  add_note(scene, "dashed: the geodesics along which g and p_g move; black: d(g, p_g) = d(h, p_h)");
 
   Figure fig = make_figure(config, std::move(scene),
                            "The action A_g^h(p_g) moves p_g to p_h along a geodesic "

@@ -5,12 +5,18 @@
 // converges to different modes or to the saddle; each start, its path and its end are marked.
 //
 // The approximation's heatmap is log N(x; mu~, Sigma~) shifted to agree with the true
-// log-likelihood at mu~: L~(x) = L(mu~) - 1/2 Log_mu~(x)^T Sigma~^-1 Log_mu~(x). Both panels use
-// the same colour range: from the median of the true log-likelihood over the sphere (blue; the
-// far half of the sphere is below it) to its maximum (red), or parameters.heatmap_range.
+// log-likelihood at mu~: L~(x) = L(mu~) - 1/2 Log_mu~(x)^T Sigma~^-1 Log_mu~(x). Where the two part
+// is shown by contour lines of both at the same levels, on both spheres: L(mu~) - k^2 / 2 for
+// k = 1, 2, ... (the approximation's k-sigma ellipses, dashed white; the true log-likelihood at the
+// same levels, solid black), and in (b) the contour through the saddle (purple). Both panels use
+// the same colour range, which spends its colours where the Gaussians are: from a little below the
+// lowest true log-likelihood on the Gaussians' 1-sigma ellipses (blue) to the largest (red), or
+// parameters.heatmap_range.
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +24,7 @@
 #include "app/figures/figures.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
+#include "app/figures/sphere_contours.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/gaussian/product.hpp"
 
@@ -25,6 +32,9 @@ namespace riemlab::figures {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
+
+const render::Color kTrueContour = render::rgba(0.05f, 0.05f, 0.05f, 0.85f);
+const render::Color kApproximationContour = render::rgba(1.0f, 1.0f, 1.0f, 0.95f);
 
 std::vector<Gaussian<S2>> read_gaussians(const json::Value& list) {
   std::vector<Gaussian<S2>> out;
@@ -77,37 +87,108 @@ std::vector<Vec3> gauss_newton_path(const std::vector<Gaussian<S2>>& gs, const V
   return path;
 }
 
+// A local maximum of the true log-likelihood (eq. 12) from `start`, by gradient ascent on the
+// sphere (central differences in T_x, a step halved until L increases): what the modes of the true
+// heatmap are, found without the product's Gauss-Newton.
+Vec3 vec3_of(const json::Value& v) {
+  const std::vector<double> x = v.numbers(3);
+  return Vec3(x[0], x[1], x[2]);
+}
+
+Vec3 ascend_true_log_likelihood(const std::vector<Gaussian<S2>>& gs, Vec3 x) {
+  const auto f = [&](const Vec3& y) { return product_log_likelihood<S2>(gs, y); };
+  double step = 0.05;
+  for (int i = 0; i < 20000 && step > 1e-14; ++i) {
+    const double h = 1e-6;
+    const Eigen::Vector2d g((f(S2::exp(x, Eigen::Vector2d(h, 0))) - f(S2::exp(x, Eigen::Vector2d(-h, 0)))) / (2 * h),
+                            (f(S2::exp(x, Eigen::Vector2d(0, h))) - f(S2::exp(x, Eigen::Vector2d(0, -h)))) / (2 * h));
+    if (g.norm() < 1e-8) break;
+    const Vec3 y = S2::exp(x, step * g / std::max(1.0, g.norm()));
+    if (f(y) > f(x)) {
+      x = y;
+      step = std::min(0.2, 1.5 * step);
+    } else {
+      step *= 0.5;
+    }
+  }
+  return x;
+}
+
+// The true log-likelihood, and a very low value at the antipode of a mean (no logarithm there).
+double true_log_likelihood(const std::vector<Gaussian<S2>>& gs, const Vec3& x) {
+  try {
+    return product_log_likelihood<S2>(gs, x);
+  } catch (const DomainError&) {
+    return -1e30;
+  }
+}
+
 struct ProductFigure {
   std::vector<Gaussian<S2>> gaussians;
   Estimate<S2> product;
   Vec3 initial;
   double log_likelihood_at_product = 0;
   SphereSamples samples;
+  Eigen::Vector2d range;         // the heatmaps' colour range
+  std::vector<double> sigma_levels;  // k of the contour levels L(mu~) - k^2 / 2
 };
+
+// The colour range: the lowest true log-likelihood on the Gaussians' 1-sigma ellipses, less 8% of
+// the span, to the largest over the sphere.
+Eigen::Vector2d default_range(const std::vector<Gaussian<S2>>& gs, const SphereSamples& samples,
+                              double at_product) {
+  double low = std::numeric_limits<double>::infinity();
+  for (const Gaussian<S2>& g : gs)
+    for (const Eigen::Vector3f& x : sphere_ellipse(g, 1.0))
+      low = std::min(low, true_log_likelihood(gs, x.cast<double>().normalized()));
+  const double high = std::max(samples.max, at_product);
+  return {low - 0.08 * (high - low), high};
+}
+
+GaussNewtonOptions gauss_newton_options(const json::Value& p) {
+  GaussNewtonOptions gn;
+  if (const json::Value* v = p.find("max_iterations")) gn.max_iterations = read_integer_in(*v, 1, 100000);
+  return gn;
+}
 
 ProductFigure compute(const json::Value& p) {
   std::vector<Gaussian<S2>> gs = read_gaussians(p["gaussians"]);
   ProductOptions<S2> options;
+  options.gauss_newton = gauss_newton_options(p);
   const Vec3 initial = p.contains("initial") ? read_sphere_point(p["initial"]) : gs[0].mean();
   options.initial = initial;
   Estimate<S2> est = product<S2>(gs, options);
   const double at_mode = product_log_likelihood<S2>(gs, est.gaussian.mean());
-  SphereSamples samples =
-      sample_sphere([&](const Vec3& x) { return product_log_likelihood<S2>(gs, x); });
-  return {std::move(gs), std::move(est), initial, at_mode, samples};
+  SphereSamples samples = sample_sphere([&](const Vec3& x) { return product_log_likelihood<S2>(gs, x); });
+  Eigen::Vector2d range = default_range(gs, samples, at_mode);
+  if (p.contains("heatmap_range")) {
+    range = read_vector(p["heatmap_range"], 2);
+    if (!(range[0] < range[1]))
+      throw json::TypeError(p["heatmap_range"].path() + ": expected [low, high] with low < high");
+  }
+  // Contour levels L(mu~) - k^2 / 2 inside the colour range, whose ellipses stay well inside a
+  // hemisphere (k sigma~ < 2 rad).
+  const int count = p.contains("contours") ? read_integer_in(p["contours"], 0, 12) : 6;
+  const double widest = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(est.gaussian.covariance())
+                                      .eigenvalues()
+                                      .maxCoeff());
+  std::vector<double> ks;
+  for (int k = 1; k <= count; ++k)
+    if (at_mode - 0.5 * k * k > range[0] && k * widest < 2.0) ks.push_back(k);
+  return {std::move(gs), std::move(est), initial, at_mode, samples, range, std::move(ks)};
 }
 
 // The Gaussians as black ellipses on their tangent planes; a note for those on the far side of
 // the sphere, which the picture cannot show.
 void draw_gaussians(render::Scene& scene, const std::vector<Gaussian<S2>>& gs, double sigma) {
-  float note_y = 960.0f;
+  float note_y = 940.0f;
   for (std::size_t i = 0; i < gs.size(); ++i) {
-    std::string name = "mu";
-    name += std::to_string(i + 1);
+    const std::string name = "μ_" + std::to_string(i + 1);
     scene.polylines.push_back(polyline(tangent_ellipse(gs[i], sigma), palette::black, 4.0f,
                                        false, true));
     scene.markers.push_back(marker(gs[i].mean(), palette::black, 12.0f));
-    scene.labels.push_back(label(name, gs[i].mean(), 24.0f));
+    scene.labels.push_back(label(name, gs[i].mean(), 26.0f));
+    scene.labels.back().halo = palette::white;
     if (gs[i].mean().dot(scene.camera.eye() - gs[i].mean()) < 0.0) {
       scene.labels.push_back(pixel_label(name + " is on the far side", 24.0f, note_y, 22.0f));
       note_y -= 30.0f;
@@ -126,39 +207,89 @@ render::Heatmap heatmap(render::SphereField field, const Eigen::Vector2d& range)
   return h;
 }
 
+// The contour lines of the true log-likelihood at `levels`, on the sphere.
+std::vector<std::vector<Eigen::Vector3f>> true_contours(const std::vector<Gaussian<S2>>& gs,
+                                                        const std::vector<double>& levels) {
+  std::vector<float> at(levels.begin(), levels.end());
+  return sphere_contours(
+      [&](const Eigen::Vector3f& x) {
+        return static_cast<float>(std::max(true_log_likelihood(gs, x.cast<double>().normalized()), -1e30));
+      },
+      at, 240);
+}
+
+void draw_contours(render::Scene& scene, const ProductFigure& f) {
+  std::vector<double> levels;
+  for (double k : f.sigma_levels) levels.push_back(f.log_likelihood_at_product - 0.5 * k * k);
+  for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, levels))
+    scene.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
+  for (double k : f.sigma_levels) {
+    render::Polyline l = polyline(sphere_ellipse(f.product.gaussian, k), kApproximationContour, 2.5f, true, true);
+    l.dash_length = 0.035f;
+    l.gap_length = 0.025f;
+    scene.polylines.push_back(std::move(l));
+  }
+}
+
+// How far the true contour at each level is from the approximation's ellipse there: for every
+// point of the true contour within 2 rad of mu~, the angle to the nearest point of the ellipse.
+json::Value contour_departures(const ProductFigure& f) {
+  json::Value out;
+  for (double k : f.sigma_levels) {
+    const double level = f.log_likelihood_at_product - 0.5 * k * k;
+    const std::vector<Eigen::Vector3f> ellipse = sphere_ellipse(f.product.gaussian, k, 720);
+    double largest = 0.0;
+    for (const std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {level}))
+      for (const Eigen::Vector3f& x : line) {
+        const Vec3 p = x.cast<double>().normalized();
+        if (S2::distance(p, f.product.gaussian.mean()) > 2.0) continue;
+        double nearest = 10.0;
+        for (const Eigen::Vector3f& y : ellipse) nearest = std::min(nearest, S2::distance(p, y.cast<double>().normalized()));
+        largest = std::max(largest, nearest);
+      }
+    json::Value e;
+    e.set("k", k);
+    e.set("level", level);
+    e.set("largest_distance_rad", largest);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 // The two panels: true log-likelihood (left) and the approximation (right).
-Figure product_panels(const json::Value& config, const ProductFigure& f, const std::string& caption) {
+Figure product_panels(const json::Value& config, const ProductFigure& f, const std::string& title,
+                      const std::string& caption) {
   const json::Value& p = config["parameters"];
   const double sigma = p.contains("ellipse_sigma") ? read_number_in(p["ellipse_sigma"], 0.1, 3.0) : 1.0;
   const Gaussian<S2>& mode = f.product.gaussian;
-  Eigen::Vector2d range(f.samples.median, f.samples.max);
-  if (p.contains("heatmap_range")) {
-    range = read_vector(p["heatmap_range"], 2);
-    if (!(range[0] < range[1]))
-      throw json::TypeError(p["heatmap_range"].path() + ": expected [low, high] with low < high");
-  }
 
   std::vector<Vec3> focus{mode.mean()};
-  render::Scene left = make_panel(config, "true log-likelihood (eq. 12)", focus);
+  render::Scene left = make_panel(config, figure_title(config, title), focus);
+  add_subtitle(left, "true log-likelihood, eq. (12)", 512.0f);
   render::SphereField truth;
   truth.combine = render::FieldCombine::sum;
   for (const Gaussian<S2>& g : f.gaussians) truth.terms.push_back(field_term(g, g.log_normalizer()));
-  left.sphere.heatmap = heatmap(std::move(truth), range);
+  left.sphere.heatmap = heatmap(std::move(truth), f.range);
   left.sphere.heatmap->colorbar = false;
+  draw_contours(left, f);
   draw_gaussians(left, f.gaussians, sigma);
   left.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
 
-  render::Scene right = make_panel(config, "single-Gaussian approximation", focus);
+  render::Scene right = make_panel(config, "", focus);
+  add_subtitle(right, "single-Gaussian approximation N(μ̃, Σ̃), eqs. (13)-(15)", 470.0f);
   render::SphereField approx;
   approx.terms.push_back(field_term(mode, f.log_likelihood_at_product));
-  right.sphere.heatmap = heatmap(std::move(approx), range);
+  right.sphere.heatmap = heatmap(std::move(approx), f.range);
   // Room on the right for the colour bar: the sphere a little left of the panel's centre.
   right.camera.target += 0.3 * right.camera.right();
+  draw_contours(right, f);
   draw_gaussians(right, f.gaussians, sigma);
-  right.polylines.push_back(polyline(tangent_ellipse(mode, sigma), palette::white, 3.0f, true, true));
   right.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
+  right.labels.push_back(label("μ̃", mode.mean(), 26.0f));
+  right.labels.back().halo = palette::white;
 
   Figure fig = make_figure(config, {std::move(left), std::move(right)}, caption);
+  fig.aspect = 2.0;
   json::Value gaussians;
   for (const Gaussian<S2>& g : f.gaussians) gaussians.push_back(to_json(g));
   fig.numbers.set("gaussians", std::move(gaussians));
@@ -175,8 +306,15 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
   truth_numbers.set("sphere_median", f.samples.median);
   truth_numbers.set("samples", f.samples.count);
   fig.numbers.set("true_log_likelihood", std::move(truth_numbers));
-  fig.numbers.set("heatmap_range", to_json(range));
+  fig.numbers.set("heatmap_range", to_json(f.range));
   fig.numbers.set("approximation", "L(mu~) - 1/2 Log_mu~(x)^T Sigma~^-1 Log_mu~(x)");
+  json::Value contours;
+  contours.set("levels", "L(mu~) - k^2/2: the approximation's k-sigma ellipses (dashed white), the "
+                         "true log-likelihood's contours at the same levels (solid black)");
+  contours.set("departures", contour_departures(f));
+  fig.numbers.set("contours", std::move(contours));
+  record_convergence(fig, "product", "the product of the Gaussians from parameters.initial (eqs. 12-15)",
+                     {f.product.report});
   return fig;
 }
 
@@ -184,29 +322,46 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
 
 Figure build_fig3a(const json::Value& config) {
   const ProductFigure f = compute(config["parameters"]);
-  return product_panels(config, f,
-                        "Log-likelihood of the product of two Gaussians on S^2: true (eq. 12, left) "
-                        "and single-Gaussian approximation (right); one mode.");
+  Figure fig = product_panels(config, f, "the product of two Gaussians on S², one mode",
+                              "Log-likelihood of the product of two Gaussians on S^2: true (eq. 12, left) "
+                              "and single-Gaussian approximation (right); one mode.");
+  add_note(fig.panels[0], "contours at L(μ̃) − k²/2, k = 1, 2, …: solid the true log-likelihood, "
+                          "dashed the approximation (its k-σ ellipses)");
+  fig.convergence.back().note =
+      "the product's Gauss-Newton converges linearly, not quadratically: its weights, the transported precisions, "
+      "are the curvature of eq. (12) only along the geodesics from the means, so each step leaves a fraction of the "
+      "error; to |Δ| < 1e-6 it takes the paper's 2-5, to 1e-10 a few more";
+  return fig;
 }
 
 Figure build_fig3b(const json::Value& config) {
   const json::Value& p = config["parameters"];
   const ProductFigure f = compute(p);
-  Figure fig = product_panels(config, f,
+  Figure fig = product_panels(config, f, "the product of two Gaussians on S², two modes and a saddle",
                               "Log-likelihood of the product of two Gaussians on S^2 with several "
                               "modes and a saddle point; Gauss-Newton from several starts.");
-  render::Scene& left = fig.panels[0];
   json::Value starts;
+  std::vector<ConvergenceReport> reports;
+  std::vector<Vec3> saddles, modes;
+  double saddle_value = -std::numeric_limits<double>::infinity();
   for (const json::Value& s : p["starts"].as_array()) {
     const Vec3 start = read_sphere_point(s);
     ProductOptions<S2> options;
     options.initial = start;
+    options.gauss_newton = gauss_newton_options(p);
     options.gauss_newton.throw_if_not_converged = false;
     const Estimate<S2> e = product<S2>(f.gaussians, options);
     const std::vector<Vec3> path = gauss_newton_path(f.gaussians, start, options.gauss_newton);
     const Vec3 end = e.gaussian.mean();
     const std::string kind = stationary_kind(hessian_eigenvalues(f.gaussians, end));
+    const double value = product_log_likelihood<S2>(f.gaussians, end);
+    if (kind == "saddle") {
+      saddles.push_back(end);
+      saddle_value = std::max(saddle_value, value);
+    }
+    reports.push_back(e.report);
 
+    render::Scene& left = fig.panels[0];
     std::vector<Eigen::Vector3f> line;
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
       const std::vector<Eigen::Vector3f> arc = geodesic_arc(path[i], path[i + 1], 16);
@@ -215,14 +370,18 @@ Figure build_fig3b(const json::Value& config) {
     left.polylines.push_back(polyline(std::move(line), palette::white, 2.5f));
     left.markers.push_back(marker(start, palette::white, 14.0f, render::MarkerShape::ring));
     left.markers.push_back(marker(end, kind == "mode" ? palette::white : palette::purple, 16.0f,
-                                  kind == "mode" ? render::MarkerShape::disc
-                                                 : render::MarkerShape::diamond));
+                                  kind == "mode" ? render::MarkerShape::disc : render::MarkerShape::diamond));
+    // The true log-likelihood's own local maximum from this start (gradient ascent on eq. 12).
+    const Vec3 top = ascend_true_log_likelihood(f.gaussians, start);
+    if (stationary_kind(hessian_eigenvalues(f.gaussians, top)) == "mode" &&
+        std::none_of(modes.begin(), modes.end(), [&](const Vec3& m) { return S2::distance(m, top) < 1e-4; }))
+      modes.push_back(top);
 
     json::Value entry;
     entry.set("start", to_json(start));
     entry.set("converged_to", to_json(end));
     entry.set("kind", kind);
-    entry.set("log_likelihood", product_log_likelihood<S2>(f.gaussians, end));
+    entry.set("log_likelihood", value);
     entry.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, end)));
     entry.set("report", to_json(e.report));
     json::Value iterates;
@@ -230,9 +389,55 @@ Figure build_fig3b(const json::Value& config) {
     entry.set("path", std::move(iterates));
     starts.push_back(std::move(entry));
   }
+  // The contour through the saddle: the level set of the saddle's value, which crosses itself there.
+  if (!saddles.empty()) {
+    for (render::Scene& panel : fig.panels)
+      for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {saddle_value}))
+        panel.polylines.push_back(polyline(std::move(line), palette::purple, 3.0f));
+    fig.numbers.set("saddle_contour_level", saddle_value);
+    // And half way up from the saddle to the modes: a closed contour around each mode.
+    double mode_value = -std::numeric_limits<double>::infinity();
+    for (const Vec3& m : modes) mode_value = std::max(mode_value, product_log_likelihood<S2>(f.gaussians, m));
+    if (!modes.empty() && mode_value > saddle_value) {
+      const double between = 0.5 * (saddle_value + mode_value);
+      for (render::Scene& panel : fig.panels)
+        for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {between}))
+          panel.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
+      fig.numbers.set("contour_between_saddle_and_modes", between);
+    }
+  }
   fig.numbers.set("gauss_newton_starts", std::move(starts));
-  left.labels.push_back(pixel_label("rings: Gauss-Newton starts", 24.0f, 80.0f, 22.0f));
-  left.labels.push_back(pixel_label("discs: modes, diamonds: saddles", 24.0f, 110.0f, 22.0f));
+  json::Value stationary, mode_list, saddle_list;
+  for (const Vec3& m : modes) {
+    for (render::Scene& panel : fig.panels) panel.markers.push_back(marker(m, palette::white, 16.0f));
+    json::Value e;
+    e.set("point", to_json(m));
+    e.set("log_likelihood", product_log_likelihood<S2>(f.gaussians, m));
+    e.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, m)));
+    mode_list.push_back(std::move(e));
+  }
+  for (const Vec3& x : saddles) {
+    if (!saddle_list.is_null() && S2::distance(x, vec3_of(saddle_list.as_array().back()["point"])) < 1e-6) continue;
+    json::Value e;
+    e.set("point", to_json(x));
+    e.set("log_likelihood", product_log_likelihood<S2>(f.gaussians, x));
+    saddle_list.push_back(std::move(e));
+  }
+  stationary.set("modes", std::move(mode_list));
+  stationary.set("modes_found_by", "gradient ascent on eq. (12) from each start (not the product's Gauss-Newton)");
+  stationary.set("saddles", std::move(saddle_list));
+  fig.numbers.set("true_stationary_points", std::move(stationary));
+  const std::string why =
+      "the product's Gauss-Newton converges to the saddle of eq. (12), not to its modes: its weights (the "
+      "transported precisions) are the curvature of eq. (12) only along the geodesics from the means; across the "
+      "geodesic, beyond 90 degrees from μ_1, the true log-likelihood curves up and the weights do not see it. So off "
+      "the symmetry line each step removes only a small fraction of the error (linear convergence, rate near 1): "
+      "150-160 iterations; from starts on the line, 2";
+  fig.convergence.back().note = why;
+  record_convergence(fig, "product", "the product from each of parameters.starts", reports, why);
+  add_note(fig.panels[0], "rings: starts of the product's Gauss-Newton (eqs. 13-15); white: its paths, to the saddle", 1);
+  add_note(fig.panels[0], "discs: the modes of eq. (12); purple: the saddle and the contour through it");
+  add_note(fig.panels[1], "contours: solid the true log-likelihood, dashed the approximation");
   return fig;
 }
 

@@ -2,8 +2,12 @@
 // to a Gaussian on S^2 (Sec. III-D, eqs. 26-27; engine/mixture/task_parameters.hpp).
 // (a) The rotation A in the tangent space of e: mu_A = Exp_e(A Log_e(mu)), Sigma_A = A Sigma A^T.
 // (b) Then the translation to b: mu_A,b = Exp_b(A Log_e(mu)) = A_e^b(Exp_e(A Log_e(mu))), and the
-// covariance transported from b to mu_A,b, which keeps its orientation relative to the frame.
+// covariance transported from b to mu_A,b, which keeps its orientation relative to the frame. The
+// transport turns the covariance's coordinates by the misalignment of T_b and T_mu_A,b (the area
+// of the triangle e, b, mu_A,b: tens of degrees when b is far from e and A Log_e(mu) points across
+// the geodesic from e to b); without it (gray, dashed) the covariance would be turned by that much.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -65,13 +69,15 @@ Figure build_fig4a(const json::Value& config) {
   const TaskParameterFigure f = read(config["parameters"]);
   const Gaussian<S2> rotated = TaskParameters<S2>(f.a, S2::origin()).to_global(f.local);
 
-  render::Scene scene = make_panel(config, "task parameters: rotation A in T_e", {S2::origin(), f.local.mean(), rotated.mean()});
+  render::Scene scene = make_panel(config, figure_title(config, "task parameters, the rotation A in T_eℳ"),
+                                   {S2::origin(), f.local.mean(), rotated.mean()});
   draw_frame(scene, S2::origin(), f.a, 0.35);
   draw_gaussian(scene, f.local, palette::gray, 4.0f, true);
   draw_gaussian(scene, rotated, palette::blue, 5.0f);
   scene.labels.push_back(label("e", S2::origin(), 28.0f));
-  scene.labels.push_back(label("N(mu, Sigma)", f.local.mean(), 24.0f, palette::gray));
-  scene.labels.push_back(label("A applied", rotated.mean(), 24.0f, palette::blue));
+  scene.labels.push_back(label("N(μ, Σ)", f.local.mean(), 26.0f, palette::dark_gray));
+  scene.labels.push_back(label("N(μ_A, AΣAᵀ)", rotated.mean(), 26.0f, palette::blue));
+  add_note(scene, "gray: the frame at e and N(μ, Σ); red, green: the frame turned by A; blue: μ_A = Exp_e(A Log_e(μ))");
 
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the rotation A in T_e (gray: the "
@@ -89,16 +95,26 @@ Figure build_fig4b(const json::Value& config) {
   // Without transport the covariance would keep its coordinates at mu_A,b (misaligned).
   const Eigen::Matrix2d r = S2::transport(f.b, moved.mean());
 
-  render::Scene scene = make_panel(config, "task parameters: translation b", {S2::origin(), f.b, moved.mean()});
+  render::Scene scene = make_panel(config, figure_title(config, "task parameters, then the translation b"),
+                                   {S2::origin(), f.b, moved.mean()});
   draw_frame(scene, S2::origin(), f.a, 0.3);
   draw_frame(scene, f.b, f.a, 0.3);
   scene.polylines.push_back(polyline(geodesic_arc(S2::origin(), f.b), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(rotated.mean(), moved.mean()), palette::gray, 3.0f, true));
   draw_gaussian(scene, rotated, palette::gray, 4.0f, true);
+  // The ghost: A Sigma A^T used at mu_A,b without transport (its coordinates kept, misaligned).
+  const Gaussian<S2> untransported(moved.mean(), rotated.covariance());
+  scene.polylines.push_back(polyline(sphere_ellipse(untransported, 1.0), palette::dark_gray, 3.0f, true, true));
+  scene.polylines.push_back(polyline(sphere_ellipse(untransported, 2.0), palette::dark_gray, 2.0f, true, true));
   draw_gaussian(scene, moved, palette::red, 5.0f);
   scene.labels.push_back(label("e", S2::origin(), 28.0f));
   scene.labels.push_back(label("b", f.b, 28.0f));
-  scene.labels.push_back(label("N(mu_A,b, Sigma_A,b)", moved.mean(), 24.0f, palette::red));
+  scene.labels.push_back(label("N(μ_{A,b}, Σ_{A,b})", moved.mean(), 26.0f, palette::red));
+  const double turn = std::atan2(r(1, 0), r(0, 0)) * 180.0 / std::numbers::pi;
+  char note[160];
+  std::snprintf(note, sizeof note, "red: Σ_{A,b}, transported from b to μ_{A,b} (eq. 27); dashed: without "
+                "transport, turned by %.0f°", std::abs(turn));
+  add_note(scene, note);
 
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the result of (a) moved to b, "
@@ -107,6 +123,8 @@ Figure build_fig4b(const json::Value& config) {
   n.set("rotated_gaussian", to_json(rotated));
   n.set("moved_gaussian", to_json(moved));
   n.set("transport_b_to_mean", to_json(r));
+  n.set("transport_angle_deg", turn);
+  n.set("untransported_covariance_at_moved_mean", to_json(untransported.covariance()));
   n.set("distance_e_to_rotated_mean", S2::distance(S2::origin(), rotated.mean()));
   n.set("distance_b_to_moved_mean", S2::distance(f.b, moved.mean()));
   for (auto& [k, v] : n.as_object()) fig.numbers.set(k, v);

@@ -136,13 +136,16 @@ Figure build_fig5a(const json::Value& config) {
     const std::vector<Manifold::Point>& data = toy.local_data[j];
     std::vector<Vec3> focus;
     for (std::size_t i = 0; i < data.size(); i += 10) focus.push_back(sphere_part(data[i]));
-    render::Scene scene = make_panel(config, j == 0 ? "seen from the start frame" : "seen from the end frame", focus,
-                                      static_cast<int>(j));
+    render::Scene scene =
+        make_panel(config, j == 0 ? figure_title(config, "TP-GMM on S² × ℝ, the demonstrations and a GMM (K = 3) per frame") : "",
+                   focus, static_cast<int>(j));
+    add_subtitle(scene, j == 0 ? "seen from the start frame (red)" : "seen from the end frame (blue)", 512.0f);
     for (std::size_t d = 0; d * per_demo < data.size(); ++d)
       draw_path(scene, std::vector<Manifold::Point>(data.begin() + d * per_demo, data.begin() + (d + 1) * per_demo),
                 palette::gray, 3.0f);
     draw_gmm(scene, toy.local_models[j], frame_colour(j));
     draw_frame(scene, TaskParameters<Manifold>::translation(Manifold::origin()), frame_colour(j));
+    if (j == 0) add_note(scene, "gray: the four demonstrations in the frame's coordinates; ellipses: 1 and 2 σ of each component's S² part");
     fig.panels.push_back(std::move(scene));
 
     json::Value f = gmm_numbers(toy.local_models[j]);
@@ -155,6 +158,18 @@ Figure build_fig5a(const json::Value& config) {
     f.set("em", std::move(report));
     frames.push_back(std::move(f));
   }
+  fig.aspect = 2.0;
+  ConvergenceRecord em;
+  em.operation = "EM";
+  em.what = "EM of the K = 3 GMM in each frame (M steps; each a weighted MLE per component)";
+  for (const EmReport& r : toy.em_reports) {
+    em.iterations.push_back(r.steps);
+    em.converged += r.converged();
+  }
+  em.note = "EM steps are not Gauss-Newton iterations: EM stops when the average log-likelihood changes by "
+            "less than 1e-5, which on these curve-like data takes tens of steps; the Gauss-Newton loops of "
+            "its M steps are not reported by the engine (engine/mixture/em.hpp)";
+  fig.convergence.push_back(std::move(em));
   fig.numbers.set("demonstrations", static_cast<int>(toy.demonstrations.size()));
   fig.numbers.set("points_per_demonstration", static_cast<int>(per_demo));
   fig.numbers.set("local_models", std::move(frames));
@@ -169,7 +184,7 @@ Figure build_fig5b(const json::Value& config) {
   std::vector<Vec3> focus{s, e};
   for (const Gmm<Manifold>& g : toy.reproduction.global_models)
     for (const Gaussian<Manifold>& c : g.components()) focus.push_back(sphere_part(c.mean()));
-  render::Scene scene = make_panel(config, "frames and their GMMs moved", focus);
+  render::Scene scene = make_panel(config, figure_title(config, "TP-GMM, the frames and their GMMs moved"), focus);
   json::Value frames, models;
   for (std::size_t j = 0; j < toy.new_frames.size(); ++j) {
     draw_gmm(scene, toy.reproduction.global_models[j], frame_colour(j));
@@ -177,8 +192,9 @@ Figure build_fig5b(const json::Value& config) {
     frames.push_back(frame_numbers(toy.new_frames[j]));
     models.push_back(gmm_numbers(toy.reproduction.global_models[j]));
   }
-  scene.labels.push_back(label("start", s, 24.0f, palette::red));
-  scene.labels.push_back(label("end", e, 24.0f, palette::blue));
+  scene.labels.push_back(label("start", s, 26.0f, palette::red));
+  scene.labels.push_back(label("end", e, 26.0f, palette::blue));
+  add_note(scene, "each GMM moved with its frame by eqs. (26)-(27): start red, end blue; black: each frame's first axis");
   fig.panels.push_back(std::move(scene));
   fig.numbers.set("new_frames", std::move(frames));
   fig.numbers.set("global_models", std::move(models));
@@ -197,7 +213,7 @@ Figure build_fig5c(const json::Value& config) {
   const auto& product = toy.reproduction.product;
   std::vector<Vec3> focus{s, e};
   for (const Estimate<S2>& step : product) focus.push_back(step.gaussian.mean());
-  render::Scene scene = make_panel(config, "GMR tubes per frame and their product", focus);
+  render::Scene scene = make_panel(config, figure_title(config, "TP-GMM, GMR per frame and the product"), focus);
   for (std::size_t j = 0; j < gmr.size(); ++j) {
     std::vector<Eigen::Vector3f> centre;
     for (std::size_t k = 0; k < gmr[j].size(); ++k) {
@@ -229,7 +245,15 @@ Figure build_fig5c(const json::Value& config) {
     steps.push_back(std::move(step));
   }
   scene.polylines.push_back(polyline(std::move(reproduction), palette::yellow, 7.0f));
+  add_note(scene, "GMR P_j(x | t) in each frame (eqs. 19-25): start red, end blue; their product at each t (eqs. 12-15): yellow");
   fig.panels.push_back(std::move(scene));
+  std::vector<ConvergenceReport> gmr_reports, product_reports;
+  for (const auto& frame : gmr)
+    for (const auto& step : frame) gmr_reports.push_back(step.mean_report);
+  for (const Estimate<S2>& step : product) product_reports.push_back(step.report);
+  record_convergence(fig, "GMR", "the iterated weighted mean (eqs. 22-23) in each frame at every time step",
+                     gmr_reports);
+  record_convergence(fig, "product", "the product of the two frames' Gaussians at every time step", product_reports);
   fig.numbers.set("new_start", to_json(s));
   fig.numbers.set("new_end", to_json(e));
   fig.numbers.set("distance_first_mean_to_new_start", S2::distance(product.front().gaussian.mean(), s));

@@ -40,7 +40,7 @@ Figure build_fig2a(const json::Value& config) {
   std::vector<Vec3> focus{e};
   for (const json::Value& item : p["points"].as_array()) focus.push_back(read_sphere_point(item));
 
-  render::Scene scene = make_panel(config, "tangent bases aligned with respect to e", focus);
+  render::Scene scene = make_panel(config, figure_title(config, "tangent bases R_e^gB_2 aligned with respect to e"), focus);
   draw_basis(scene, e, length, half);
   scene.labels.push_back(label("e", e, 28.0f));
   json::Value points;
@@ -49,9 +49,7 @@ Figure build_fig2a(const json::Value& config) {
     const Vec3 g = read_sphere_point(item);
     scene.polylines.push_back(polyline(geodesic_arc(e, g), palette::gray, 3.0f, true));
     draw_basis(scene, g, length, half);
-    std::string name = "g";
-    name += std::to_string(++index);
-    scene.labels.push_back(label(name, g, 26.0f));
+    scene.labels.push_back(label("g_" + std::to_string(++index), g, 26.0f));
     json::Value entry;
     entry.set("g", to_json(g));
     entry.set("basis", to_json(S2::tangent_basis(g)));
@@ -78,7 +76,8 @@ Figure build_fig2b(const json::Value& config) {
   const Eigen::Vector2d moved = r * v;
   const Eigen::Vector2d g_to_h = S2::log(g, h), h_from_g = -S2::log(h, g);
 
-  render::Scene scene = make_panel(config, "misalignment of T_g and T_h, and parallel transport", {e, g, h, g, h});
+  render::Scene scene =
+      make_panel(config, figure_title(config, "misalignment of T_gℳ and T_hℳ, and parallel transport"), {e, g, h, g, h});
   scene.polylines.push_back(polyline(geodesic_arc(e, g), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(e, h), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(g, h), palette::black, 4.0f));
@@ -90,11 +89,12 @@ Figure build_fig2b(const json::Value& config) {
   scene.labels.push_back(label("h", h, 28.0f));
   const Eigen::Matrix<double, 3, 2> bg = S2::tangent_basis(g), bh = S2::tangent_basis(h);
   add_arrow(scene, g, bg * v, palette::orange, 6.0f);
-  add_arrow(scene, h, bh * v, palette::gray, 5.0f, true);  // same coordinates: misaligned
-  add_arrow(scene, h, bh * moved, palette::orange, 6.0f);  // transported
+  add_arrow(scene, h, bh * v, palette::dark_gray, 5.0f, true);  // same coordinates: misaligned
+  add_arrow(scene, h, bh * moved, palette::orange, 6.0f);       // transported
   scene.labels.push_back(label("p", g + bg * v, 26.0f, palette::orange));
-  scene.labels.push_back(label("A||_g^h(p)", h + bh * moved, 26.0f, palette::orange));
-  scene.labels.push_back(label("p, same coordinates", h + bh * v, 22.0f, palette::gray));
+  scene.labels.push_back(label("A∥_g^h(p)", h + bh * moved, 26.0f, palette::orange));
+  scene.labels.push_back(label("p, same coordinates", h + bh * v, 22.0f, palette::dark_gray));
+  add_note(scene, "red, green: the tangent bases R_e^gB_2; dashed gray: p's coordinates used in T_hℳ unchanged");
 
   Figure fig = make_figure(config, std::move(scene),
                            "Misalignment of the bases of T_g and T_h (same coordinates "

@@ -1,7 +1,8 @@
 // A figure of the paper, as data: one or more panels (each a render::Scene, drawn side by side
-// into one image) and the numbers the picture shows, as JSON, so that a reader can hold the
-// picture against the numbers. Each figure is built by one pure function from its configuration
-// (a scene file of kind "figure", assets/figures/NAME.json; docs/scene-format.md).
+// into one image), the numbers the picture shows, as JSON, so that a reader can hold the picture
+// against the numbers, and the convergence of every iterative operation run to build it. Each
+// figure is built by one pure function from its configuration (a scene file of kind "figure",
+// assets/figures/NAME.json; docs/scene-format.md).
 #pragma once
 
 #include <string>
@@ -12,10 +13,24 @@
 
 namespace riemlab::figures {
 
+// The iterations of one kind of iterative operation in a figure (Sec. II-B: "We observed fast
+// convergence in our experiments for MLE, Conditioning, Product, and GMR (typically 2-5
+// iterations)"): one entry per run of the operation.
+struct ConvergenceRecord {
+  std::string operation;        // "MLE", "conditioning", "product", "GMR", "EM"
+  std::string what;             // what was computed, e.g. "the product of the two Gaussians"
+  std::vector<int> iterations;  // per run: Gauss-Newton iterations (EM: M steps)
+  std::vector<int> iterations_to_loose;  // per run: the iterations until |Delta| < 1e-6 (empty: EM)
+  int converged = 0;            // runs that converged
+  std::string note;             // where and why this differs from 2-5 iterations ("" if it does not)
+};
+
 struct Figure {
   std::string name;                   // "fig3a"
   std::vector<render::Scene> panels;  // left to right, each gets an equal share of the width
   json::Value numbers;                // what the picture shows (means, covariances, reports, ...)
+  double aspect = 1.0;                // width / height of the picture at its default size
+  std::vector<ConvergenceRecord> convergence;
 };
 
 // A figure's configuration: the parsed scene file (already checked to be of kind "figure" for

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/figures/panel.hpp"
+#include "render/svg_writer.hpp"
 
 namespace riemlab::figures {
 
@@ -81,6 +82,30 @@ render::Image FigureRenderer::draw(const Figure& figure, int width, int height) 
                   static_cast<std::size_t>(part.width) * 4);
   }
   return picture;
+}
+
+std::string FigureRenderer::draw_svg(const Figure& figure, int width, int height) {
+  const int count = static_cast<int>(figure.panels.size());
+  render::SvgWriter svg(width, height);
+  // The raster under the vectors: each 3-D panel without its labels and colour bar, flat panels
+  // blank.
+  Figure raster = figure;
+  bool any_raster = false;
+  for (render::Scene& panel : raster.panels) {
+    any_raster = any_raster || !render::is_flat(panel);
+    panel = render::raster_part(panel);
+  }
+  if (any_raster) svg.raster(draw(raster, width, height));
+  for (int i = 0; i < count; ++i) {
+    const PanelRect rect = panel_rect(count, i, width, height);
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    if (render::is_flat(scene)) {
+      if (!any_raster) svg.rectangle(rect.x, 0, rect.viewport.width, height, scene.background);
+      svg.geometry(scene, scene.camera, rect.viewport, rect.x);
+    }
+    svg.overlay(scene, scene.camera, rect.viewport, rect.x);
+  }
+  return svg.str();
 }
 
 render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel, int width,

@@ -6,6 +6,7 @@
 
 #include <map>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "app/figures/figure.hpp"
@@ -40,6 +41,10 @@ class FigureRenderer {
 
   // The whole figure, width x height (each at least 16 pixels).
   render::Image draw(const Figure& figure, int width, int height);
+
+  // The same figure as an SVG document (render/svg_writer.hpp): the flat panels (charts) and every
+  // panel's labels and colour bar as vectors, the rest of the 3-D panels as an embedded PNG.
+  std::string draw_svg(const Figure& figure, int width, int height);
 
   // The raw heatmap values of one panel under each pixel of that panel's viewport (NaN off the
   // sphere), for tests of what the colours mean.

@@ -72,4 +72,18 @@ fs::path write_figure(const fs::path& dir, const Figure& figure, const render::I
   return png_path;
 }
 
+fs::path write_svg(const fs::path& dir, const std::string& name, const std::string& svg) {
+  const fs::path path = dir / (name + ".svg");
+  const fs::path tmp = temporary_for(path);
+  try {
+    write_bytes(tmp, svg);
+    fs::rename(tmp, path);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("writing " + name + ".svg into " + dir.string() + ": " + e.what());
+  }
+  return path;
+}
+
 }  // namespace riemlab::figures

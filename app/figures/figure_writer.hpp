@@ -20,4 +20,8 @@ void prepare_output_dir(const std::filesystem::path& dir);
 std::filesystem::path write_figure(const std::filesystem::path& dir, const Figure& figure,
                                    const render::Image& image);
 
+// Writes DIR/NAME.svg the same way (complete or not at all). Returns its path.
+std::filesystem::path write_svg(const std::filesystem::path& dir, const std::string& name,
+                                const std::string& svg);
+
 }  // namespace riemlab::figures

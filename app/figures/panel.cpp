@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/figures/canvas.hpp"
 #include "app/figures/config_reader.hpp"
 #include "app/figures/sphere_drawing.hpp"
 
@@ -32,8 +33,48 @@ render::Scene make_panel(const json::Value& config, const std::string& title,
     scene.camera = read_camera(cs->at(static_cast<std::size_t>(panel)));
   else if (!focus.empty())
     scene.camera = frame_points(focus);
-  if (!title.empty()) scene.labels.push_back(pixel_label(title, 24.0f, 40.0f, 28.0f));
+  if (!title.empty()) scene.labels.push_back(pixel_label(title, 24.0f, 42.0f, 28.0f));
   return scene;
+}
+
+std::string figure_title(const json::Value& config, const std::string& text) {
+  const std::string name = config["figure"].string();  // "fig3a"
+  const std::string number = name.rfind("fig", 0) == 0 ? name.substr(3) : name;
+  return "Fig. " + number + ": " + text;
+}
+
+void add_subtitle(render::Scene& scene, const std::string& text, float centre_x) {
+  render::Label l = pixel_label(text, 24.0f, 80.0f, 23.0f);
+  l.color = render::rgba(0.3f, 0.3f, 0.32f);
+  if (centre_x >= 0.0f) l.pixel.x() = centre_x - 0.5f * static_cast<float>(text_width(text, 23.0));
+  scene.labels.push_back(std::move(l));
+}
+
+void add_note(render::Scene& scene, const std::string& text, int line) {
+  render::Label l = pixel_label(text, 24.0f, 1004.0f - 28.0f * static_cast<float>(line), 19.0f);
+  l.color = render::rgba(0.3f, 0.3f, 0.32f);
+  scene.labels.push_back(std::move(l));
+}
+
+void record_convergence(Figure& figure, const std::string& operation, const std::string& what,
+                        const std::vector<ConvergenceReport>& reports, const std::string& note) {
+  ConvergenceRecord r;
+  r.operation = operation;
+  r.what = what;
+  r.note = note;
+  for (const ConvergenceReport& report : reports) {
+    r.iterations.push_back(report.iterations);
+    r.converged += report.converged;
+    // The first step below the looser tolerance (steps[i] is |Delta| of iteration i + 1).
+    int loose = report.iterations;
+    for (std::size_t i = 0; i < report.steps.size(); ++i)
+      if (report.steps[i] < kLooseTolerance) {
+        loose = static_cast<int>(i) + 1;
+        break;
+      }
+    r.iterations_to_loose.push_back(loose);
+  }
+  figure.convergence.push_back(std::move(r));
 }
 
 json::Value numbers_header(const json::Value& config, const std::string& caption) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "app/figures/figure.hpp"
+#include "engine/gaussian/gauss_newton.hpp"
 #include "engine/io/json.hpp"
 #include "render/scene.hpp"
 
@@ -16,12 +17,22 @@ namespace riemlab::figures {
 
 inline constexpr float kDesignHeight = 1024.0f;
 
-// A white scene with the configuration's camera and a title in the top-left corner. The camera is
-// config["camera"], or config["cameras"][panel] for a figure with one camera per panel; without
-// either, the panel looks at the sphere from the direction of the mean of `focus` (the points the
-// figure is about): see frame_points.
+// A white scene with the configuration's camera and `title` (written as given, if not empty) in
+// the top-left corner. The camera is config["camera"], or config["cameras"][panel] for a figure
+// with one camera per panel; without either, the panel looks at the sphere from the direction of
+// the mean of `focus` (the points the figure is about): see frame_points.
 render::Scene make_panel(const json::Value& config, const std::string& title,
                          const std::vector<Eigen::Vector3d>& focus = {}, int panel = 0);
+
+// Every figure's title has one style: "Fig. 3a: " and the text (config["figure"] is "fig3a").
+std::string figure_title(const json::Value& config, const std::string& text);
+
+// A second line under the title (a panel's own heading, in gray): at the left of the panel, or
+// centred at `centre_x` design pixels (panels of a 2:1 figure are 1024 wide).
+void add_subtitle(render::Scene& scene, const std::string& text, float centre_x = -1.0f);
+
+// A note at the bottom left of a panel (a legend of the figure's marks), in gray.
+void add_note(render::Scene& scene, const std::string& text, int line = 0);
 
 // An orbit camera looking at the sphere's centre from the direction of the mean of `points`
 // (unit vectors), far enough for the whole sphere to show.
@@ -35,5 +46,14 @@ json::Value numbers_header(const json::Value& config, const std::string& caption
 Figure make_figure(const json::Value& config, std::vector<render::Scene> panels,
                    const std::string& caption);
 Figure make_figure(const json::Value& config, render::Scene panel, const std::string& caption);
+
+// The looser tolerance the convergence table also counts iterations to (the engine's is 1e-10).
+inline constexpr double kLooseTolerance = 1e-6;
+
+// Records the convergence of `reports` (one per run of `operation`) in the figure, for the
+// convergence table of `riemlab figures` (convergence.hpp). `note` says where and why the
+// iterations differ from the paper's "typically 2-5".
+void record_convergence(Figure& figure, const std::string& operation, const std::string& what,
+                        const std::vector<ConvergenceReport>& reports, const std::string& note = "");
 
 }  // namespace riemlab::figures

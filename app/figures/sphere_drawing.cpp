@@ -42,6 +42,7 @@ render::Label label(const std::string& text, const Eigen::Vector3d& at, float si
   l.anchor_world = to_float(at);
   l.size = size;
   l.color = color;
+  l.placement = render::LabelPlacement::automatic;
   return l;
 }
 

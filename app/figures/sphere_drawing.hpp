@@ -21,6 +21,7 @@ namespace palette {
 inline const render::Color black = render::rgba(0.05f, 0.05f, 0.05f);
 inline const render::Color gray = render::rgba(0.45f, 0.45f, 0.47f);
 inline const render::Color light_gray = render::rgba(0.7f, 0.7f, 0.72f);
+inline const render::Color dark_gray = render::rgba(0.25f, 0.25f, 0.27f);
 inline const render::Color red = render::rgba(0.85f, 0.12f, 0.1f);
 inline const render::Color blue = render::rgba(0.1f, 0.3f, 0.85f);
 inline const render::Color green = render::rgba(0.1f, 0.6f, 0.2f);
@@ -42,8 +43,9 @@ inline std::vector<Eigen::Vector3f> geodesic_arc(const Eigen::Vector3d& a, const
 inline std::vector<Eigen::Vector3f> tangent_ellipse(const Gaussian<S2>& g, double k = 1.0) {
   return scenes::tangent_contour(g, k);
 }
-inline std::vector<Eigen::Vector3f> sphere_ellipse(const Gaussian<S2>& g, double k = 1.0) {
-  return scenes::sphere_contour(g, k);
+inline std::vector<Eigen::Vector3f> sphere_ellipse(const Gaussian<S2>& g, double k = 1.0,
+                                                   int samples = 96) {
+  return scenes::sphere_contour(g, k, samples);
 }
 
 // The point of T_g at tangent coordinates v, in world coordinates: g + B v.
@@ -53,6 +55,8 @@ render::Polyline polyline(std::vector<Eigen::Vector3f> points, const render::Col
                           float width, bool dashed = false, bool closed = false);
 render::Marker marker(const Eigen::Vector3d& at, const render::Color& color, float size,
                       render::MarkerShape shape = render::MarkerShape::disc);
+// A label of a point, placed automatically next to it (clear of other labels, markers and lines;
+// render/label_layout.hpp). The text may use sub- and superscripts: "μ_{A,b}".
 render::Label label(const std::string& text, const Eigen::Vector3d& at, float size = 20.0f,
                     const render::Color& color = palette::black);
 // A label at a pixel position of the panel (titles), never hidden.

@@ -29,6 +29,7 @@ SplitResult evaluate_split(const std::vector<Demonstration>& demos, const Split&
 
   SplitResult result;
   result.mle_iterations = fit.report.iterations;
+  result.mle_steps = fit.report.steps;
   double sum = 0.0;
   for (const Demonstration* d : validation) {
     for (const Pose& pose : d->poses) {

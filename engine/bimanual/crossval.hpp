@@ -55,6 +55,7 @@ struct SplitResult {
   std::size_t validation_samples = 0;
   bool disjoint_locations = false;  // no validation location is among the training locations
   int mle_iterations = 0;
+  std::vector<double> mle_steps;    // |Delta| of each of the MLE's Gauss-Newton steps
   int max_condition_iterations = 0; // the most Gauss-Newton steps any conditioning took
 };
 

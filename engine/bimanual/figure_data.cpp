@@ -93,6 +93,7 @@ Reproduction reproduce(const RightOrientationModel& model, const Demonstration& 
     r.reproduced.push_back(reproduced);
     r.right_orientation_covariance.push_back(q_hat.gaussian.covariance());
     r.rotation_error.push_back(S3::log(q_hat.gaussian.mean(), right_orientation(pose)).norm());
+    r.condition_reports.push_back(q_hat.report);
   }
   return r;
 }

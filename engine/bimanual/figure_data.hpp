@@ -77,6 +77,7 @@ struct Reproduction {
   std::vector<Pose> reproduced;                     // right orientation = conditional mean
   std::vector<Eigen::Matrix3d> right_orientation_covariance;  // of the conditional, per sample
   std::vector<double> rotation_error;               // ||Log_{q_hat}(q_R)|| per sample
+  std::vector<ConvergenceReport> condition_reports; // of each conditioning (eqs. 16-18)
 };
 
 Reproduction reproduce(const RightOrientationModel& model, const Demonstration& demo);
