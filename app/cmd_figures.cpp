@@ -1,20 +1,28 @@
-// riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scenes DIR] [--list]
+// riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scale F] [--svg] [--scenes DIR] [--list]
 //
 // Regenerates the paper's figures headlessly (OSMesa): for each figure NAME, its configuration
 // SCENES/NAME.json (default: the source tree's assets/figures) is read and checked, the figure is
 // built by its pure function (app/figures/), drawn, and written as OUT/NAME.png with OUT/NAME.json
 // beside it (the numbers the picture shows). Every configuration is read and every figure built
 // before anything is drawn, so a bad name or a malformed scene file fails before any file is
-// written; files are written under temporary names and renamed when complete.
+// written; files are written under temporary names and renamed when complete. Each figure has its
+// own default size, 1024 pixels high and as wide as its panels need (2048 for two panels);
+// --size sets one size for all, --scale multiplies either (print resolution: --scale 2), --svg also
+// writes NAME.svg (render/svg_writer.hpp says what is vector). Last, convergence.png and
+// convergence.json: the iterations of every iterative operation of the figures drawn (Sec. II-B).
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
+#include "app/figures/convergence.hpp"
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figure_renderer.hpp"
 #include "app/figures/figure_writer.hpp"
@@ -30,16 +38,45 @@ struct Options {
   fs::path scenes = figures::default_figure_dir();
   std::vector<std::string> only;
   int width = 1024, height = 1024;
+  bool size_given = false;
+  double scale = 1.0;
+  bool svg = false;
   bool list = false, help = false, quiet = false;
 };
 
+constexpr int kMaxSide = 8192;
+
+// --scale's value: a decimal number in [0.25, 8].
+double parse_scale(std::string_view option, std::string_view text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end || !(value >= 0.25 && value <= 8.0))
+    throw cli::UsageError(std::string(option) + ": expected a number in [0.25, 8], got '" + std::string(text) + "'");
+  return value;
+}
+
+// The picture's size: --size (or the figure's default, 1024 high at its aspect), times --scale.
+std::pair<int, int> picture_size(const Options& o, const figures::Figure& fig) {
+  const double w = o.size_given ? o.width : 1024.0 * fig.aspect, h = o.size_given ? o.height : 1024.0;
+  const int width = static_cast<int>(std::lround(w * o.scale)), height = static_cast<int>(std::lround(h * o.scale));
+  if (width > kMaxSide || height > kMaxSide || width < 16 || height < 16)
+    throw cli::UsageError("--scale " + std::to_string(o.scale) + ": " + fig.name + " would be " +
+                          std::to_string(width) + "x" + std::to_string(height) + " pixels; sides must be in [16, " +
+                          std::to_string(kMaxSide) + "]");
+  return {width, height};
+}
+
 void print_usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scenes DIR]\n"
-               "                       [--list] [--quiet]\n\n"
+               "usage: riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scale F] [--svg]\n"
+               "                       [--scenes DIR] [--list] [--quiet]\n\n"
                "  --out DIR      where NAME.png and NAME.json are written (default: figures)\n"
                "  --only NAME... only these figures (default: all)\n"
-               "  --size WxH     picture size in pixels (default: 1024x1024)\n"
+               "  --size WxH     picture size in pixels (default: each figure's own, 1024 high,\n"
+               "                 2048x1024 for two panels)\n"
+               "  --scale F      multiply the size by F in [0.25, 8] (print: --scale 2)\n"
+               "  --svg          also write NAME.svg: charts, labels and colour bars as vectors\n"
                "  --scenes DIR   folder of the figure scene files NAME.json (default: %s)\n"
                "  --list         list the figures and exit\n"
                "  --quiet        do not print each file written\n",
@@ -55,9 +92,14 @@ Options parse(Args all) {
     } else if (a == "--scenes") {
       o.scenes = std::string(args.value());
     } else if (a == "--size") {
-      const cli::Size size = cli::parse_size(a, args.value(), 32, 8192);
+      const cli::Size size = cli::parse_size(a, args.value(), 32, kMaxSide);
       o.width = size.width;
       o.height = size.height;
+      o.size_given = true;
+    } else if (a == "--scale") {
+      o.scale = parse_scale(a, args.value());
+    } else if (a == "--svg") {
+      o.svg = true;
     } else if (a == "--only") {
       if (!args.value_follows()) throw cli::UsageError("--only needs at least one figure name");
       while (args.value_follows()) o.only.emplace_back(args.value());
@@ -119,17 +161,22 @@ int run_figures(Args args) {
     const json::Value config = figures::load_figure_config(o.scenes, f->name);
     built.push_back(figures::build_figure(*f, config, source));
   }
+  // The convergence table is drawn as one more figure.
+  built.push_back(figures::convergence_figure(built));
+  for (const figures::Figure& fig : built) picture_size(o, fig);  // sizes checked before drawing
   // 2. Draw and write them.
   figures::prepare_output_dir(o.out);
   figures::FigureRenderer renderer;
   for (const figures::Figure& fig : built) {
-    const render::Image image = renderer.draw(fig, o.width, o.height);
+    const auto [width, height] = picture_size(o, fig);
+    const render::Image image = renderer.draw(fig, width, height);
     const fs::path written = figures::write_figure(o.out, fig, image);
-    if (!o.quiet) std::printf("wrote %s (+ .json)\n", written.c_str());
+    if (o.svg) figures::write_svg(o.out, fig.name, renderer.draw_svg(fig, width, height));
+    if (!o.quiet) std::printf("wrote %s (%dx%d, + .json%s)\n", written.c_str(), width, height, o.svg ? ", .svg" : "");
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu figures (%dx%d) in %s/ in %.2f s\n", built.size(), o.width, o.height,
+  std::printf("%zu figures and the convergence table in %s/ in %.2f s\n", built.size() - 1,
               fs::absolute(o.out).lexically_normal().c_str(), seconds);
   return 0;
 }
