@@ -330,7 +330,7 @@ Figure build_fig3a(const json::Value& config) {
   fig.convergence.back().note =
       "the product's Gauss-Newton converges linearly, not quadratically: its weights, the transported precisions, "
       "are the curvature of eq. (12) only along the geodesics from the means, so each step leaves a fraction of the "
-      "error; to |Δ| < 1e-6 it takes the paper's 2-5, to 1e-10 a few more";
+      "error, and it takes a few more than 5 steps to |Δ| < 1e-6, more to 1e-10";
   return fig;
 }
 
@@ -432,7 +432,7 @@ Figure build_fig3b(const json::Value& config) {
       "transported precisions) are the curvature of eq. (12) only along the geodesics from the means; across the "
       "geodesic, beyond 90 degrees from μ_1, the true log-likelihood curves up and the weights do not see it. So off "
       "the symmetry line each step removes only a small fraction of the error (linear convergence, rate near 1): "
-      "150-160 iterations; from starts on the line, 2";
+      "about 160 iterations; from starts on the line, 2";
   fig.convergence.back().note = why;
   record_convergence(fig, "product", "the product from each of parameters.starts", reports, why);
   add_note(fig.panels[0], "rings: starts of the product's Gauss-Newton (eqs. 13-15); white: its paths, to the saddle", 1);
