@@ -8,3 +8,5 @@ target_compile_definitions(figures_cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FIL
 add_dependencies(figures_cli_test riemlab)
 riemlab_add_test(figures_bimanual_test test_bimanual_figures.cpp LIBS riemlab_figures
                  LABELS figures bimanual)
+riemlab_add_test(figures_label_test test_label_layout.cpp LIBS riemlab_figures LABELS figures)
+riemlab_add_test(figures_defects_test test_figure_defects.cpp LIBS riemlab_figures LABELS figures)

@@ -2,6 +2,7 @@
 // headlessly (OSMesa) at a small size, once per test process; and pixel helpers.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -17,9 +18,12 @@
 
 namespace riemlab::figures::test {
 
-// Test pictures are 256 pixels high, 256 wide per panel: small enough to stay fast, large enough
-// for markers and lines several pixels wide (sizes are designed at 1024 and scaled by 1/4).
+// Test pictures are 256 pixels high, at the figure's own aspect (256 wide per panel for Fig. 3's
+// 2:1): small enough to stay fast, large enough for markers and lines several pixels wide (sizes
+// are designed at 1024 and scaled by 1/4).
 inline constexpr int kPanelSize = 256;
+
+inline int test_width(const Figure& f) { return static_cast<int>(std::lround(kPanelSize * f.aspect)); }
 
 inline FigureRenderer& renderer() {
   static FigureRenderer r;
@@ -40,14 +44,13 @@ struct Rendered {
   int height() const { return image.height; }
 };
 
-// The figure built and drawn at (256 * panels) x 256, cached for the process.
+// The figure built and drawn at (256 * aspect) x 256, cached for the process.
 inline const Rendered& rendered(const std::string& name) {
   static std::map<std::string, Rendered> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
     Figure f = build(name);
-    const int w = kPanelSize * static_cast<int>(f.panels.size());
-    render::Image image = renderer().draw(f, w, kPanelSize);
+    render::Image image = renderer().draw(f, test_width(f), kPanelSize);
     it = cache.emplace(name, Rendered{std::move(f), std::move(image)}).first;
   }
   return it->second;

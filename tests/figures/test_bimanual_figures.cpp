@@ -105,10 +105,12 @@ TEST_CASE("fig7: the box is the cross-validation's, over 495 splits", "[figures]
   const double x = layout["box_x"].number(), inner = x + 0.5 * layout["box_half_width"].number();
   const Eigen::Vector4f fill = colour(vec<3>(layout["box_fill_colour"]));
   CHECK(nearest_colour_distance(r.image, canvas_pixel(r, x, py(expected.box.median)), palette::red, 1) < 50);
-  const double q1 = py(expected.box.lower_quartile), q3 = py(expected.box.upper_quartile);
-  CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, 0.5 * (q3 + py(expected.box.median))), fill, 0) < 12);
-  CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, q1 - 10), fill, 0) < 12);
-  CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, q3 + 10), fill, 0) < 12);
+  const double q1 = py(expected.box.lower_quartile), q3 = py(expected.box.upper_quartile), m = py(expected.box.median);
+  // Inside the box, half way between the median and each quartile where there is room for it (the
+  // median line is 5 and the box's edges 3 design pixels wide), the fill; outside it, none.
+  for (const double edge : {q1, q3})
+    if (std::abs(edge - m) > 16) CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, 0.5 * (edge + m)), fill, 0) < 12);
+  CHECK(std::max(std::abs(q1 - m), std::abs(q3 - m)) > 16);
   CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, q1 + 14), fill, 0) > 12);
   CHECK(nearest_colour_distance(r.image, canvas_pixel(r, inner, q3 - 14), fill, 0) > 12);
 }
@@ -273,4 +275,35 @@ TEST_CASE("bimanual figures: bad parameters are named", "[figures][bimanual]") {
              Catch::Contains("parameters.demonstration") && Catch::Contains("999"));
   CHECK_THAT(build_error("fig8a", {{"axis_length", json::Value(-1.0)}}), Catch::Contains("parameters.axis_length"));
   CHECK_THAT(build_error("fig7", {{"training_size", json::Value(20)}}), Catch::Contains("fig7"));
+}
+
+TEST_CASE("fig6: the hands are labelled, and a reproduction outside the demonstrated area has its error",
+          "[figures][bimanual]") {
+  const Rendered& r = rendered("fig6");
+  const json::Value& n = r.figure.numbers;
+  int l = 0, rr = 0;
+  for (const render::Label& label : r.figure.panels[0].labels) {
+    l += label.text == "L";
+    rr += label.text == "R";
+  }
+  CHECK(l >= 3);  // once per column
+  CHECK(rr >= 3);
+  const json::Value& outside = n["new_location"];
+  // Outside the grid of demonstrated locations, by more than the spacing of the hands' placements.
+  CHECK(outside["distance_outside_demonstrated_area_m"].number() > 0.05);
+  const double error = outside["mean_rotation_error_rad"].number();
+  CHECK(std::isfinite(error));
+  CHECK(error > 0.0);
+  // Sec. IV: "This behavior generalizes outside the demonstration area": not far worse than inside.
+  CHECK(error < 2.0 * outside["mean_rotation_error_inside_rad"].number());
+  // Its reproduction is the conditioning of the Gaussian fitted to every demonstration.
+  const bimanual::RightOrientationModel model(bimanual::fit_pose_model(demonstrations()).gaussian);
+  const json::Value& reproduction = outside["reproduction"];
+  const bimanual::Pose first = vec<14>(reproduction["demonstrated"].at(0));
+  CHECK((model.condition(first).gaussian.mean() - vec<14>(reproduction["reproduced"].at(0)).tail<4>()).norm() < 1e-9);
+  // And the heading says so, with the numbers.
+  bool said = false;
+  for (const render::Label& label : r.figure.panels[0].labels)
+    said = said || label.text.find("outside the demonstrated area") != std::string::npos;
+  CHECK(said);
 }

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -42,15 +43,65 @@ std::vector<std::string> written(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("figures: a good run writes NAME.png and NAME.json and nothing else", "[figures][cli]") {
+// Width and height from a PNG's IHDR chunk.
+std::pair<int, int> png_size(const fs::path& path) {
+  const std::string bytes = read_text(path);
+  REQUIRE(bytes.size() > 24);
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
+}
+
+TEST_CASE("figures: a good run writes NAME.png, NAME.json and the convergence table, nothing else",
+          "[figures][cli]") {
   const fs::path dir = scratch("good");
   const ProcessRun r = run("--only fig1b --size 96x96 --out " + (dir / "out").string());
   INFO(r.err);
   CHECK(r.exit_code == 0);
   std::vector<std::string> files = written(dir / "out");
   std::sort(files.begin(), files.end());
-  CHECK(files == std::vector<std::string>{"fig1b.json", "fig1b.png"});
+  CHECK(files == std::vector<std::string>{"convergence.json", "convergence.png", "fig1b.json", "fig1b.png"});
   CHECK(r.out.find("fig1b.png") != std::string::npos);
+  CHECK(png_size(dir / "out" / "fig1b.png") == std::pair<int, int>{96, 96});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("figures: default sizes per figure, --scale for print, --svg", "[figures][cli]") {
+  const fs::path dir = scratch("scale");
+  const ProcessRun r = run("--only fig3a fig7 --scale 0.25 --svg --out " + (dir / "out").string());
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // Fig. 3a's two panels: 2:1 by default (2048 x 1024), a quarter of it here.
+  CHECK(png_size(dir / "out" / "fig3a.png") == std::pair<int, int>{512, 256});
+  CHECK(png_size(dir / "out" / "fig7.png") == std::pair<int, int>{256, 256});
+  // The chart is all vectors; the 3-D figure embeds its raster under vector text.
+  const std::string chart = read_text(dir / "out" / "fig7.svg");
+  CHECK(chart.rfind("<?xml", 0) == 0);
+  CHECK(chart.find("<image") == std::string::npos);
+  CHECK(chart.find("<text") != std::string::npos);
+  CHECK(chart.find("Fig. 7: cross-validation") != std::string::npos);
+  CHECK(chart.find("</svg>") != std::string::npos);
+  const std::string sphere = read_text(dir / "out" / "fig3a.svg");
+  CHECK(sphere.find("<image") != std::string::npos);
+  CHECK(sphere.find("data:image/png;base64,") != std::string::npos);
+  CHECK(sphere.find(">Fig. 3a: the product of two Gaussians on S², one mode</text>") != std::string::npos);
+  CHECK(sphere.find(">log-likelihood</text>") != std::string::npos);  // the colour bar, as vectors
+  CHECK(fs::exists(dir / "out" / "convergence.svg"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("figures: --scale out of range, or a picture too large", "[figures][cli]") {
+  const ProcessRun zero = run("--scale 0");
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.err.find("--scale: expected a number in [0.25, 8], got '0'") != std::string::npos);
+  CHECK(run("--scale two").exit_code == 2);
+  const fs::path dir = scratch("too_large");
+  const ProcessRun big = run("--only fig3a --size 4096x4096 --scale 4 --out " + (dir / "out").string());
+  CHECK(big.exit_code == 2);
+  CHECK(big.err.find("16384x16384") != std::string::npos);
+  CHECK(written(dir / "out").empty());  // checked before anything is drawn
   fs::remove_all(dir);
 }
 
