@@ -314,10 +314,10 @@ Figure build_fig8a(const json::Value& config) {
       scene.polylines.push_back(polyline(std::move(r), render::rgba(0.6f, 0.6f, 0.62f, 0.45f), 1.5f));
     }
   }
-  draw_hand(scene, s.left, length, sigma, "left hand, μ_{x_L}");
-  draw_hand(scene, s.right, length, sigma, "right hand, μ_{x_R}");
-  add_note(scene, "gray: 1 σ of Σ_{x_L}, Σ_{x_R}; frames: the mean orientations, x_1 red, x_2 green, x_3 blue; "
-                  "ellipses: 1 σ of the axis tips");
+  draw_hand(scene, s.left, length, sigma, "left hand (L)");
+  draw_hand(scene, s.right, length, sigma, "right hand (R)");
+  add_note(scene, "gray: 1 σ ellipsoids of the positions x_L, x_R about their means; frames: the mean orientations, "
+                  "x_1 red, x_2 green, x_3 blue; ellipses: 1 σ of the axis tips");
 
   Figure fig = make_figure(config, std::move(scene),
                            "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
@@ -332,7 +332,7 @@ Figure build_fig8a(const json::Value& config) {
   fig.numbers.set("summary", bimanual::to_json(s));
   fig.numbers.set("left_drawn", hand_numbers(s.left, length, sigma));
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
-  fig.aspect = 1.6;
+  fig.aspect = 2.0;
   record_convergence(fig, "MLE", "the Gaussian on B of all 1,800 poses", {fit.report},
                      kBimanualMleNote);
   return fig;
