@@ -3,10 +3,21 @@
 # small compiled part for I/O (JSON, CSV), the vectorised S^2 batch kernels and the thread pool
 # of the batch functions.
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the JSON reader and writer (engine/io/json_*.cpp)
+
+# Reading and writing files safely (size limits, no clobbering): its own small library, because
+# the renderer writes PNG files through it and depends on nothing else of the engine.
+add_library(riemlab_files STATIC io/input_file.cpp io/output_file.cpp)
+target_include_directories(riemlab_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(riemlab_files PUBLIC Eigen3::Eigen PRIVATE riemlab_warnings)
+
 add_library(riemlab_engine STATIC
+  io/assets.cpp
   io/csv.cpp
   io/json_files.cpp
   io/json_parse.cpp
+  io/json_parse_error.cpp
+  io/json_text.cpp
   io/json_value.cpp
   io/json_write.cpp
   manifold/simd_sphere2.cpp
@@ -14,7 +25,8 @@ add_library(riemlab_engine STATIC
   parallel/thread_pool.cpp
 )
 target_include_directories(riemlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE riemlab_warnings)
+target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen Threads::Threads riemlab_files
+                      PRIVATE nlohmann_json::nlohmann_json riemlab_warnings)
 # The S^2 kernels must be branch-free for GCC to vectorise them (without -fno-math-errno std::sqrt
 # keeps a branch to the errno-setting library call; without -fno-trapping-math a division selected
 # by a condition stays behind a branch), and must not fuse multiply-adds (their AVX-512 build could,

@@ -1,5 +1,6 @@
 # The renderer: OpenGL 3.3 core, drawn into whatever context is current (OSMesa offscreen or a GLFW
-# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb, never on the engine.
+# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb, never on the engine (only on
+# its file writer, riemlab_files, for PNG files).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -56,7 +57,7 @@ target_include_directories(riemlab_render SYSTEM PUBLIC /usr/include/imgui)
 # Link order matters: OSMesa must come before any libGL (none is linked here at all).
 target_link_libraries(riemlab_render
   PUBLIC Eigen3::Eigen riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
-         PkgConfig::STB
+         PkgConfig::STB riemlab_files
   PRIVATE riemlab_warnings)
 
 # The window provider, separate so that offscreen binaries never link GLFW.

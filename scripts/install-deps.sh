@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config     # toolchain
-  libeigen3-dev                        # engine
+  libeigen3-dev nlohmann-json3-dev     # engine (nlohmann-json: the JSON reader and writer)
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   catch2 libbenchmark-dev              # tests, benchmarks
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <system_error>
+
+#include "engine/io/input_file.hpp"
 
 namespace riemlab::csv {
 
@@ -81,7 +81,10 @@ Table parse(std::string_view text, std::string source_name) {
   Table table;
   table.source = std::move(source_name);
   std::size_t line_number = 0;
-  std::size_t pos = 0;
+  // Spreadsheet programs often start a UTF-8 CSV with a byte order mark; it is not part of the
+  // header's first name.
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  std::size_t pos = text.starts_with(kByteOrderMark) ? kByteOrderMark.size() : 0;
   bool have_header = false;
   while (pos < text.size()) {
     std::size_t eol = text.find('\n', pos);
@@ -111,12 +114,7 @@ Table parse(std::string_view text, std::string source_name) {
 }
 
 Table read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw Error("error while reading '" + path + "'");
-  return parse(contents.str(), path);
+  return parse(io::read_input_file(path, io::kMaxCsvBytes, "a CSV file"), path);
 }
 
 }  // namespace riemlab::csv

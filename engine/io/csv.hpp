@@ -2,7 +2,8 @@
 //
 // Format: one record per line, fields separated by commas, surrounding spaces and tabs trimmed,
 // no quoting (a field holding a quote character is an error). Lines that are empty or start with
-// '#' are skipped (comments). The first other line is the header. Line endings "\n" or "\r\n".
+// '#' are skipped (comments). The first other line is the header. Line endings "\n" or "\r\n";
+// a UTF-8 byte order mark at the start is skipped.
 // Every error names the source and the line (counting from 1): "data.csv:17: ...".
 #pragma once
 
@@ -49,8 +50,8 @@ struct Table {
 // row whose field count differs from the header's.
 Table parse(std::string_view text, std::string source_name = "<string>");
 
-// Reads and parses a file; messages use the path as the source name. Throws Error if the file
-// cannot be read.
+// Reads (at most io::kMaxCsvBytes, engine/io/input_file.hpp) and parses a file; messages use the
+// path as the source name. Throws FileError if the file cannot be read.
 Table read_file(const std::string& path);
 
 }  // namespace riemlab::csv

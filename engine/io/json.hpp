@@ -1,10 +1,13 @@
-// riemlab::json: a small, strict JSON (RFC 8259) reader and writer for scenes, models and the
-// reference data. Numbers are doubles and round trip exactly. A value remembers the path it was
-// reached by ("gaussians[2].mean"), so that a missing or mistyped field is reported by name.
+// riemlab::json: a strict JSON (RFC 8259) reader and writer for scenes, models and the reference
+// data, on nlohmann-json (json_parse.cpp, json_write.cpp). Numbers are doubles and round trip
+// exactly. A value remembers the path it was reached by ("gaussians[2].mean") and the line it
+// was read from, so that a missing or mistyped field is reported by name and place.
 #pragma once
 
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
+#include <exception>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,6 +15,8 @@
 #include <vector>
 
 #include "engine/errors.hpp"
+#include "engine/io/file_error.hpp"
+#include "engine/io/input_file.hpp"
 
 namespace riemlab::json {
 
@@ -24,17 +29,21 @@ struct ParseError : Error {
   std::size_t column;
 };
 
-// A value of the wrong type or length, or a missing member. what() starts with the value's path.
+// A value of the wrong type or length, or a missing member. what() starts with the value's path;
+// `line` is the line of the value in its source (0 if unknown, e.g. for a value built in code).
 struct TypeError : Error {
-  using Error::Error;
+  explicit TypeError(const std::string& message, std::size_t at_line = 0)
+      : Error(message), line(at_line) {}
+  std::size_t line;
 };
 
 // A file that cannot be read or written. what() names the file and the reason given by the OS.
-struct IoError : Error {
-  using Error::Error;
-};
+using IoError = FileError;
 
 class Value;
+namespace detail {
+class ValueBuilder;
+}
 
 // Parses a whole document: strict RFC 8259 (no comments, no trailing commas, no NaN, UTF-8
 // only). Also rejected: duplicate keys, numbers a double cannot hold (1e400, and 1e-400 rather
@@ -48,8 +57,8 @@ Value parse(std::string_view text, std::string source_name = "<string>");
 // Paths: the root of a parsed document has the source name as its path ("<root>" for a value
 // built in code); its members are named from there without a prefix ("camera.azimuth",
 // "gaussians[2]", or ["odd key"] for a key that is not a plain word). parse(), set(),
-// push_back() and the Array/Object constructors assign them; elements added by editing
-// as_array()/as_object() directly keep the path they had.
+// push_back(), assignment to a member and the Array/Object constructors assign them; elements
+// added by editing as_array()/as_object() directly keep the path they had.
 class Value {
  public:
   enum class Type { Null, Bool, Number, String, Array, Object };
@@ -69,6 +78,15 @@ class Value {
   Value(const char* s) : data_(std::string(s)) {}
   Value(Array a);
   Value(Object o);
+
+  Value(const Value&) = default;
+  Value(Value&&) noexcept = default;
+  // Assigning to a value inside a document (one reached from a root) replaces its contents and
+  // keeps its place: it keeps its path, its new members get paths below it, and its line and
+  // theirs become 0 (they were not read there). Assigning to a root takes the other value's path,
+  // as a copy does.
+  Value& operator=(const Value& other);
+  Value& operator=(Value&& other);
 
   Type type() const { return static_cast<Type>(data_.index()); }
   bool is_null() const { return type() == Type::Null; }
@@ -96,6 +114,13 @@ class Value {
   bool contains(std::string_view key) const { return find(key) != nullptr; }
   std::size_t size() const;  // elements of an array or members of an object
   const std::string& path() const { return path_; }
+  // The line of the source document the value starts on, counting from 1; 0 for a value built
+  // in code. Editing keeps it (a replaced value brings its own).
+  std::size_t line() const { return line_; }
+
+  // A TypeError "<path>: <message>" that carries this value's line: for the checks callers make
+  // on top of the typed readers (a range, a length), so that they name the place like these do.
+  TypeError error(const std::string& message) const { return TypeError(path_ + ": " + message, line_); }
 
   // Building. A null value becomes an empty object (set) or array (push_back) first.
   Value& set(std::string key, Value v);  // insert, or replace keeping the position
@@ -118,20 +143,23 @@ class Value {
 
  private:
   friend Value parse(std::string_view text, std::string source_name);
+  friend class detail::ValueBuilder;
 
   template <class T>
   const T& get(const char* expected) const;
   [[noreturn]] void type_error(const std::string& expected) const;
-  void assign_paths(std::string path, bool is_root);
+  void assign_paths(std::string path, bool is_root, bool forget_lines = false);
   std::string child_path(std::string_view key) const;
   std::string child_path(std::size_t index) const;
 
   std::variant<std::nullptr_t, bool, double, std::string, Array, Object> data_;
   std::string path_ = "<root>";
   bool is_root_ = true;
+  std::uint32_t line_ = 0;
 };
 
-// Reads and parses a file; ParseError messages use the path as the source name.
+// Reads (at most io::kMaxJsonBytes, engine/io/input_file.hpp) and parses a file; ParseError
+// messages use the path as the source name. Throws IoError or ParseError.
 Value parse_file(const std::string& path);
 
 // Formats a value: indent >= 0 spaces per level, one member per line; indent < 0 gives one
@@ -139,11 +167,18 @@ Value parse_file(const std::string& path);
 // Throws std::domain_error naming the path for a NaN or an infinity, which JSON cannot hold.
 std::string dump(const Value& v, int indent = 2);
 
-// Writes path + ".tmp", flushes it to disk and renames it over path, so that the file under the
-// final name is either the old one or the complete new one. Throws IoError.
+// Writes a file through a unique temporary file beside it, flushed to disk and renamed over
+// path, so that the file under the final name is either the old one or the complete new one
+// (io::write_file_atomically, engine/io/output_file.hpp). Refuses a path that is a symbolic link,
+// a device, a FIFO or a folder. Throws IoError naming path and the system's reason.
 void write_file_atomically(const std::string& path, std::string_view contents);
 
-// The whole contents of a file. Throws IoError.
-std::string read_text_file(const std::string& path);
+// The whole contents of a regular file of at most max_bytes. Throws IoError.
+std::string read_text_file(const std::string& path, std::size_t max_bytes = io::kMaxJsonBytes);
+
+// An error's message placed in its file: "<source>:<line>: <message>" for a TypeError that
+// knows its line, "<source>: <message>" otherwise; a message that already starts with
+// "<source>:" (a ParseError, an IoError naming the file) is returned as it is.
+std::string located(const std::string& source, const std::exception& error);
 
 }  // namespace riemlab::json

@@ -1,327 +1,223 @@
-// riemlab::json, parsing: a strict recursive-descent parser (RFC 8259) over the whole text at
-// once. Errors are found by byte offset, which is turned into line and column only when a
-// ParseError is thrown. Numbers go through std::from_chars, which reads every double exactly and
-// ignores the locale. Strings must be well-formed UTF-8; nesting is limited to kMaxDepth.
-#include <charconv>
-#include <cmath>
-#include <limits>
+// riemlab::json, parsing: nlohmann-json reads the text (strict RFC 8259, UTF-8 checked) and
+// reports it as SAX events; ValueBuilder builds the Value tree from them and adds the rules of
+// json.hpp that nlohmann does not have: duplicate keys, numbers that underflow to 0, nesting
+// deeper than kMaxDepth. The text is read through a counting iterator, so that every event knows
+// where the lexer is: values get their line, and errors a line and a column (json_parse_error.cpp
+// says what went wrong there).
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <unordered_set>
 
 #include "engine/io/json.hpp"
+#include "engine/io/json_parse_error.hpp"
 #include "engine/io/json_text.hpp"
 
 namespace riemlab::json {
 
 namespace {
 
-using text::byte;
-using text::hex;
-using text::is_alpha;
-using text::is_digit;
-
 constexpr int kMaxDepth = 512;
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
-void append_utf8(std::string& out, char32_t cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-    return;
-  }
-  const int continuation_bytes = cp < 0x800 ? 1 : cp < 0x10000 ? 2 : 3;
-  constexpr unsigned char lead[] = {0x00, 0xC0, 0xE0, 0xF0};
-  out += static_cast<char>(lead[continuation_bytes] | (cp >> (6 * continuation_bytes)));
-  for (int k = continuation_bytes - 1; k >= 0; --k)
-    out += static_cast<char>(0x80 | ((cp >> (6 * k)) & 0x3F));
-}
+// How far nlohmann's lexer has read, kept up to date by the iterator it reads through.
+struct ReadPosition {
+  const char* at = nullptr;
+};
 
-// Length of the well-formed UTF-8 sequence starting at s[i] (a byte >= 0x80), or 0 if it is
-// malformed: a stray continuation byte, a truncated sequence, an overlong form, a surrogate or a
-// code point above U+10FFFF (the table of well-formed sequences in the Unicode standard, 3.9).
-std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
-  const unsigned char lead = byte(s[i]);
-  std::size_t length = 0;
-  unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
-  if (lead >= 0xC2 && lead <= 0xDF) {
-    length = 2;
-  } else if (lead >= 0xE0 && lead <= 0xEF) {
-    length = 3;
-    if (lead == 0xE0) low = 0xA0;   // overlong
-    if (lead == 0xED) high = 0x9F;  // surrogates
-  } else if (lead >= 0xF0 && lead <= 0xF4) {
-    length = 4;
-    if (lead == 0xF0) low = 0x90;   // overlong
-    if (lead == 0xF4) high = 0x8F;  // above U+10FFFF
-  } else {
-    return 0;
-  }
-  if (s.size() - i < length) return 0;
-  for (std::size_t k = 1; k < length; ++k) {
-    const unsigned char c = byte(s[i + k]);
-    if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return 0;
-  }
-  return length;
-}
-
-class Parser {
+// A forward iterator over the text that records in a ReadPosition how far it has gone.
+// It shows a NUL byte as 0x01: nlohmann takes a NUL for the end of the input, so "[1]\0x" would
+// pass; 0x01 is as invalid as NUL everywhere in JSON, and messages quote the real text.
+class CountingIterator {
  public:
-  Parser(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = char;
 
-  Value parse_document() {
-    if (text_.starts_with(kByteOrderMark)) pos_ = kByteOrderMark.size();  // RFC 8259 allows this
-    skip_whitespace();
-    Value root = parse_value();
-    skip_whitespace();
-    if (!at_end()) fail("expected end of input after the JSON value, found " + found());
-    return root;
+  CountingIterator(const char* at, ReadPosition* position) : at_(at), position_(position) {}
+  char operator*() const { return *at_ == '\0' ? '\x01' : *at_; }
+  CountingIterator& operator++() {
+    position_->at = ++at_;
+    return *this;
   }
+  CountingIterator operator++(int) {
+    CountingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  friend bool operator==(const CountingIterator& a, const CountingIterator& b) { return a.at_ == b.at_; }
 
  private:
-  bool at_end() const { return pos_ >= text_.size(); }
-  char peek() const { return at_end() ? '\0' : text_[pos_]; }
-
-  void skip_whitespace() {
-    while (!at_end() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\r' ||
-                         text_[pos_] == '\t'))
-      ++pos_;
-  }
-
-  std::size_t skip_digits() {
-    const std::size_t start = pos_;
-    while (is_digit(peek())) ++pos_;
-    return pos_ - start;
-  }
-
-  // Describes what is at the current position, for "found ..." in messages.
-  std::string found() const {
-    if (at_end()) return "end of input";
-    const unsigned char c = byte(text_[pos_]);
-    if (c == '/') return "'/' (JSON has no comments)";
-    if (c >= 0x20 && c < 0x7F) return std::string{'\'', static_cast<char>(c), '\''};
-    if (c >= 0x80) {
-      if (const std::size_t n = utf8_sequence_length(text_, pos_)) {
-        std::string quoted(1, '\'');  // (built in steps: GCC 12 warns -Wrestrict on "'" + string)
-        quoted.append(text_.substr(pos_, n));
-        quoted += '\'';
-        return quoted;
-      }
-    }
-    return "byte 0x" + hex(c, 2);
-  }
-
-  [[noreturn]] void fail(const std::string& message) const { fail_at(pos_, message); }
-
-  [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const {
-    std::size_t line = 1, line_start = 0;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text_[i] == '\n') {
-        ++line;
-        line_start = i + 1;
-      }
-    }
-    if (line_start == 0 && text_.starts_with(kByteOrderMark)) line_start = kByteOrderMark.size();
-    std::size_t column = 1;  // counts code points: every byte except UTF-8 continuation bytes
-    for (std::size_t i = line_start; i < offset; ++i)
-      if ((byte(text_[i]) & 0xC0) != 0x80) ++column;
-    throw ParseError(source_, line, column, message);
-  }
-
-  Value parse_value() {
-    const char c = peek();
-    if (c == '{') return parse_object();
-    if (c == '[') return parse_array();
-    if (c == '"') return Value(parse_string());
-    if (c == '-' || is_digit(c)) return Value(parse_number());
-    if (is_alpha(c)) return parse_literal();
-    fail("expected a value, found " + found());
-  }
-
-  // The items of an array or an object: the opening bracket, then nothing or item (',' item)*,
-  // then `close`. Counts the nesting depth, so that deep input fails instead of the stack.
-  template <class ParseItem>
-  void parse_items(char close, const char* item_name, ParseItem parse_item) {
-    if (++depth_ > kMaxDepth)
-      fail("nesting deeper than " + std::to_string(kMaxDepth) + " levels of arrays and objects");
-    ++pos_;
-    skip_whitespace();
-    if (peek() != close) {
-      while (true) {
-        parse_item();
-        skip_whitespace();
-        if (peek() == close) break;
-        if (peek() != ',')
-          fail(std::string("expected ',' or '") + close + "' after " + item_name + ", found " +
-               found());
-        ++pos_;
-        skip_whitespace();
-        if (peek() == close)
-          fail(std::string("expected ") + (close == '}' ? "a string key" : "a value") +
-               ", found '" + close + "' (JSON has no trailing commas)");
-      }
-    }
-    ++pos_;
-    --depth_;
-  }
-
-  Value parse_object() {
-    Value result{Value::Object{}};
-    Value::Object& members = result.as_object();
-    std::unordered_set<std::string> keys;  // filled only for large objects, see is_duplicate()
-    parse_items('}', "object member", [&] {
-      if (peek() != '"') fail("expected a string key, found " + found());
-      const std::size_t key_start = pos_;
-      std::string key = parse_string();
-      if (is_duplicate(members, key, keys)) fail_at(key_start, "duplicate key '" + key + "'");
-      skip_whitespace();
-      if (peek() != ':') fail("expected ':' after object key, found " + found());
-      ++pos_;
-      skip_whitespace();
-      Value member = parse_value();
-      members.emplace_back(std::move(key), std::move(member));
-    });
-    return result;
-  }
-
-  Value parse_array() {
-    Value result{Value::Array{}};
-    Value::Array& items = result.as_array();
-    parse_items(']', "array element", [&] { items.push_back(parse_value()); });
-    return result;
-  }
-
-  // Duplicate keys are legal JSON but almost always a mistake in a hand-edited file. Small
-  // objects are searched linearly; from 32 members on, the keys go into a hash set.
-  static bool is_duplicate(const Value::Object& members, const std::string& key,
-                           std::unordered_set<std::string>& keys) {
-    constexpr std::size_t kLinearSearchLimit = 32;
-    if (members.size() < kLinearSearchLimit)
-      return std::any_of(members.begin(), members.end(),
-                         [&](const auto& member) { return member.first == key; });
-    if (keys.empty())
-      for (const auto& member : members) keys.insert(member.first);
-    return !keys.insert(key).second;
-  }
-
-  Value parse_literal() {
-    const std::size_t start = pos_;
-    while (is_alpha(peek()) || is_digit(peek())) ++pos_;
-    const std::string_view word = text_.substr(start, pos_ - start);
-    if (word == "true") return Value(true);
-    if (word == "false") return Value(false);
-    if (word == "null") return Value(nullptr);
-    fail_at(start, "expected a value, found '" + std::string(word.substr(0, 32)) + "'");
-  }
-
-  double parse_number() {
-    const std::size_t start = pos_;
-    if (peek() == '-') ++pos_;
-    const std::size_t integer_start = pos_;
-    const std::size_t integer_digits = skip_digits();
-    if (integer_digits == 0) fail("expected a digit after '-', found " + found());
-    if (integer_digits > 1 && text_[integer_start] == '0')
-      fail_at(integer_start, "leading zeros are not allowed in numbers");
-    if (peek() == '.') {
-      ++pos_;
-      if (skip_digits() == 0) fail("expected a digit after the decimal point, found " + found());
-    }
-    if (peek() == 'e' || peek() == 'E') {
-      ++pos_;
-      if (peek() == '+' || peek() == '-') ++pos_;
-      if (skip_digits() == 0) fail("expected a digit in the exponent, found " + found());
-    }
-    const std::string_view literal = text_.substr(start, pos_ - start);
-    const char* const end = literal.data() + literal.size();
-    double value = 0.0;
-    const auto [stop, error] = std::from_chars(literal.data(), end, value);
-    if (error == std::errc::result_out_of_range)  // too large, or so small it would become 0
-      fail_at(start, "number out of the range of a double: " + std::string(literal.substr(0, 40)));
-    if (error != std::errc() || stop != end) fail_at(start, "invalid number");
-    return value;
-  }
-
-  std::string parse_string() {
-    const std::size_t open = pos_++;  // the opening quote
-    std::string out;
-    while (true) {
-      // Copy the longest run of plain ASCII in one go.
-      const std::size_t run = pos_;
-      while (!at_end()) {
-        const unsigned char c = byte(text_[pos_]);
-        if (c == '"' || c == '\\' || c < 0x20 || c >= 0x80) break;
-        ++pos_;
-      }
-      out.append(text_.substr(run, pos_ - run));
-      if (at_end()) fail_at(open, "unterminated string");
-      const unsigned char c = byte(text_[pos_]);
-      if (c == '"') {
-        ++pos_;
-        return out;
-      }
-      if (c == '\\') {
-        parse_escape(out);
-      } else if (c < 0x20) {
-        fail("control character U+" + hex(c, 4) + " in string (it must be written as an escape)");
-      } else {
-        const std::size_t n = utf8_sequence_length(text_, pos_);
-        if (n == 0) fail("invalid UTF-8 in string (byte 0x" + hex(c, 2) + ")");
-        out.append(text_.substr(pos_, n));
-        pos_ += n;
-      }
-    }
-  }
-
-  void parse_escape(std::string& out) {
-    const std::size_t start = pos_++;  // the backslash
-    const char c = peek();
-    ++pos_;
-    switch (c) {
-      case '"': out += '"'; return;
-      case '\\': out += '\\'; return;
-      case '/': out += '/'; return;
-      case 'b': out += '\b'; return;
-      case 'f': out += '\f'; return;
-      case 'n': out += '\n'; return;
-      case 'r': out += '\r'; return;
-      case 't': out += '\t'; return;
-      case 'u': break;
-      default:
-        pos_ = start + 1;
-        fail_at(start, "invalid escape in string: '\\' followed by " + found());
-    }
-    char32_t cp = parse_hex4();
-    if (cp >= 0xD800 && cp <= 0xDBFF) {  // a high surrogate must be followed by a low one
-      if (text_.substr(pos_, 2) != "\\u") fail_at(start, "unpaired surrogate \\u" + hex(cp, 4));
-      pos_ += 2;
-      const char32_t low = parse_hex4();
-      if (low < 0xDC00 || low > 0xDFFF) fail_at(start, "unpaired surrogate \\u" + hex(cp, 4));
-      cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
-    } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
-      fail_at(start, "unpaired surrogate \\u" + hex(cp, 4));
-    }
-    append_utf8(out, cp);
-  }
-
-  char32_t parse_hex4() {
-    char32_t value = 0;
-    for (int k = 0; k < 4; ++k, ++pos_) {
-      const char c = static_cast<char>(peek() | 0x20);  // lower case, for letters
-      if (!is_digit(peek()) && !(c >= 'a' && c <= 'f'))
-        fail("expected 4 hexadecimal digits after \\u, found " + found());
-      value = value * 16 + static_cast<char32_t>(is_digit(peek()) ? peek() - '0' : c - 'a' + 10);
-    }
-    return value;
-  }
-
-  std::string_view text_;
-  const std::string& source_;
-  std::size_t pos_ = 0;
-  int depth_ = 0;
+  const char* at_;
+  ReadPosition* position_;
 };
 
 }  // namespace
 
+namespace detail {
+
+// nlohmann's SAX interface: one call per token; returning false stops the parse.
+class ValueBuilder {
+ public:
+  using number_integer_t = nlohmann::json::number_integer_t;
+  using number_unsigned_t = nlohmann::json::number_unsigned_t;
+  using number_float_t = nlohmann::json::number_float_t;
+  using string_t = nlohmann::json::string_t;
+  using binary_t = nlohmann::json::binary_t;
+
+  ValueBuilder(std::string_view text, const ReadPosition& position) : text_(text), read_(position) {}
+
+  bool null() { return add(Value(nullptr)); }
+  bool boolean(bool b) { return add(Value(b)); }
+  // nlohmann reads a literal without a sign as unsigned, so this is a negative integer and 0
+  // means "-0", which is the double -0.
+  bool number_integer(number_integer_t n) { return add_number(n == 0 ? -0.0 : static_cast<double>(n)); }
+  bool number_unsigned(number_unsigned_t n) { return add_number(static_cast<double>(n)); }
+  bool number_float(number_float_t x, const string_t& literal) {
+    // nlohmann rejects a literal too large for a double, but reads one too small as 0.
+    if (x == 0.0 && literal.find_first_of("123456789") < literal.find_first_of("eE"))
+      return fail(number_end() - literal.size(), "number out of the range of a double: " +
+                                                     literal.substr(0, 40));
+    return add_number(x);
+  }
+  bool string(string_t& s) { return add(Value(std::move(s))); }
+  bool binary(binary_t&) { return false; }  // only in binary formats, never in JSON text
+
+  bool start_object(std::size_t) { return open(Value(Value::Object{})); }
+  bool start_array(std::size_t) { return open(Value(Value::Array{})); }
+  bool key(string_t& k) {
+    Open& object = open_.back();
+    if (is_duplicate(object, k))
+      return fail(detail::token_start(text_, offset()), "duplicate key '" + k + "'");
+    object.key = std::move(k);
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    fault_ = detail::explain_nlohmann_error(text_, position, e.what());
+    return false;
+  }
+
+  Value& root() { return root_; }
+  const std::optional<detail::ParseFault>& fault() const { return fault_; }
+
+ private:
+  // An array or object being filled, the key of its next member, and (for large objects) the
+  // keys it has.
+  struct Open {
+    Value value;
+    std::string key;
+    std::unordered_set<std::string> keys;
+  };
+
+  std::size_t offset() const { return static_cast<std::size_t>(read_.at - text_.data()); }
+
+  // The line of the last character read, from 1. The newlines are counted as the events come,
+  // over the text read since the last one, rather than by the iterator one byte at a time.
+  std::size_t line() {
+    const std::size_t read = offset();
+    newlines_ += static_cast<std::size_t>(
+        std::count(text_.begin() + static_cast<std::ptrdiff_t>(counted_),
+                   text_.begin() + static_cast<std::ptrdiff_t>(read), '\n'));
+    counted_ = read;
+    return newlines_ + 1;
+  }
+
+  // A number's end: the lexer read one character past it to see it end, unless the text ended.
+  std::size_t number_end() const {
+    const std::size_t read = offset();
+    return (read == text_.size() && read > 0 && text::is_digit(text_[read - 1])) ? read : read - 1;
+  }
+
+  bool fail(std::size_t at, std::string message) {
+    fault_ = detail::ParseFault{at, std::move(message)};
+    return false;
+  }
+
+  bool add_number(double x) {
+    // The character read past the number may be the newline that ends its line.
+    const bool read_newline = number_end() < offset() && text_[number_end()] == '\n';
+    return add(Value(x), line() - (read_newline ? 1 : 0));
+  }
+
+  bool add(Value v) { return add(std::move(v), line()); }
+
+  bool add(Value v, std::size_t line) {
+    v.line_ = static_cast<std::uint32_t>(line);
+    if (open_.empty()) {
+      root_ = std::move(v);
+    } else if (Open& parent = open_.back(); parent.value.is_array()) {
+      std::get<Value::Array>(parent.value.data_).push_back(std::move(v));
+    } else {
+      std::get<Value::Object>(parent.value.data_).emplace_back(std::move(parent.key), std::move(v));
+    }
+    return true;
+  }
+
+  bool open(Value container) {
+    if (open_.size() >= static_cast<std::size_t>(kMaxDepth))
+      return fail(offset() - 1, "nesting deeper than " + std::to_string(kMaxDepth) +
+                                    " levels of arrays and objects");
+    container.line_ = static_cast<std::uint32_t>(line());
+    open_.push_back(Open{std::move(container), {}, {}});
+    return true;
+  }
+
+  bool close() {
+    Open done = std::move(open_.back());
+    open_.pop_back();
+    const std::uint32_t line = done.value.line_;
+    return add(std::move(done.value), line);
+  }
+
+  // Duplicate keys are legal JSON but almost always a mistake in a hand-edited file. Small
+  // objects are searched linearly; from 32 members on, the keys go into a hash set.
+  static bool is_duplicate(Open& object, const std::string& key) {
+    constexpr std::size_t kLinearSearchLimit = 32;
+    const Value::Object& members = std::get<Value::Object>(object.value.data_);
+    if (members.size() < kLinearSearchLimit)
+      return std::any_of(members.begin(), members.end(),
+                         [&](const auto& member) { return member.first == key; });
+    if (object.keys.empty())
+      for (const auto& member : members) object.keys.insert(member.first);
+    return !object.keys.insert(key).second;
+  }
+
+  std::string_view text_;
+  const ReadPosition& read_;
+  std::size_t counted_ = 0, newlines_ = 0;  // newlines in text_[0, counted_)
+  std::vector<Open> open_;
+  Value root_;
+  std::optional<detail::ParseFault> fault_;
+};
+
+}  // namespace detail
+
 Value parse(std::string_view text, std::string source_name) {
-  Value root = Parser(text, source_name).parse_document();
+  // RFC 8259 allows a byte order mark; nlohmann would skip it too, but also a second one.
+  const std::size_t skipped = text.starts_with(kByteOrderMark) ? kByteOrderMark.size() : 0;
+  const std::string_view body = text.substr(skipped);
+  const auto fail = [&](const detail::ParseFault& fault) {
+    const detail::LineColumn at = detail::line_and_column(text, skipped + fault.offset);
+    return ParseError(source_name, at.line, at.column, fault.message);
+  };
+  if (body.starts_with('\xEF'))  // what nlohmann would take for (part of) a byte order mark
+    throw fail(detail::explain_nlohmann_error(body, 1, "syntax error while parsing value - invalid literal"));
+
+  ReadPosition read{body.data()};
+  detail::ValueBuilder builder(body, read);
+  const CountingIterator begin(body.data(), &read), end(body.data() + body.size(), &read);
+  if (!nlohmann::json::sax_parse(begin, end, &builder, nlohmann::json::input_format_t::json,
+                                 /*strict=*/true, /*ignore_comments=*/false))
+    throw fail(builder.fault().value_or(detail::ParseFault{body.size(), "malformed JSON"}));
+  Value root = std::move(builder.root());
   root.assign_paths(std::move(source_name), true);
   return root;
 }

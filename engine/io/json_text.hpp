@@ -1,7 +1,8 @@
-// Text-level pieces shared by the JSON parser (json_parse.cpp), the writer (json_write.cpp) and
+// Text-level pieces shared by the JSON reader (json_parse*.cpp), the writer (json_write.cpp) and
 // the values' paths (json_value.cpp). Internal to engine/io: users include engine/io/json.hpp.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -14,11 +15,15 @@ inline unsigned char byte(char c) { return static_cast<unsigned char>(c); }
 // Lower-case hexadecimal, zero-padded to `width` digits.
 std::string hex(unsigned value, int width);
 
-// The shortest text that reads back to exactly x ("0.1", "1e-300", "-0", "3").
+// The shortest text that reads back to exactly x ("0.1", "1e-300", "nan"), for messages.
 std::string format_number(double x);
 
-// Appends s as a JSON string literal. Only '"', '\' and control characters are escaped; other
-// bytes, UTF-8 included, are copied as they are.
-void append_quoted(std::string& out, std::string_view s);
+// s as a JSON string literal ("odd \"key\""), for paths.
+std::string quoted(std::string_view s);
+
+// Length of the well-formed UTF-8 sequence starting at s[i] (a byte >= 0x80), or 0 if it is
+// malformed: a stray continuation byte, a truncated sequence, an overlong form, a surrogate or a
+// code point above U+10FFFF (the table of well-formed sequences in the Unicode standard, 3.9).
+std::size_t utf8_sequence_length(std::string_view s, std::size_t i);
 
 }  // namespace riemlab::json::text

@@ -13,7 +13,6 @@ namespace riemlab::json {
 
 namespace {
 
-using text::append_quoted;
 using text::format_number;
 using text::is_alpha;
 using text::is_digit;
@@ -61,7 +60,7 @@ const T& Value::get(const char* expected) const {
 }
 
 void Value::type_error(const std::string& expected) const {
-  throw TypeError(path_ + ": expected " + expected + ", found " + type_name(type()));
+  throw error("expected " + expected + ", found " + type_name(type()));
 }
 
 // Paths are built with one allocation each: a parsed document has one per value.
@@ -76,7 +75,7 @@ std::string Value::child_path(std::string_view key) const {
   } else {
     p += parent;
     p += '[';
-    append_quoted(p, key);
+    p += text::quoted(key);
     p += ']';
   }
   return p;
@@ -94,14 +93,37 @@ std::string Value::child_path(std::size_t index) const {
   return p;
 }
 
-void Value::assign_paths(std::string path, bool is_root) {
+void Value::assign_paths(std::string path, bool is_root, bool forget_lines) {
   path_ = std::move(path);
   is_root_ = is_root;
+  if (forget_lines) line_ = 0;
   if (auto* items = std::get_if<Array>(&data_)) {
-    for (std::size_t i = 0; i < items->size(); ++i) (*items)[i].assign_paths(child_path(i), false);
+    for (std::size_t i = 0; i < items->size(); ++i)
+      (*items)[i].assign_paths(child_path(i), false, forget_lines);
   } else if (auto* members = std::get_if<Object>(&data_)) {
-    for (auto& [key, member] : *members) member.assign_paths(child_path(key), false);
+    for (auto& [key, member] : *members) member.assign_paths(child_path(key), false, forget_lines);
   }
+}
+
+Value& Value::operator=(const Value& other) {
+  Value copy(other);
+  return *this = std::move(copy);
+}
+
+Value& Value::operator=(Value&& other) {
+  if (this == &other) return *this;
+  // Moved out first: `other` may be a member of this value.
+  auto data = std::move(other.data_);
+  if (is_root_) {
+    path_ = std::move(other.path_);
+    is_root_ = other.is_root_;
+    line_ = other.line_;
+    data_ = std::move(data);
+    return *this;
+  }
+  data_ = std::move(data);
+  assign_paths(path_, false, /*forget_lines=*/true);
+  return *this;
 }
 
 bool Value::as_bool() const { return get<bool>("a boolean"); }
@@ -120,7 +142,7 @@ const Value* Value::find(std::string_view key) const {
 
 const Value& Value::operator[](std::string_view key) const {
   const Value* v = find(key);
-  if (v == nullptr) throw TypeError(path_ + ": missing key '" + std::string(key) + "'");
+  if (v == nullptr) throw error("missing key '" + std::string(key) + "'");
   return *v;
 }
 
@@ -131,8 +153,8 @@ Value& Value::operator[](std::string_view key) {
 const Value& Value::at(std::size_t i) const {
   const Array& items = as_array();
   if (i >= items.size())
-    throw TypeError(path_ + ": index " + std::to_string(i) + " is out of range for an array of " +
-                    count(items.size(), "element"));
+    throw error("index " + std::to_string(i) + " is out of range for an array of " +
+                count(items.size(), "element"));
   return items[i];
 }
 
@@ -174,8 +196,8 @@ int Value::integer() const {
   constexpr double highest = std::numeric_limits<int>::max();
   const bool integral = x == std::trunc(x);
   if (!integral || x < lowest || x > highest)
-    throw TypeError(path_ + ": expected an integer" + (integral ? " that fits an int" : "") +
-                    ", found " + format_number(x));
+    throw error(std::string("expected an integer") + (integral ? " that fits an int" : "") +
+                ", found " + format_number(x));
   return static_cast<int>(x);
 }
 
@@ -192,8 +214,8 @@ std::vector<double> Value::numbers() const {
 std::vector<double> Value::numbers(std::size_t expected_size) const {
   const std::size_t n = get<Array>("an array of numbers").size();
   if (n != expected_size)
-    throw TypeError(path_ + ": expected an array of " + count(expected_size, "number") +
-                    ", found " + count(n, "element"));
+    throw error("expected an array of " + count(expected_size, "number") + ", found " +
+                count(n, "element"));
   return numbers();
 }
 
@@ -204,7 +226,7 @@ std::vector<std::vector<double>> Value::matrix() const {
   for (const Value& row : rows) {
     m.push_back(row.numbers());
     if (m.back().size() != m.front().size())
-      throw TypeError(row.path_ + ": expected a row of " + count(m.front().size(), "number") +
+      throw row.error("expected a row of " + count(m.front().size(), "number") +
                       " like row 0, found " + std::to_string(m.back().size()));
   }
   return m;

@@ -1,8 +1,11 @@
-// riemlab::json, writing: JSON text from a Value (dump), compact or indented. Numbers go through
-// std::to_chars, which writes the shortest text that reads back to the same double and ignores
-// the locale; non-finite numbers, which JSON cannot hold, are an error naming the value's path.
-#include <charconv>
+// riemlab::json, writing: a Value is copied into an nlohmann::ordered_json (which keeps the
+// members' order) and nlohmann writes the text. Numbers come out in the shortest form that reads
+// back to the same double; integers that a double holds exactly are written without a fraction
+// ("3", not nlohmann's "3.0"). A NaN or an infinity, which JSON cannot hold, and a string that is
+// not UTF-8 are errors naming the value's path.
 #include <cmath>
+#include <cstdint>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "engine/io/json.hpp"
@@ -10,100 +13,87 @@
 
 namespace riemlab::json {
 
-namespace text {
-
-std::string hex(unsigned value, int width) {
-  char digits[8];
-  const auto end = std::to_chars(digits, digits + sizeof digits, value, 16).ptr;
-  std::string s(digits, end);
-  if (static_cast<int>(s.size()) < width) s.insert(0, width - s.size(), '0');
-  return s;
-}
-
-std::string format_number(double x) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
-  return std::string(buffer, end);
-}
-
-void append_quoted(std::string& out, std::string_view s) {
-  out += '"';
-  std::size_t run = 0;  // start of the bytes not yet copied
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const unsigned char c = byte(s[i]);
-    if (c >= 0x20 && c != '"' && c != '\\') continue;
-    out.append(s.substr(run, i - run));
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default: out += "\\u" + hex(c, 4);
-    }
-    run = i + 1;
-  }
-  out.append(s.substr(run));
-  out += '"';
-}
-
-}  // namespace text
-
 namespace {
 
-using text::append_quoted;
-using text::format_number;
+using Ordered = nlohmann::ordered_json;
 
-// Appends v as JSON text; `indent` < 0 writes one compact line.
-void write_value(std::string& out, const Value& v, int indent, int depth) {
-  const auto newline = [&](int level) {
-    if (indent < 0) return;
-    out += '\n';
-    out.append(static_cast<std::size_t>(level) * static_cast<std::size_t>(indent), ' ');
-  };
+// Integers up to 2^53 are exact in a double; beyond, the shortest form may be shorter.
+constexpr double kLargestExactInteger = 9007199254740992.0;
+
+Ordered number_json(const Value& v) {
+  const double x = v.as_number();
+  if (!std::isfinite(x))
+    throw std::domain_error(v.path() + ": JSON cannot hold the non-finite number " +
+                            text::format_number(x));
+  const bool negative_zero = x == 0.0 && std::signbit(x);
+  if (x == std::trunc(x) && std::abs(x) <= kLargestExactInteger && !negative_zero)
+    return static_cast<std::int64_t>(x);
+  return x;  // a fraction, -0, or an integer beyond 2^53
+}
+
+Ordered to_ordered(const Value& v) {
   switch (v.type()) {
-    case Value::Type::Null: out += "null"; break;
-    case Value::Type::Bool: out += v.as_bool() ? "true" : "false"; break;
-    case Value::Type::String: append_quoted(out, v.as_string()); break;
-    case Value::Type::Number:
-      if (!std::isfinite(v.as_number()))
-        throw std::domain_error(v.path() + ": JSON cannot hold the non-finite number " +
-                                format_number(v.as_number()));
-      out += format_number(v.as_number());
-      break;
-    case Value::Type::Array:
-      out += '[';
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i > 0) out += ',';
-        newline(depth + 1);
-        write_value(out, v.as_array()[i], indent, depth + 1);
-      }
-      if (v.size() > 0) newline(depth);
-      out += ']';
-      break;
-    case Value::Type::Object:
-      out += '{';
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        if (i > 0) out += ',';
-        newline(depth + 1);
-        append_quoted(out, v.as_object()[i].first);
-        out += indent >= 0 ? ": " : ":";
-        write_value(out, v.as_object()[i].second, indent, depth + 1);
-      }
-      if (v.size() > 0) newline(depth);
-      out += '}';
-      break;
+    case Value::Type::Null: return nullptr;
+    case Value::Type::Bool: return v.as_bool();
+    case Value::Type::Number: return number_json(v);
+    case Value::Type::String: return v.as_string();
+    case Value::Type::Array: {
+      Ordered out = Ordered::array();
+      for (const Value& item : v.as_array()) out.push_back(to_ordered(item));
+      return out;
+    }
+    case Value::Type::Object: {
+      Ordered out = Ordered::object();
+      // Members are appended, not looked up: a Value built in code may repeat a key, and
+      // ordered_json's operator[] would merge the two.
+      auto& members = out.get_ref<Ordered::object_t&>();
+      for (const auto& [key, member] : v.as_object()) members.emplace_back(key, to_ordered(member));
+      return out;
+    }
   }
+  return nullptr;
+}
+
+bool is_utf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    if (text::byte(s[i]) < 0x80) {
+      ++i;
+    } else {
+      const std::size_t n = text::utf8_sequence_length(s, i);
+      if (n == 0) return false;
+      i += n;
+    }
+  }
+  return true;
+}
+
+// The path of the first string (or key) of `v` that is not UTF-8, for the error nlohmann gives
+// without one.
+std::string path_of_bad_string(const Value& v) {
+  if (v.is_string()) return is_utf8(v.as_string()) ? "" : v.path();
+  if (v.is_array()) {
+    for (const Value& item : v.as_array())
+      if (std::string p = path_of_bad_string(item); !p.empty()) return p;
+  } else if (v.is_object()) {
+    for (const auto& [key, member] : v.as_object()) {
+      if (!is_utf8(key)) return member.path();
+      if (std::string p = path_of_bad_string(member); !p.empty()) return p;
+    }
+  }
+  return "";
 }
 
 }  // namespace
 
 std::string dump(const Value& v, int indent) {
-  std::string out;
-  write_value(out, v, indent, 0);
-  return out;
+  const Ordered document = to_ordered(v);
+  try {
+    return document.dump(indent < 0 ? -1 : indent, ' ', false, Ordered::error_handler_t::strict);
+  } catch (const nlohmann::json::type_error&) {  // a string that is not UTF-8
+    const std::string path = path_of_bad_string(v);
+    throw std::domain_error((path.empty() ? v.path() : path) +
+                            ": a string that is not valid UTF-8 cannot be written as JSON");
+  }
 }
 
 }  // namespace riemlab::json

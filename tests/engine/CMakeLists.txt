@@ -1,4 +1,5 @@
 riemlab_add_test(test_json test_json.cpp)
+riemlab_add_test(test_files test_files.cpp)
 
 # The engine's math, one binary per topic (each well under 10 s in Release).
 riemlab_add_test(test_reference_maps test_reference_maps.cpp)

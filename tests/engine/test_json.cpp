@@ -2,6 +2,7 @@
 // reference data file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cerrno>
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "engine/io/json.hpp"
@@ -98,7 +100,7 @@ TEST_CASE("numbers are written in their shortest form", "[json]") {
   CHECK(dump(Value(0.1)) == "0.1");
   CHECK(dump(Value(3.0)) == "3");
   CHECK(dump(Value(100)) == "100");
-  CHECK(dump(Value(-0.0)) == "-0");
+  CHECK(dump(Value(-0.0)) == "-0.0");  // nlohmann's form; an integer 0 would lose the sign
   CHECK(dump(Value(1e-300)) == "1e-300");
   CHECK(dump(Value(1.7976931348623157e308)) == "1.7976931348623157e+308");
   CHECK(dump(Value(std::size_t{7})) == "7");
@@ -231,6 +233,163 @@ TEST_CASE("parse errors name source, line, column and what was wrong", "[json]")
         "<string>:1:4: expected a value, found ']' (JSON has no trailing commas)");
 }
 
+TEST_CASE("parse errors: the cases nlohmann reports differently, restated", "[json]") {
+  // A token where another was expected: what was found is quoted where it is.
+  CHECK(parse_error("[1 -]") == "<string>:1:4: expected ',' or ']' after array element, found '-'");
+  CHECK(parse_error("truex") ==
+        "<string>:1:5: expected end of input after the JSON value, found 'x'");
+  CHECK(parse_error("1-2") == "<string>:1:2: expected end of input after the JSON value, found '-'");
+  CHECK(parse_error("[1,}") == "<string>:1:4: expected a value, found '}'");
+  CHECK(parse_error("{\"a\":}") == "<string>:1:6: expected a value, found '}'");
+  CHECK(parse_error("{-}") == "<string>:1:2: expected a string key, found '-'");
+  CHECK(parse_error("{\"a\" \"b\x01\"}") ==
+        "<string>:1:6: expected ':' after object key, found '\"'");
+  CHECK(parse_error("[0123]") == "<string>:1:2: leading zeros are not allowed in numbers");
+  CHECK(parse_error("{\"k\": [1, 2],\n \"k\": 3}") == "<string>:2:2: duplicate key 'k'");
+
+  // Errors inside a string, in a key too.
+  CHECK(parse_error("{\"a\x01\": 1}") ==
+        "<string>:1:4: control character U+0001 in string (it must be written as an escape)");
+  CHECK(parse_error(R"("\ud800\ud800")") == R"(<string>:1:2: unpaired surrogate \ud800)");
+  CHECK(parse_error(R"(["x", "\uD800\\"])") == R"(<string>:1:8: unpaired surrogate \ud800)");
+  CHECK(parse_error("\"\xE4") == "<string>:1:2: invalid UTF-8 in string (byte 0xe4)");
+  CHECK(parse_error("\"\xC2\xA9\x80\"") == "<string>:1:3: invalid UTF-8 in string (byte 0x80)");
+  CHECK(parse_error("\"\\") == "<string>:1:2: invalid escape in string: '\\' followed by end of input");
+
+  // NUL bytes: nlohmann would take one for the end of the input.
+  CHECK(parse_error(std::string("[1]\0", 4)) ==
+        "<string>:1:4: expected end of input after the JSON value, found byte 0x00");
+  CHECK(parse_error(std::string("[1,\0]", 5)) == "<string>:1:4: expected a value, found byte 0x00");
+  CHECK(parse_error(std::string("\"a\0\"", 4)) ==
+        "<string>:1:3: control character U+0000 in string (it must be written as an escape)");
+  // One byte order mark is skipped, not two, nor a part of one.
+  CHECK(parse_error("\xEF\xBB\xBF\xEF\xBB\xBF[1]") ==
+        "<string>:1:1: expected a value, found '\xEF\xBB\xBF'");
+  CHECK(parse_error("\xEF[1]") == "<string>:1:1: expected a value, found byte 0xef");
+
+  // Numbers: the smallest subnormal reads, anything that would round to 0 does not.
+  CHECK(bits(parse("4.9e-324").as_number()) == bits(std::numeric_limits<double>::denorm_min()));
+  CHECK(parse_error("[0, 1e-330]") == "<string>:1:5: number out of the range of a double: 1e-330");
+  CHECK(parse("[0.0, -0.0e5, 0e-400]").at(2).as_number() == 0.0);  // a zero is not an underflow
+  CHECK(parse_error("123456789012345678901234567890e300") ==
+        "<string>:1:1: number out of the range of a double: 123456789012345678901234567890e300");
+  CHECK(parse("18446744073709551616").as_number() == 18446744073709551616.0);  // 2^64
+  CHECK(bits(parse("-0").as_number()) == bits(-0.0));
+  CHECK(bits(parse("[-0]").at(0).as_number()) == bits(-0.0));
+}
+
+TEST_CASE("mutated documents give a value or a ParseError placed inside the text", "[json]") {
+  // Every byte flipped, dropped or doubled somewhere in a document that uses every construct:
+  // never a crash or another exception, and the line and column always point into the text.
+  const std::string seed =
+      "{\"a\": [1, -2.5e-3, true, false, null],\n \"b\": {\"s\": \"x\\n\\u00e9\xC3\xA9\"},\n"
+      " \"c\": [[], {}, 0, -0, 1E+2]}";
+  std::mt19937 rng(11);
+  const char bytes[] = {'"', '\\', '[', ']', '{', '}', ',', ':', '-', '0', '9', 'e', '.', ' ', '\n',
+                        'u', 't', 'n', '\0', '\x01', '\xC3', '\xBF', '\xFF'};
+  int errors = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string text = seed;
+    for (int edits = 1 + static_cast<int>(rng() % 3); edits > 0; --edits) {
+      const std::size_t at = rng() % text.size();
+      const char b = bytes[rng() % sizeof bytes];
+      switch (rng() % 3) {
+        case 0: text[at] = b; break;
+        case 1: text.erase(at, 1); break;
+        default: text.insert(at, 1, b);
+      }
+    }
+    try {
+      const Value v = parse(text);
+      CHECK(parse(dump(v)) == v);
+    } catch (const ParseError& e) {
+      ++errors;
+      std::size_t lines = 1, longest = 0, current = 0;
+      for (char c : text) {
+        if (c == '\n') {
+          ++lines;
+          current = 0;
+        } else {
+          longest = std::max(longest, ++current);
+        }
+      }
+      INFO(e.what());
+      REQUIRE(e.line >= 1);
+      REQUIRE(e.line <= lines);
+      REQUIRE(e.column >= 1);
+      REQUIRE(e.column <= longest + 1);
+    }
+  }
+  CHECK(errors > 10000);
+}
+
+TEST_CASE("values know the line they start on", "[json]") {
+  const Value doc = parse(
+      "{\n"
+      "  \"a\": 1,\n"
+      "  \"b\": [2,\n"
+      "        3],\n"
+      "  \"c\": {\"d\": \"x\"}, \"e\": true\r\n"
+      "}",
+      "doc.json");
+  CHECK(doc.line() == 1);
+  CHECK(doc["a"].line() == 2);  // a number at the end of its line
+  CHECK(doc["b"].line() == 3);
+  CHECK(doc["b"].at(0).line() == 3);
+  CHECK(doc["b"].at(1).line() == 4);
+  CHECK(doc["c"].line() == 5);
+  CHECK(doc["c"]["d"].line() == 5);
+  CHECK(doc["e"].line() == 5);
+  CHECK(parse("7").line() == 1);
+  CHECK(Value(1.5).line() == 0);  // built in code
+
+  // Type errors carry the line, and json::located() puts it beside the file's name.
+  try {
+    doc["b"].at(1).string();
+    FAIL("no TypeError");
+  } catch (const TypeError& e) {
+    CHECK(e.line == 4);
+    CHECK(riemlab::json::located("doc.json", e) == "doc.json:4: b[1]: expected a string, found a number");
+  }
+  CHECK(riemlab::json::located("doc.json", doc["c"].error("too short")) == "doc.json:5: c: too short");
+  CHECK(riemlab::json::located("doc.json", std::runtime_error("boom")) == "doc.json: boom");
+  const ParseError bad("doc.json", 3, 2, "bad");
+  CHECK(riemlab::json::located("doc.json", bad) == "doc.json:3:2: bad");  // already placed
+}
+
+TEST_CASE("assigning to a member keeps its path, assigning to a root takes the other's", "[json]") {
+  Value doc = parse(R"({"gaussians": [{"mean": [0, 0, 1], "covariance": [[1, 0], [0, 1]]}]})", "f.json");
+  const Value replacement = parse("[[2, 0],\n [0, \"x\"]]", "events.json");
+  Value& covariance = doc["gaussians"].at(0)["covariance"];
+  covariance = replacement;
+  CHECK(covariance.path() == "gaussians[0].covariance");
+  CHECK(covariance.at(1).at(1).path() == "gaussians[0].covariance[1][1]");
+  CHECK(covariance.at(1).at(1).line() == 0);  // not read from f.json
+  CHECK(error_of<TypeError>([&] { covariance.matrix(); }) ==
+        "gaussians[0].covariance[1][1]: expected a number, found a string");
+  doc["gaussians"].at(0)["mean"] = Value::Array{1, 0, 0};  // built in code: "<root>" no more
+  CHECK(doc["gaussians"].at(0)["mean"].at(2).path() == "gaussians[0].mean[2]");
+
+  Value root;
+  root = replacement;  // a root takes the other's path
+  CHECK(root.path() == "events.json");
+  CHECK(root.at(0).path() == "[0]");
+  root = root.at(1);  // a member of itself
+  CHECK(root == parse(R"([0, "x"])"));
+  CHECK(root.path() == "[1]");
+}
+
+TEST_CASE("writing: integers, large numbers and strings that are not UTF-8", "[json]") {
+  CHECK(dump(Value(9007199254740992.0)) == "9007199254740992");
+  CHECK(dump(Value(-42.0)) == "-42");
+  CHECK(dump(Value(1e21)) == "1e+21");
+  CHECK(dump(Value(123456789012345678.0)) == "1.2345678901234568e+17");
+  Value doc;
+  doc.set("files", Value::Array{"ok", "caf\xE9"});  // Latin-1, not UTF-8
+  CHECK(error_of<std::domain_error>([&] { dump(doc); }) ==
+        "files[1]: a string that is not valid UTF-8 cannot be written as JSON");
+}
+
 TEST_CASE("nesting deeper than 512 levels is an error, not a stack overflow", "[json]") {
   const auto nested = [](int depth) { return std::string(depth, '[') + std::string(depth, ']'); };
   CHECK_NOTHROW(parse(nested(512)));
@@ -355,32 +514,36 @@ TEST_CASE("files: atomic writes, reads and their errors", "[json]") {
   using riemlab::json::write_file_atomically;
   const TempDir dir;
   const std::string path = dir.file("model.json");
+  const auto files_in_dir = [&] {
+    return std::distance(fs::directory_iterator(dir.path), fs::directory_iterator());
+  };
 
   write_file_atomically(path, "{\"a\": 1}\n");
   CHECK(read_text_file(path) == "{\"a\": 1}\n");
-  CHECK(!fs::exists(path + ".tmp"));
+  CHECK(files_in_dir() == 1);  // no temporary file left
   write_file_atomically(path, dump(Value::Object{{"a", 2}}));  // replaces
   CHECK(parse_file(path)["a"].integer() == 2);
   CHECK(parse_file(path).path() == path);
-  CHECK(!fs::exists(path + ".tmp"));
-  CHECK(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()) == 1);
+  CHECK(files_in_dir() == 1);
 
+  // Errors name the file and the reason.
   const std::string enoent = std::strerror(ENOENT);
   const std::string missing = dir.file("missing.json");
-  CHECK(error_of<IoError>([&] { parse_file(missing); }) ==
-        "cannot open '" + missing + "' for reading: " + enoent);
+  CHECK(error_of<IoError>([&] { parse_file(missing); }) == "cannot read " + missing + ": " + enoent);
   CHECK(error_of<IoError>([&] { read_text_file(dir.path.string()); }) ==
-        "cannot read '" + dir.path.string() + "': " + std::strerror(EISDIR));
+        "cannot read " + dir.path.string() + ": it is a directory, not a regular file");
+  CHECK(error_of<IoError>([&] { read_text_file(path, 4); }) ==
+        "cannot read " + path + ": it has 12 bytes, more than the 4 bytes allowed for a JSON file");
   const std::string nowhere = dir.file("no/such/folder/x.json");
   CHECK(error_of<IoError>([&] { write_file_atomically(nowhere, "{}"); }) ==
-        "cannot open '" + nowhere + ".tmp' for writing: " + enoent);
-  // A failed rename (onto a non-empty folder) leaves neither a half-written file nor the .tmp.
+        "cannot write " + nowhere + ": " + enoent);
+  // A folder is not replaced by a file: refused before anything is written.
   fs::create_directories(dir.path / "folder" / "inside");
-  CHECK(error_of<IoError>([&] { write_file_atomically(dir.file("folder"), "{}"); })
-            .starts_with("cannot rename '" + dir.file("folder") + ".tmp' to '" +
-                         dir.file("folder") + "': "));
-  CHECK(!fs::exists(dir.file("folder.tmp")));
-  CHECK(fs::is_directory(dir.file("folder")));
+  CHECK(error_of<IoError>([&] { write_file_atomically(dir.file("folder"), "{}"); }) ==
+        "cannot write " + dir.file("folder") +
+            ": it is a directory, not a regular file, and riemlab replaces only regular files");
+  CHECK(fs::is_directory(dir.file("folder") + "/inside"));
+  CHECK(files_in_dir() == 2);
 
   write_file_atomically(dir.file("bad.json"), "{\n  \"a\": 1,\n}\n");
   CHECK(error_of<ParseError>([&] { parse_file(dir.file("bad.json")); }) ==
