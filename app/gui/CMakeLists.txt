@@ -24,7 +24,6 @@ add_library(riemlab_gui STATIC
   teaching.cpp
 )
 target_include_directories(riemlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(riemlab_gui PRIVATE RIEMLAB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(riemlab_gui
   PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_scenes
   PRIVATE riemlab_warnings)

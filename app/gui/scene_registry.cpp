@@ -7,18 +7,11 @@
 #include "app/figures/figures.hpp"
 #include "app/gui/figure_model.hpp"
 #include "app/gui/plain_scene_model.hpp"
+#include "engine/io/assets.hpp"
 
 namespace riemlab::gui {
-namespace {
 
-// The assets folder: beside the working directory if there is one, else the source tree's.
-std::filesystem::path assets_dir() {
-  const std::filesystem::path here = std::filesystem::current_path() / "assets" / "figures";
-  if (std::filesystem::is_directory(here)) return here.parent_path();
-  return RIEMLAB_ASSETS_DIR;
-}
-
-}  // namespace
+using io::assets_dir;  // engine/io/assets.hpp: where riemlab's assets are looked for
 
 std::unique_ptr<SceneModel> open_scene_model(const std::string& path) {
   json::Value config = json::parse_file(path);

@@ -9,5 +9,3 @@ target_sources(riemlab_engine PRIVATE
   pouring_csv.cpp
   pouring_generator.cpp
 )
-set_source_files_properties(pouring_csv.cpp TARGET_DIRECTORY riemlab_engine PROPERTIES
-  COMPILE_DEFINITIONS "RIEMLAB_BIMANUAL_ASSETS=\"${PROJECT_SOURCE_DIR}/assets/bimanual\"")

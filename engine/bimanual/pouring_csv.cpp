@@ -5,6 +5,7 @@
 #include <ostream>
 #include <set>
 
+#include "engine/io/assets.hpp"
 #include "engine/io/csv.hpp"
 
 namespace riemlab::bimanual {
@@ -21,6 +22,18 @@ int identifier(const csv::Table& table, const csv::Row& row, std::size_t column)
                           "column " + std::to_string(column + 1) + " (" + table.header[column] +
                               "): " + std::to_string(v) + " must be an integer in [0, 1e9]");
   return static_cast<int>(v);
+}
+
+// Field `column` of `row` as a number within +-kMaxMagnitude. A finite but absurd value (1e300 m)
+// would pass as a number and only fail later, as a non-finite step of a fit naming no row.
+double bounded_number(const csv::Table& table, const csv::Row& row, std::size_t column) {
+  const double x = table.number(row, column);
+  if (!(std::abs(x) <= kMaxMagnitude))
+    throw csv::ParseError(table.source, row.line,
+                          "column " + std::to_string(column + 1) + " (" + table.header[column] +
+                              "): " + format(x) + " is outside [-" + format(kMaxMagnitude) + ", " +
+                              format(kMaxMagnitude) + "] (t in s, positions in m)");
+  return x;
 }
 
 // Reads the quaternion of `hand` at pose[offset..offset+3], normalising a small deviation.
@@ -55,9 +68,10 @@ std::vector<Demonstration> demonstrations_from(const csv::Table& table) {
   for (const csv::Row& row : table.rows) {
     const int id = identifier(table, row, 0);
     const int location = identifier(table, row, 1);
-    const double t = table.number(row, 2);
+    const double t = bounded_number(table, row, 2);
     Pose pose;
-    for (int j = 0; j < Bimanual::kAmbientDim; ++j) pose[j] = table.number(row, kFirstPoseColumn + j);
+    for (int j = 0; j < Bimanual::kAmbientDim; ++j)
+      pose[j] = bounded_number(table, row, kFirstPoseColumn + static_cast<std::size_t>(j));
     normalise_quaternion(table, row, pose, Bimanual::kPointOffset[kLeftOrientation], "left");
     normalise_quaternion(table, row, pose, Bimanual::kPointOffset[kRightOrientation], "right");
 
@@ -88,7 +102,9 @@ std::vector<Demonstration> demonstrations_from(const csv::Table& table) {
 
 }  // namespace
 
-std::string bundled_pouring_csv_path() { return RIEMLAB_BIMANUAL_ASSETS "/pouring.csv"; }
+std::string bundled_pouring_csv_path() {
+  return (io::assets_dir() / "bimanual" / "pouring.csv").string();
+}
 
 std::vector<Demonstration> parse_pouring_csv(std::string_view text, std::string source_name) {
   return demonstrations_from(csv::parse(text, std::move(source_name)));

@@ -19,14 +19,19 @@ namespace riemlab::bimanual {
 // wrong. 1e-3 admits quaternions written with 4 or more decimals.
 inline constexpr double kQuaternionNormTolerance = 1e-3;
 
+// Every number of a row (t, positions, quaternion components) must be within +-1e6: a
+// demonstration a kilometre long or a million seconds long is a unit or data error.
+inline constexpr double kMaxMagnitude = 1e6;
+
 const std::vector<std::string>& pouring_csv_header();
 
-// The generated data set shipped with the sources, assets/bimanual/pouring.csv, as an absolute
-// path into the source tree the program was built from.
+// The generated data set shipped with riemlab, bimanual/pouring.csv in its assets folder
+// (engine/io/assets.hpp says where that is looked for). Throws FileError if none is found.
 std::string bundled_pouring_csv_path();
 
 // Parses demonstrations; every error is a csv::ParseError naming the source and the line: a
-// wrong header, a wrong field count, a field that is not a number, a negative or non-integral
+// wrong header, a wrong field count, a field that is not a number or is beyond +-kMaxMagnitude,
+// a negative or non-integral
 // demo/location, a quaternion off unit norm by more than kQuaternionNormTolerance, a
 // demonstration whose rows are not contiguous, change location, or do not increase in t, and a
 // table with no rows.
