@@ -47,14 +47,18 @@ int run_demo(Args args) {
                 product_log_likelihood<S2>(factors, p.gaussian.mean()));
   }
 
-  // A joint Gaussian on R^1 x S^2 (time and a point on the sphere), conditioned on time.
+  // A joint Gaussian on R^1 x S^2 (time and a point on the sphere), conditioned on time. Time
+  // has variance 1 and correlates with the two tangent coordinates (0.67 and 0.63), so the
+  // conditioned mean moves about 0.3 rad across t = -1.5 .. 1.5. The covariance is positive
+  // definite: so is the S^2 block less the time part, [[0.05, -0.03], [-0.03, 0.0975]], which is
+  // Lambda_OO^-1, the conditioned covariance at the mean before transport (Sec. III-B, eq. 18).
   using RS2 = Product<R1, S2>;
   RS2::Point mu;
   mu << 0.0, unit(0.2, -0.4, 0.9);
   RS2::Matrix sigma;
-  sigma << 1.0, 0.25, 0.35,  //
-      0.25, 0.09, 0.05,      //
-      0.35, 0.05, 0.16;
+  sigma << 1.0, 0.2, 0.25,  //
+      0.2, 0.09, 0.02,      //
+      0.25, 0.02, 0.16;
   const Gaussian<RS2> joint(mu, sigma);
   std::printf("Conditioning N(x | t) on R1 x S2 (Table II, row 3), mean %s\n",
               format(joint.mean()).c_str());
