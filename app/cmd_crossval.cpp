@@ -16,7 +16,9 @@
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/crossval.hpp"
 #include "engine/bimanual/pouring_csv.hpp"
+#include "engine/io/assets.hpp"
 #include "engine/io/json.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace riemlab::app {
 
@@ -29,17 +31,11 @@ constexpr const char* kUsage =
     "of the 6 locations, every split of these 12 into 8 for training and 4 for validation\n"
     "(495 splits). Prints the median, the quartiles and the outlying splits.\n"
     "\n"
-    "  --data CSV    demonstrations (default: assets/bimanual/pouring.csv); format in\n"
-    "                docs/bimanual.md: demo,location,t,xL1..3,qLw,qLx,qLy,qLz,xR1..3,qRw..qRz\n"
+    "  --data CSV    demonstrations (default: bimanual/pouring.csv in riemlab's assets); format\n"
+    "                in docs/bimanual.md: demo,location,t,xL1..3,qLw,qLx,qLy,qLz,xR1..3,qRw..qRz\n"
     "  --out JSON    also write every split's error and the box statistics as JSON\n"
     "  --boxplot PNG also draw the boxplot of the errors (Fig. 7, 1024x1024)\n"
     "  --threads N   worker threads (default: the number of cores)\n";
-
-std::string default_data_path() {
-  const std::string local = "assets/bimanual/pouring.csv";
-  if (std::filesystem::exists(local)) return local;
-  return bimanual::bundled_pouring_csv_path();
-}
 
 std::string join_ids(const std::vector<int>& ids) {
   std::string s;
@@ -52,15 +48,10 @@ std::string join_ids(const std::vector<int>& ids) {
 
 // Fig. 7 of these results (the figure's scene file gives its name and description), as a PNG.
 void write_boxplot(const std::string& path, const bimanual::CrossvalResult& result,
-                   const std::string& data_path) {
-  const json::Value config = figures::load_figure_config(figures::default_figure_dir(), "fig7");
+                   const std::string& data_path, const json::Value& config) {
   const figures::Figure figure = figures::boxplot_figure(config, result, data_path);
   figures::FigureRenderer renderer;
-  try {
-    render::write_png(path, renderer.draw(figure, 1024, 1024));
-  } catch (const std::exception& e) {
-    throw Error("--boxplot: cannot write '" + path + "': " + e.what());
-  }
+  render::write_png(path, renderer.draw(figure, 1024, 1024));
   std::printf("wrote %s\n", path.c_str());
 }
 
@@ -73,6 +64,7 @@ int run_crossval(Args all) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
+      std::printf("\n%s", io::describe_asset_search().c_str());
       return 0;
     } else if (a == "--data") {
       data_path = args.value();
@@ -86,7 +78,18 @@ int run_crossval(Args all) {
       throw cli::unknown_argument(a);
     }
   }
-  if (data_path.empty()) data_path = default_data_path();
+  if (data_path.empty()) data_path = bimanual::bundled_pouring_csv_path();
+  // Every output checked, and Fig. 7's configuration read, before the 495 fits.
+  std::vector<io::NamedFile> outputs, inputs = {{data_path, "the demonstrations (--data)"}};
+  if (!out_path.empty()) outputs.push_back({out_path, "--out"});
+  json::Value boxplot_config;
+  if (!boxplot_path.empty()) {
+    outputs.push_back({boxplot_path, "--boxplot"});
+    const std::filesystem::path figure_dir = figures::default_figure_dir();
+    inputs.push_back({(figure_dir / "fig7.json").string(), "the configuration of fig7"});
+    boxplot_config = figures::load_figure_config(figure_dir, "fig7");
+  }
+  io::check_outputs(outputs, inputs);
 
   const std::vector<bimanual::Demonstration> demos = bimanual::read_pouring_csv(data_path);
   std::size_t samples = 0;
@@ -147,7 +150,7 @@ int run_crossval(Args all) {
     json::write_file_atomically(out_path, json::dump(doc) + "\n");
     std::printf("wrote %s\n", out_path.c_str());
   }
-  if (!boxplot_path.empty()) write_boxplot(boxplot_path, result, data_path);
+  if (!boxplot_path.empty()) write_boxplot(boxplot_path, result, data_path, boxplot_config);
   return 0;
 }
 

@@ -1,14 +1,17 @@
 // riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scenes DIR] [--list]
 //
 // Regenerates the paper's figures headlessly (OSMesa): for each figure NAME, its configuration
-// SCENES/NAME.json (default: the source tree's assets/figures) is read and checked, the figure is
-// built by its pure function (app/figures/), drawn, and written as OUT/NAME.png with OUT/NAME.json
-// beside it (the numbers the picture shows). Every configuration is read and every figure built
-// before anything is drawn, so a bad name or a malformed scene file fails before any file is
-// written; files are written under temporary names and renamed when complete.
+// SCENES/NAME.json (default: figures/ in riemlab's assets, engine/io/assets.hpp) is read and
+// checked, the figure is built by its pure function (app/figures/), drawn, and written as
+// OUT/NAME.png with OUT/NAME.json beside it (the numbers the picture shows). The outputs are
+// checked first (none may be a configuration, a link or a device), then every configuration is
+// read and every figure built before anything is drawn, so a bad name or a malformed scene file
+// fails before any file is written; files are written under temporary names and renamed when
+// complete.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +22,8 @@
 #include "app/figures/figure_renderer.hpp"
 #include "app/figures/figure_writer.hpp"
 #include "app/figures/figures.hpp"
+#include "engine/io/assets.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace riemlab::app {
 namespace {
@@ -27,13 +32,15 @@ namespace fs = std::filesystem;
 
 struct Options {
   fs::path out = "figures";
-  fs::path scenes = figures::default_figure_dir();
+  std::optional<fs::path> scenes;  // default: figures::default_figure_dir()
   std::vector<std::string> only;
   int width = 1024, height = 1024;
   bool list = false, help = false, quiet = false;
 };
 
 void print_usage(std::FILE* out) {
+  const auto assets = io::find_assets_dir();
+  const std::string scenes = assets ? (*assets / "figures").string() : "figures/ in the assets";
   std::fprintf(out,
                "usage: riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scenes DIR]\n"
                "                       [--list] [--quiet]\n\n"
@@ -42,8 +49,8 @@ void print_usage(std::FILE* out) {
                "  --size WxH     picture size in pixels (default: 1024x1024)\n"
                "  --scenes DIR   folder of the figure scene files NAME.json (default: %s)\n"
                "  --list         list the figures and exit\n"
-               "  --quiet        do not print each file written\n",
-               figures::default_figure_dir().c_str());
+               "  --quiet        do not print each file written\n\n%s",
+               scenes.c_str(), io::describe_asset_search().c_str());
 }
 
 Options parse(Args all) {
@@ -112,15 +119,26 @@ int run_figures(Args args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // 1. Read every configuration and build every figure (pure, no files touched).
+  const fs::path scenes = o.scenes ? *o.scenes : figures::default_figure_dir();
+  // 1. The output folder, and every output: not one of the configurations read (--out and
+  //    --scenes naming one folder), a link or a device.
+  figures::prepare_output_dir(o.out);
+  std::vector<io::NamedFile> outputs, inputs;
+  for (const figures::FigureEntry* f : chosen) {
+    const std::string name(f->name);
+    inputs.push_back({(scenes / (name + ".json")).string(), "the configuration of " + name});
+    for (const char* extension : {".png", ".json"})
+      outputs.push_back({(o.out / (name + extension)).string(), "--out"});
+  }
+  io::check_outputs(outputs, inputs);
+  // 2. Read every configuration and build every figure (pure, no files touched).
   std::vector<figures::Figure> built;
   for (const figures::FigureEntry* f : chosen) {
-    const std::string source = (o.scenes / (std::string(f->name) + ".json")).string();
-    const json::Value config = figures::load_figure_config(o.scenes, f->name);
+    const std::string source = (scenes / (std::string(f->name) + ".json")).string();
+    const json::Value config = figures::load_figure_config(scenes, f->name);
     built.push_back(figures::build_figure(*f, config, source));
   }
-  // 2. Draw and write them.
-  figures::prepare_output_dir(o.out);
+  // 3. Draw and write them.
   figures::FigureRenderer renderer;
   for (const figures::Figure& fig : built) {
     const render::Image image = renderer.draw(fig, o.width, o.height);

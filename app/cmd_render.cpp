@@ -11,6 +11,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "app/scenes/scene_file.hpp"
+#include "engine/io/output_file.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/osmesa_context.hpp"
@@ -37,7 +38,8 @@ constexpr const char* kUsage =
     "usage: riemlab render SCENE.json -o OUT.png [--size WxH] [--bench N]\n"
     "\n"
     "Draws a scene file (format: docs/scene-format.md) offscreen and writes a PNG.\n"
-    "  -o, --output OUT.png  the image to write (written atomically)\n"
+    "  -o, --output OUT.png  the image to write (written atomically; never the scene file, a\n"
+    "                        link or a device)\n"
     "  --size WxH            image size in pixels (default: the file's \"size\", or 1024x1024)\n"
     "  --bench N             also draw the scene N more times and print the time per frame\n";
 
@@ -105,6 +107,7 @@ int run_render(Args args) {
     std::fputs(kUsage, stdout);
     return 0;
   }
+  io::check_outputs({{options->output, "-o"}}, {{options->scene, "the scene file"}});
   const scenes::SceneFile file = scenes::load_scene_file(options->scene);
   const double t_scene = ms_since(start);
   const render::Viewport viewport = options->size.value_or(file.size);

@@ -2,13 +2,10 @@
 
 #include <stb_image_write.h>
 
-#include <cstdio>
-#include <fstream>
 #include <stdexcept>
-#include <string>
-#include <system_error>
+#include <string_view>
 
-#include <unistd.h>
+#include "engine/io/output_file.hpp"
 
 namespace riemlab::render {
 namespace {
@@ -43,28 +40,9 @@ std::vector<std::uint8_t> encode_png(const Image& image) {
 
 void write_png(const std::filesystem::path& path, const Image& image) {
   const std::vector<std::uint8_t> bytes = encode_png(image);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("error while writing " + tmp.string());
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                             error.message());
-  }
+  io::OutputFile out(path.string());
+  out.write(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  out.commit();
 }
 
 }  // namespace riemlab::render

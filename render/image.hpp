@@ -31,8 +31,10 @@ struct FloatImage {
 // 1024x1024 frame encodes in well under 100 ms; see image.cpp).
 std::vector<std::uint8_t> encode_png(const Image& image);
 
-// Writes `image` as PNG to `path` atomically: into a temporary file beside it, then renamed, so a
-// file at `path` is always complete. Throws std::runtime_error naming the path on failure.
+// Writes `image` as PNG to `path` atomically (io::OutputFile, engine/io/output_file.hpp): into a
+// unique temporary file beside it, flushed to disk, then renamed, so a file at `path` is always
+// complete. Refuses a path that is a symbolic link, a device, a FIFO or a folder. Throws
+// FileError ("cannot write PATH: REASON", engine/io/file_error.hpp).
 void write_png(const std::filesystem::path& path, const Image& image);
 
 }  // namespace riemlab::render

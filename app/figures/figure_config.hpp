@@ -10,7 +10,8 @@
 
 namespace riemlab::figures {
 
-// The assets/figures folder of the source tree this program was built from.
+// The figures/ folder of riemlab's assets (engine/io/assets.hpp says where they are looked for).
+// Throws FileError if none is found.
 std::filesystem::path default_figure_dir();
 
 // Reads DIR/NAME.json and checks that it is a figure scene for that figure:
@@ -22,7 +23,8 @@ json::Value load_figure_config(const std::filesystem::path& dir, std::string_vie
 void check_figure_config(const json::Value& config, std::string_view name,
                          const std::string& source);
 
-// entry.build(config), with any error's message prefixed by the source file's name.
+// entry.build(config), with any error's message placed in the source (json::located:
+// "<source>:<line>: <path>: <problem>").
 Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source);
 
 }  // namespace riemlab::figures

@@ -1,41 +1,18 @@
 #include "app/figures/figure_writer.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
-#include <unistd.h>
+#include "engine/io/output_file.hpp"
 
 namespace riemlab::figures {
 namespace fs = std::filesystem;
-
-namespace {
-
-fs::path temporary_for(const fs::path& path) {
-  fs::path tmp = path;
-  tmp += std::string(".tmp.") + std::to_string(::getpid());
-  return tmp;
-}
-
-void write_bytes(const fs::path& path, std::string_view bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() &&
-                  std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const int error = errno;
-  if (std::fclose(f) != 0 || !ok) {
-    std::error_code ignored;
-    fs::remove(path, ignored);
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
-  }
-}
-
-}  // namespace
 
 void prepare_output_dir(const fs::path& dir) {
   std::error_code error;
@@ -51,23 +28,21 @@ void prepare_output_dir(const fs::path& dir) {
 
 fs::path write_figure(const fs::path& dir, const Figure& figure, const render::Image& image) {
   const std::vector<std::uint8_t> png = render::encode_png(image);
-  const std::string numbers = json::dump(figure.numbers, 2) + "\n";
   const fs::path png_path = dir / (figure.name + ".png");
   const fs::path json_path = dir / (figure.name + ".json");
-  const fs::path png_tmp = temporary_for(png_path), json_tmp = temporary_for(json_path);
-  bool json_in_place = false;
+  // Both written and flushed before either is renamed; the numbers first, and taken back if the
+  // picture then cannot take its name: no NAME.json without its NAME.png.
+  io::OutputFile png_file(png_path.string()), json_file(json_path.string());
+  png_file.write(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  json_file.write(json::dump(figure.numbers, 2) + "\n");
+  png_file.finish();
+  json_file.commit();
   try {
-    write_bytes(png_tmp, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    write_bytes(json_tmp, numbers);
-    fs::rename(json_tmp, json_path);
-    json_in_place = true;
-    fs::rename(png_tmp, png_path);
-  } catch (const std::exception& e) {
+    png_file.commit();
+  } catch (...) {
     std::error_code ignored;
-    fs::remove(png_tmp, ignored);
-    fs::remove(json_tmp, ignored);
-    if (json_in_place) fs::remove(json_path, ignored);  // no numbers without their picture
-    throw std::runtime_error("writing " + figure.name + " into " + dir.string() + ": " + e.what());
+    fs::remove(json_path, ignored);
+    throw;
   }
   return png_path;
 }

@@ -1,7 +1,7 @@
 // Writes a figure as DIR/NAME.png and DIR/NAME.json (the numbers the picture shows). Both files
-// are first written completely under temporary names beside their final ones and then renamed, so
-// a file under a final name is always complete: an interrupted or failed run leaves no
-// half-written NAME.png or NAME.json behind (temporary files are removed on failure).
+// are first written completely under unique temporary names beside their final ones and then
+// renamed (io::OutputFile, engine/io/output_file.hpp), so a file under a final name is always
+// complete: an interrupted or failed run leaves no half-written NAME.png or NAME.json behind.
 #pragma once
 
 #include <filesystem>
@@ -16,7 +16,7 @@ namespace riemlab::figures {
 // naming the folder and the reason.
 void prepare_output_dir(const std::filesystem::path& dir);
 
-// Returns the PNG's path. Throws std::runtime_error naming the file on failure.
+// Returns the PNG's path. Throws FileError naming the file and the reason on failure.
 std::filesystem::path write_figure(const std::filesystem::path& dir, const Figure& figure,
                                    const render::Image& image);
 

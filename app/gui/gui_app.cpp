@@ -101,12 +101,15 @@ render::Image read_window(const render::GlFunctions& gl, int width, int height) 
   return image;
 }
 
-void write_screenshot(const std::string& path, const render::Image& image) {
+// Returns false (after saying why) if the file could not be written.
+bool write_screenshot(const std::string& path, const render::Image& image) {
   try {
     render::write_png(path, image);
     std::printf("riemlab gui: wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
+    return true;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "riemlab gui: %s\n", e.what());
+    std::fprintf(stderr, "riemlab gui: could not write the screenshot: %s\n", e.what());
+    return false;
   }
 }
 
@@ -174,7 +177,7 @@ int run_explorer(const GuiOptions& options) {
     std::fputs(no_display_message(), stderr);
     return 1;
   }
-  const std::string scene_path = options.scene.value_or(default_scene_path());
+  const std::string scene_path = options.scene ? *options.scene : default_scene_path();
   std::unique_ptr<SceneModel> model;
   try {
     model = open_scene_model(scene_path);
@@ -273,7 +276,8 @@ int run_explorer(const GuiOptions& options) {
       for (const std::string& path : requests.window_screenshots) {
         write_screenshot(path, read_window(gl, width, height));
       }
-      if (last && options.window_shot) write_screenshot(*options.window_shot, read_window(gl, width, height));
+      if (last && options.window_shot && !write_screenshot(*options.window_shot, read_window(gl, width, height)))
+        exit_code = 1;
       window.swap_buffers();
       const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
       frame_ms.push_back(ms(start, std::chrono::steady_clock::now()));
@@ -289,7 +293,7 @@ int run_explorer(const GuiOptions& options) {
             quality.draw(renderer, explorer.scene_to_draw(view.viewport(), false), view.viewport());
             last_view = quality.target->read_rgba();
           }
-          write_screenshot(*options.screenshot, last_view);
+          if (!write_screenshot(*options.screenshot, last_view)) exit_code = 1;
         }
         if (!write_exit_files(options, explorer, input)) exit_code = 1;
         if (!explorer.error().empty()) std::printf("riemlab gui: last message: %s\n", explorer.error().c_str());

@@ -28,6 +28,25 @@ const char* gui_usage() {
          "  --report-frame-times   print the mean, p95 and max frame time at exit\n";
 }
 
+std::vector<io::NamedFile> gui_outputs(const GuiOptions& options) {
+  std::vector<io::NamedFile> files;
+  const auto add = [&](const std::optional<std::string>& path, const char* role) {
+    if (path) files.push_back({*path, role});
+  };
+  add(options.screenshot, "--screenshot");
+  add(options.window_shot, "--window-screenshot");
+  add(options.save_scene, "--save-scene");
+  add(options.state, "--state");
+  add(options.record, "--record-events");
+  return files;
+}
+
+std::vector<io::NamedFile> gui_inputs(const GuiOptions& options, const std::string& scene) {
+  std::vector<io::NamedFile> files = {{scene, "the scene file"}};
+  if (options.events) files.push_back({*options.events, "the events file (--events)"});
+  return files;
+}
+
 GuiOptions parse_gui_options(app::Args all) {
   GuiOptions options;
   for (cli::ArgumentReader args(all); !args.done();) {

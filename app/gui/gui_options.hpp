@@ -3,8 +3,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/commands.hpp"
+#include "engine/io/output_file.hpp"
 
 namespace riemlab::gui {
 
@@ -26,5 +28,11 @@ struct GuiOptions {
 GuiOptions parse_gui_options(app::Args args);
 
 const char* gui_usage();
+
+// The files given on the command line that the run writes (--screenshot, --save-scene, ...) and
+// reads (the scene, --events), for io::check_outputs before the window opens. `scene` is the
+// scene file opened (the default one without --scene).
+std::vector<io::NamedFile> gui_outputs(const GuiOptions& options);
+std::vector<io::NamedFile> gui_inputs(const GuiOptions& options, const std::string& scene);
 
 }  // namespace riemlab::gui

@@ -153,7 +153,11 @@ std::vector<InputEvent> read_event_file(const std::string& path) {
   if (!list.is_array()) {
     throw json::TypeError(path + ": an event list must be a JSON array of event objects");
   }
-  return parse_events(list);
+  try {
+    return parse_events(list);
+  } catch (const json::TypeError& e) {  // "<file>:<line>: [3].frame: ...": the file named too
+    throw json::TypeError(json::located(path, e), e.line);
+  }
 }
 
 json::Value events_to_json(const std::vector<InputEvent>& events) {

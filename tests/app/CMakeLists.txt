@@ -3,3 +3,9 @@
 riemlab_add_test(cli_test test_cli_arguments.cpp test_cli_commands.cpp LABELS app)
 target_compile_definitions(cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(cli_test riemlab)
+# Every subcommand run with its defaults; files never clobbered, inputs refused before reading.
+riemlab_add_test(subcommands_test test_subcommands.cpp test_output_files.cpp LIBS riemlab_render LABELS app)
+target_compile_definitions(subcommands_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
+add_dependencies(subcommands_test riemlab)
+# The messages of errors a user meets in the figures, the GUI's edits and events, the CSV reader.
+riemlab_add_test(error_messages_test test_error_messages.cpp LIBS riemlab_gui LABELS app)

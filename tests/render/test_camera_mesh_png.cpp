@@ -5,10 +5,12 @@
 
 #include <Eigen/Geometry>
 
-#include <ctime>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
@@ -93,7 +95,8 @@ TEST_CASE("the paper's colour map runs blue to red, viridis dark purple to yello
   CHECK(render::colormap(Colormap::viridis, 1.0f).isApprox(Eigen::Vector3f(0.993f, 0.906f, 0.144f)));
 }
 
-TEST_CASE("PNG files are written atomically, read back identical, 1024x1024 under 100 ms") {
+// The time this takes is measured in bench/bench_io.cpp (BM_Io_WritePng1024), not asserted here.
+TEST_CASE("PNG files are written atomically and read back identical") {
   render::Image image{1024, 1024, std::vector<std::uint8_t>(1024 * 1024 * 4)};
   for (int y = 0; y < 1024; ++y) {
     for (int x = 0; x < 1024; ++x) {
@@ -106,21 +109,12 @@ TEST_CASE("PNG files are written atomically, read back identical, 1024x1024 unde
       p[3] = 255;
     }
   }
-  const auto path = std::filesystem::temp_directory_path() / "riemlab_render_test.png";
-  // CPU time of this thread, so that other processes on a loaded machine do not count.
-  const auto cpu_ms = [] {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-  };
-  double best_ms = 1e9;
-  for (int i = 0; i < 3; ++i) {
-    const double start = cpu_ms();
-    render::write_png(path, image);
-    best_ms = std::min(best_ms, cpu_ms() - start);
-  }
-  INFO("best of 3 (thread CPU time): " << best_ms << " ms");
-  CHECK(best_ms < 100.0);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("riemlab_render_test_png_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "out.png";
+  for (int i = 0; i < 2; ++i) render::write_png(path, image);  // new, then replaced
   int w = 0, h = 0, n = 0;
   unsigned char* back = stbi_load(path.c_str(), &w, &h, &n, 4);
   REQUIRE(back != nullptr);
@@ -129,11 +123,9 @@ TEST_CASE("PNG files are written atomically, read back identical, 1024x1024 unde
   CHECK(std::equal(image.rgba.begin(), image.rgba.end(), back));
   stbi_image_free(back);
   // No temporary file is left beside it.
-  int leftovers = 0;
-  for (const auto& e : std::filesystem::directory_iterator(path.parent_path())) {
-    if (e.path().filename().string().rfind("riemlab_render_test.png.tmp", 0) == 0) ++leftovers;
-  }
-  CHECK(leftovers == 0);
-  std::filesystem::remove(path);
-  CHECK_THROWS(render::write_png("/no/such/dir/x.png", image));
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
+  std::filesystem::remove_all(dir);
+  // An error names the output (not a temporary file) and the reason.
+  CHECK_THROWS_WITH(render::write_png("/no/such/dir/x.png", image),
+                    "cannot write /no/such/dir/x.png: No such file or directory");
 }
