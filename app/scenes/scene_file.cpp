@@ -397,23 +397,17 @@ class Builder {
   int gaussian_index_ = 0;
 };
 
-// "<source>: <message>" unless the message already starts with the source (parse errors do).
-std::string located(const std::string& source, const std::string& message) {
-  if (message.rfind(source + ":", 0) == 0) return message;
-  return source + ": " + message;
-}
-
 }  // namespace
 
 SceneFile build_scene(const json::Value& document) { return Builder().build(document); }
 
+// Errors placed in the file by json::located: "<source>:<line>: <path>: ..." where the line is
+// known, a parse error's or a file error's message as it is.
 SceneFile parse_scene(std::string_view text, const std::string& source_name) {
   try {
     return build_scene(json::parse(text, source_name));
-  } catch (const SceneFileError& e) {
-    throw SceneFileError(located(source_name, e.what()));
   } catch (const std::exception& e) {
-    throw SceneFileError(located(source_name, e.what()));
+    throw SceneFileError(json::located(source_name, e));
   }
 }
 
@@ -422,7 +416,7 @@ SceneFile load_scene_file(const std::string& path) {
   try {
     text = json::read_text_file(path);
   } catch (const std::exception& e) {
-    throw SceneFileError(located(path, e.what()));
+    throw SceneFileError(json::located(path, e));
   }
   return parse_scene(text, path);
 }
