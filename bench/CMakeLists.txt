@@ -5,7 +5,8 @@ file(GLOB RIEMLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 add_executable(riemlab_bench ${RIEMLAB_BENCH_SOURCES})
 target_link_libraries(riemlab_bench PRIVATE riemlab_engine benchmark::benchmark_main riemlab_warnings)
 # bench_io.cpp parses the largest JSON file of the tree, tests/reference/statistics.json.
-target_compile_definitions(riemlab_bench PRIVATE RIEMLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(bench_io.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RIEMLAB_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 if(TARGET riemlab_render)
   target_link_libraries(riemlab_bench PRIVATE riemlab_render)
 endif()
