@@ -115,12 +115,14 @@ class Value {
   std::size_t size() const;  // elements of an array or members of an object
   const std::string& path() const { return path_; }
   // The line of the source document the value starts on, counting from 1; 0 for a value built
-  // in code. Editing keeps it (a replaced value brings its own).
+  // in code or assigned to a member (see operator=).
   std::size_t line() const { return line_; }
 
   // A TypeError "<path>: <message>" that carries this value's line: for the checks callers make
   // on top of the typed readers (a range, a length), so that they name the place like these do.
-  TypeError error(const std::string& message) const { return TypeError(path_ + ": " + message, line_); }
+  TypeError error(const std::string& message) const {
+    return TypeError(path_ + ": " + message, line_);
+  }
 
   // Building. A null value becomes an empty object (set) or array (push_back) first.
   Value& set(std::string key, Value v);  // insert, or replace keeping the position
@@ -164,7 +166,8 @@ Value parse_file(const std::string& path);
 
 // Formats a value: indent >= 0 spaces per level, one member per line; indent < 0 gives one
 // compact line. Numbers are written in the shortest form that reads back to the same double.
-// Throws std::domain_error naming the path for a NaN or an infinity, which JSON cannot hold.
+// Throws std::domain_error naming the path for a NaN or an infinity, which JSON cannot hold, and
+// for a string that is not UTF-8.
 std::string dump(const Value& v, int indent = 2);
 
 // Writes a file through a unique temporary file beside it, flushed to disk and renamed over
