@@ -83,7 +83,7 @@ std::vector<std::string> figure_names() {
 
 }  // namespace
 
-TEST_CASE("figures, defaults: every figure as NAME.png and NAME.json in ./figures", "[app][subcommands]") {
+TEST_CASE("figures, defaults: every figure as NAME.png and NAME.json, and the convergence table, in ./figures", "[app][subcommands]") {
   const Scratch scratch("figures");
   const ProcessRun r = run_in(scratch.dir, "figures --size 64x64 --quiet");
   INFO(r.err);
@@ -99,9 +99,11 @@ TEST_CASE("figures, defaults: every figure as NAME.png and NAME.json in ./figure
     const json::Value numbers = json::parse_file((scratch.dir / "figures" / (name + ".json")).string());
     CHECK(numbers.contains("cameras"));
   }
+  expected.insert("convergence.json");  // the iterations table of every operation (issue 13)
+  expected.insert("convergence.png");
   CHECK(names_in(scratch.dir / "figures") == expected);  // and nothing else (no temporary file)
-  CHECK(contains(r.out, std::to_string(names.size()) + " figures (64x64) in " +
-                            (scratch.dir / "figures").string()));
+  CHECK(contains(r.out, std::to_string(names.size()) + " figures and the convergence table in " +
+                            (scratch.dir / "figures").string() + "/"));
 }
 
 TEST_CASE("render, defaults: a scene file to a PNG", "[app][subcommands]") {
