@@ -1,5 +1,6 @@
 # The renderer: OpenGL 3.3 core, drawn into whatever context is current (OSMesa offscreen or a GLFW
-# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb, never on the engine.
+# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb, and on the engine only for
+# baking a heatmap's field with its vectorised S^2 kernels and thread pool (field_grid.cpp).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -39,6 +40,7 @@ target_link_libraries(riemlab_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 add_library(riemlab_render STATIC
   camera.cpp
   colormap.cpp
+  field_grid.cpp
   gl_context.cpp
   gl_functions.cpp
   image.cpp
@@ -55,7 +57,7 @@ target_include_directories(riemlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(riemlab_render SYSTEM PUBLIC /usr/include/imgui)
 # Link order matters: OSMesa must come before any libGL (none is linked here at all).
 target_link_libraries(riemlab_render
-  PUBLIC Eigen3::Eigen riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
+  PUBLIC Eigen3::Eigen riemlab_engine riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
          PkgConfig::STB
   PRIVATE riemlab_warnings)
 

@@ -71,10 +71,21 @@ void upload(const GlFunctions& gl, GLuint vbo, const void* data, std::size_t byt
   gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
 }
 
+bool same_field(const SphereField& a, const SphereField& b) {
+  if (a.combine != b.combine || a.terms.size() != b.terms.size()) return false;
+  for (std::size_t k = 0; k < a.terms.size(); ++k) {
+    const FieldTerm &s = a.terms[k], &t = b.terms[k];
+    if (s.rotation != t.rotation || s.precision != t.precision || s.constant != t.constant)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Renderer::Renderer(const GlFunctions& gl)
     : gl_(gl),
+      sphere_program_(gl, shader_file("sphere.vert"), shader_file("sphere.frag")),
       mesh_program_(gl, shader_file("mesh.vert"), shader_file("mesh.frag")),
       flat_program_(gl, shader_file("flat.vert"), shader_file("flat.frag")) {
   // Sphere cover quad: clip positions only.
@@ -118,23 +129,44 @@ Renderer::Renderer(const GlFunctions& gl)
   gl.BindVertexArray(0);
 }
 
-const ShaderProgram& Renderer::sphere_program(int terms) {
-  if (terms < 0 || terms > kMaxFieldTerms) {
-    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
-                                " field terms, got " + std::to_string(terms));
+Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (same_field(fields_[i].field, field)) {
+      std::rotate(fields_.begin() + static_cast<std::ptrdiff_t>(i),
+                  fields_.begin() + static_cast<std::ptrdiff_t>(i) + 1, fields_.end());
+      return fields_.back();
+    }
   }
-  auto& program = sphere_programs_[static_cast<std::size_t>(terms)];
-  if (!program) {
-    ShaderSource fragment = shader_file("sphere.frag");
-    const std::size_t line_end = fragment.text.find('\n');  // after "#version ..."
-    fragment.text.insert(line_end + 1, "#define TERM_COUNT " + std::to_string(terms) + "\n");
-    program = std::make_unique<ShaderProgram>(gl_, shader_file("sphere.vert"), fragment);
+  FieldTexture entry;
+  if (fields_.size() >= kCachedFields) {  // reuse the least recently used one's texture
+    entry.texture = fields_.front().texture;
+    fields_.erase(fields_.begin());
+  } else {
+    gl_.GenTextures(1, &entry.texture);
   }
-  return *program;
+  entry.field = field;
+  entry.grid = bake_field(field);
+  ++bakes_;
+  gl_.BindTexture(GL_TEXTURE_2D, entry.texture);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, entry.grid.width, entry.grid.height, 0, GL_RED,
+                 GL_FLOAT, entry.grid.values.data());
+  // Bilinear filtering of the values; no mipmaps (a texel is about 3 pixels of a 1024-pixel view).
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  fields_.push_back(std::move(entry));
+  return fields_.back();
 }
+
+const FieldGrid& Renderer::field_grid(const SphereField& field) { return field_texture(field).grid; }
 
 Renderer::~Renderer() {
   overlay_.reset();
+  for (const FieldTexture& f : fields_) gl_.DeleteTextures(1, &f.texture);
   const GLuint vaos[] = {quad_vao_, flat_vao_, mesh_vao_};
   gl_.DeleteVertexArrays(3, vaos);
   const GLuint buffers[] = {quad_vbo_, flat_vbo_, mesh_vbo_, mesh_ibo_};
@@ -257,12 +289,14 @@ void Renderer::draw_field_values(const Scene& scene, const Camera& camera,
 void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
                            const Viewport& viewport, bool raw_values) {
   const GlFunctions& gl = gl_;
-  const std::size_t term_count = sphere.heatmap ? sphere.heatmap->field.terms.size() : 0;
-  if (term_count > static_cast<std::size_t>(kMaxFieldTerms)) {
-    throw std::invalid_argument("heatmap: at most 16 field terms, got " +
-                                std::to_string(term_count));
+  if (sphere.heatmap && sphere.heatmap->field.terms.size() > static_cast<std::size_t>(kMaxFieldTerms)) {
+    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
+                                " field terms, got " +
+                                std::to_string(sphere.heatmap->field.terms.size()));
   }
-  const ShaderProgram& p = sphere_program(static_cast<int>(term_count));
+  // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
+  const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
+  const ShaderProgram& p = sphere_program_;
   p.use();
   const Eigen::Vector3f eye = camera.eye().cast<float>();
   const Eigen::Vector3f forward = camera.forward().cast<float>();
@@ -301,26 +335,21 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
                sphere.color[3]);
   gl.Uniform1i(p.uniform("u_output_value"), raw_values ? 1 : 0);
 
-  int count = 0;
-  if (sphere.heatmap) {
+  gl.Uniform1i(p.uniform("u_has_field"), field != nullptr ? 1 : 0);
+  if (field != nullptr) {
     const Heatmap& h = *sphere.heatmap;
-    const auto& terms = h.field.terms;
-    count = static_cast<int>(terms.size());
-    std::vector<float> rotations, precisions, constants;
-    for (const FieldTerm& t : terms) {
-      const Eigen::Matrix3f rt = t.rotation.transpose();
-      rotations.insert(rotations.end(), rt.data(), rt.data() + 9);
-      precisions.insert(precisions.end(), t.precision.data(), t.precision.data() + 4);
-      constants.push_back(t.constant);
-    }
-    if (count > 0) {
-      gl.UniformMatrix3fv(p.uniform("u_rotation_t"), count, GL_FALSE, rotations.data());
-      gl.UniformMatrix2fv(p.uniform("u_precision"), count, GL_FALSE, precisions.data());
-      gl.Uniform1fv(p.uniform("u_constant"), count, constants.data());
-    }
-    gl.Uniform1i(p.uniform("u_log_sum_exp"), h.field.combine == FieldCombine::log_sum_exp ? 1 : 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, field->texture);
+    gl.Uniform1i(p.uniform("u_field"), 0);
+    gl.Uniform1f(p.uniform("u_face_size"), static_cast<float>(field->grid.face_size));
+    gl.Uniform2f(p.uniform("u_atlas_scale"), 1.0f / static_cast<float>(field->grid.width),
+                 1.0f / static_cast<float>(field->grid.height));
     gl.Uniform1i(p.uniform("u_colormap"), h.colormap == Colormap::viridis ? 1 : 0);
     gl.Uniform2f(p.uniform("u_range"), h.low, h.high);
+    gl.Uniform1i(p.uniform("u_contour_levels"), std::max(0, h.contour_levels));
+    gl.Uniform4f(p.uniform("u_contour_color"), h.contour_color[0], h.contour_color[1],
+                 h.contour_color[2], h.contour_color[3]);
+    gl.Uniform1f(p.uniform("u_contour_width"), h.contour_width);
   }
 
   const std::vector<Eigen::Vector4f> quad = sphere_cover(camera, viewport);

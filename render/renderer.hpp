@@ -9,10 +9,12 @@
 //   write_png("out.png", target.read_rgba());
 #pragma once
 
-#include <array>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "render/camera.hpp"
+#include "render/field_grid.hpp"
 #include "render/gl_functions.hpp"
 #include "render/scene.hpp"
 #include "render/shader.hpp"
@@ -34,9 +36,16 @@ class Renderer {
   // draws every primitive, then the 2-D overlay (labels, colour bar, charts).
   void draw(const Scene& scene, const Camera& camera, const Viewport& viewport);
 
-  // For a float (R32F) target: the raw value of scene.sphere.heatmap's field at the sphere point
-  // under each pixel centre; NaN where the sphere is not hit. Draws nothing else.
+  // For a float (R32F) target: the value of scene.sphere.heatmap's field that draw() colours at
+  // the sphere point under each pixel centre (the baked cube map's bilinear value); NaN where the
+  // sphere is not hit. Draws nothing else.
   void draw_field_values(const Scene& scene, const Camera& camera, const Viewport& viewport);
+
+  // The baked field of a heatmap as draw() uses it: baked (render/field_grid.hpp) on first use
+  // and kept for the last few fields drawn, so a field is baked once per edit, not per frame.
+  const FieldGrid& field_grid(const SphereField& field);
+  // How many fields have been baked so far (for tests and benchmarks).
+  std::uint64_t bakes() const { return bakes_; }
 
  private:
   struct SphereUniforms;
@@ -46,10 +55,17 @@ class Renderer {
   // Leaves depth writes as `write_depth` says.
   void draw_flat(const FlatBatch& batch, bool write_depth);
 
+  // A baked field and its cube map texture, most recently used last.
+  struct FieldTexture {
+    SphereField field;
+    FieldGrid grid;
+    GLuint texture = 0;
+  };
+  FieldTexture& field_texture(const SphereField& field);
+  static constexpr std::size_t kCachedFields = 6;
+
   const GlFunctions& gl_;
-  // sphere.frag compiled for a number of field terms (0: no heatmap), on first use.
-  const ShaderProgram& sphere_program(int terms);
-  std::array<std::unique_ptr<ShaderProgram>, kMaxFieldTerms + 1> sphere_programs_;
+  ShaderProgram sphere_program_;
   ShaderProgram mesh_program_;
   ShaderProgram flat_program_;
   GLuint quad_vao_ = 0, quad_vbo_ = 0;
@@ -57,6 +73,8 @@ class Renderer {
   GLuint mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ibo_ = 0;
   GLsizei mesh_index_count_ = 0;
   std::unique_ptr<Overlay> overlay_;  // made on first use: ImGui's setup costs time
+  std::vector<FieldTexture> fields_;
+  std::uint64_t bakes_ = 0;
 };
 
 }  // namespace riemlab::render

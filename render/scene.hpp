@@ -23,7 +23,8 @@ using Color = Eigen::Vector4f;
 
 inline Color rgba(float r, float g, float b, float a = 1.0f) { return {r, g, b, a}; }
 
-// ---- the field on the sphere (evaluated per fragment, shaders/sphere.frag) ----
+// ---- the field on the sphere (baked into a cube map once per field, render/field_grid.hpp, and
+// looked up per fragment by shaders/sphere.frag) ----
 
 // One quadratic form of a logarithm on S^2: term(x) = constant - 1/2 u^T precision u with
 // u = Log_mu(x) = Log_e(rotation^T x) (NOTES.md), `rotation` = R_e^mu.
@@ -53,6 +54,11 @@ struct Heatmap {
   float high = 1.0f;  // value shown as the map's last colour (red / yellow)
   bool colorbar = true;
   std::string colorbar_label;
+  // Contour lines of the field at contour_levels values evenly inside (low, high), ends excluded
+  // (0: none), drawn per pixel from the same value the colour shows.
+  int contour_levels = 0;
+  Color contour_color = rgba(0.1f, 0.1f, 0.1f, 0.85f);
+  float contour_width = 1.2f;  // pixels
 };
 
 // The unit sphere S^2, shaded (Lambert + a little specular), opaque or translucent, plain or

@@ -2,20 +2,11 @@
 // The unit sphere S^2, per fragment: ray-sphere intersection, the scalar field at the hit point x,
 // a colour map, Lambert + Blinn shading, exact depth, and an analytic anti-aliased silhouette.
 //
-// Field (paper eq. 12 and the Gaussian of eq. 6 on S^2, see NOTES.md): each term is
-//   term_k(x) = c_k - 1/2 u_k^T Lambda_k u_k,   u_k = Log_{mu_k}(x) = Log_e(R_k^T x),
-//   Log_e(y) = atan2(|y_xy|, y_z) y_xy / |y_xy|,
-// combined as a sum (a Gaussian, or the true log-likelihood of a product of Gaussians) or as a
-// log-sum-exp (a mixture, c_k including log pi_k).
-
-// TERM_COUNT (0 to 16) is defined by the renderer, which compiles one variant per count: loops
-// of constant length unroll and index the uniform arrays with constants, which llvmpipe runs far
-// faster than a loop bounded by a uniform.
-#ifndef TERM_COUNT
-#define TERM_COUNT 0
-#endif
-const int kMaxTerms = 16;
-const int kTerms = TERM_COUNT;
+// The field (paper eq. 12, or a Gaussian's / a mixture's log density, eq. 6) is not evaluated
+// here: the renderer bakes it once per field into the six faces of a cube map stored as one float
+// texture with a one-texel apron round each face (render/field_grid.hpp), and this shader looks
+// the value up at x, filtered bilinearly as a value (R32F, GL_LINEAR), then colours it. Colour
+// map, range and contour lines are per pixel, from the looked-up value.
 
 uniform vec2 u_viewport;        // pixels
 uniform vec3 u_eye;
@@ -28,66 +19,21 @@ uniform vec3 u_depth_coeffs;     // perspective: ndc z = a + b / view_depth (a, 
 uniform float u_pixel_angle;    // perspective: world size of a pixel per unit distance
 uniform float u_pixel_size;     // orthographic: world size of a pixel
 
-uniform int u_log_sum_exp;
-uniform mat3 u_rotation_t[kMaxTerms];  // R_e^mu transposed
-uniform mat2 u_precision[kMaxTerms];   // Lambda = Sigma^-1
-uniform float u_constant[kMaxTerms];
+uniform int u_has_field;         // 0: plain colour
+uniform sampler2D u_field;       // the baked field: 3 x 2 faces of (N + 2)^2 texels
+uniform float u_face_size;       // N
+uniform vec2 u_atlas_scale;      // 1 / (atlas width, height)
 uniform int u_colormap;         // 0 paper (blue to red), 1 viridis
 uniform vec2 u_range;           // (low, high) of the colour map
+uniform int u_contour_levels;   // lines at low + (high - low) k / (levels + 1), k = 1..levels
+uniform vec4 u_contour_color;
+uniform float u_contour_width;  // pixels
 uniform int u_output_value;     // 1: write the raw field value (float target), no shading
 
 uniform vec4 u_color;           // plain colour; its alpha is the opacity of the sphere
 uniform vec3 u_light_dir;       // towards the light, world
 
 out vec4 frag_color;
-
-// atan2(s, z) for s >= 0, in [0, pi]: the angle of a unit vector from the pole. Reduced to
-// atan(t), t in [0, 1], by the octant, with the polynomial of Abramowitz & Stegun 4.4.49 (error
-// 2e-8 on [0, 1]). Accurate near both poles (unlike acos) and much cheaper on llvmpipe than the
-// built-in atan.
-float angle_from_pole(float s, float z) {
-  float az = abs(z);
-  float t = min(s, az) / max(max(s, az), 1e-30);
-  float t2 = t * t;
-  float p = -0.0161657367 + t2 * 0.0028662257;
-  p = 0.0429096138 + t2 * p;
-  p = -0.0752896400 + t2 * p;
-  p = 0.1065626393 + t2 * p;
-  p = -0.1420889944 + t2 * p;
-  p = 0.1999355085 + t2 * p;
-  p = -0.3333314528 + t2 * p;
-  float r = t + t * t2 * p;
-  r = s > az ? 1.57079633 - r : r;
-  return z < 0.0 ? 3.14159265 - r : r;
-}
-
-// term_k(x) = c_k - 1/2 Log_k(x)^T Lambda_k Log_k(x), Log_k(x) = angle * dir with y = R_k^T x
-// (Log_e in the mean's frame), angle the angle of y from the pole and dir = y_xy / |y_xy|.
-float field_term(int k, vec3 x) {
-  vec3 y = u_rotation_t[k] * x;
-  float s = length(y.xy);
-  float angle = angle_from_pole(s, y.z);
-  vec2 dir = s > 1e-20 ? y.xy / s : vec2(1.0, 0.0);
-  float q = angle * angle * dot(dir, u_precision[k] * dir);
-  return u_constant[k] - 0.5 * q;
-}
-
-float field(vec3 x) {
-  if (u_log_sum_exp == 0) {
-    float sum = 0.0;
-    for (int k = 0; k < kTerms; ++k) sum += field_term(k, x);
-    return sum;
-  }
-  float terms[kMaxTerms];
-  float top = -3.4e38;
-  for (int k = 0; k < kTerms; ++k) {
-    terms[k] = field_term(k, x);
-    top = max(top, terms[k]);
-  }
-  float sum = 0.0;
-  for (int k = 0; k < kTerms; ++k) sum += exp(terms[k] - top);
-  return top + log(sum);
-}
 
 // MATLAB-jet-like: low blue, high red.
 vec3 paper_map(float t) {
@@ -104,6 +50,30 @@ vec3 viridis_map(float t) {
   float x = t * 8.0;
   int i = min(int(x), 7);
   return mix(stops[i], stops[i + 1], x - float(i));
+}
+
+// The atlas coordinate of direction r: its cube face (GL's table, field_grid.hpp), the face
+// coordinates (s, t) in [0, 1], then the face's block of the atlas, past its apron.
+vec2 atlas_coordinate(vec3 r) {
+  vec3 a = abs(r);
+  float face, ma;
+  vec2 st;
+  if (a.x >= a.y && a.x >= a.z) {
+    face = r.x > 0.0 ? 0.0 : 1.0;
+    ma = a.x;
+    st = vec2(r.x > 0.0 ? -r.z : r.z, -r.y);
+  } else if (a.y >= a.z) {
+    face = r.y > 0.0 ? 2.0 : 3.0;
+    ma = a.y;
+    st = vec2(r.x, r.y > 0.0 ? r.z : -r.z);
+  } else {
+    face = r.z > 0.0 ? 4.0 : 5.0;
+    ma = a.z;
+    st = vec2(r.z > 0.0 ? r.x : -r.x, -r.y);
+  }
+  st = 0.5 * st / ma + 0.5;
+  vec2 block = vec2(face - 3.0 * floor(face / 3.0), floor(face / 3.0)) * (u_face_size + 2.0);
+  return (block + 1.0 + st * u_face_size) * u_atlas_scale;
 }
 
 void main() {
@@ -146,15 +116,25 @@ void main() {
                                         : u_depth_coeffs.x + u_depth_coeffs.y / view_depth;
   gl_FragDepth = clamp(0.5 * ndc_z + 0.5, 0.0, 1.0);
 
-  float value = kTerms > 0 ? field(x) : 0.0;
+  float value = u_has_field == 1 ? textureLod(u_field, atlas_coordinate(x), 0.0).r : 0.0;
   if (u_output_value == 1) {
     frag_color = vec4(value, 0.0, 0.0, 1.0);
     return;
   }
   vec3 base = u_color.rgb;
-  if (kTerms > 0) {
-    float t = clamp((value - u_range.x) / max(u_range.y - u_range.x, 1e-30), 0.0, 1.0);
+  float contour = 0.0;  // coverage of this pixel by a contour line
+  if (u_has_field == 1) {
+    float u = (value - u_range.x) / max(u_range.y - u_range.x, 1e-30);
+    float t = clamp(u, 0.0, 1.0);
     base = u_colormap == 1 ? viridis_map(t) : paper_map(t);
+    if (u_contour_levels > 0) {
+      // Distance to the nearest level in pixels: |level index - nearest integer| over its
+      // screen-space rate of change.
+      float k = u * float(u_contour_levels + 1);
+      float nearest = clamp(floor(k + 0.5), 1.0, float(u_contour_levels));
+      float pixels = abs(k - nearest) / max(fwidth(k), 1e-30);
+      contour = clamp(0.5 * u_contour_width + 0.5 - pixels, 0.0, 1.0) * u_contour_color.a;
+    }
   }
   vec3 n = x;
   vec3 view = normalize(u_eye - x);
@@ -164,5 +144,6 @@ void main() {
   float s16 = (s4 * s4) * (s4 * s4);
   float specular = s16 * s16 * s16;  // s1^48 without pow (exp2/log2 are slow on llvmpipe)
   vec3 lit = base * (0.55 + 0.45 * diffuse) + vec3(0.12 * specular);
+  lit = mix(lit, u_contour_color.rgb, contour);  // lines unlit, as polylines are
   frag_color = vec4(lit, u_color.a * coverage);
 }

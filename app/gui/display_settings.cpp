@@ -6,7 +6,6 @@
 #include <numbers>
 #include <vector>
 
-#include "app/gui/contours.hpp"
 
 namespace riemlab::gui {
 
@@ -45,19 +44,8 @@ render::Scene apply_display_settings(render::Scene scene, const DisplaySettings&
       heatmap.low = settings.low;
       heatmap.high = settings.high;
     }
-    if (settings.contour_levels > 0 && !heatmap.field.terms.empty()) {
-      const std::vector<float> levels = evenly_spaced_levels(heatmap.low, heatmap.high,
-                                                             settings.contour_levels);
-      for (std::vector<Eigen::Vector3f>& line :
-           sphere_contours([&](const Eigen::Vector3f& x) { return field_value(heatmap.field, x); },
-                           levels)) {
-        render::Polyline p;
-        p.points = std::move(line);
-        p.color = render::rgba(0.1f, 0.1f, 0.1f, 0.85f);
-        p.width = 1.2f;
-        scene.polylines.push_back(std::move(p));
-      }
-    }
+    // Drawn per pixel by the renderer from the field's value (shaders/sphere.frag).
+    heatmap.contour_levels = std::max(0, settings.contour_levels);
   }
   return scene;
 }

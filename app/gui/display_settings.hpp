@@ -18,7 +18,7 @@ struct DisplaySettings {
   bool frames = true;
 };
 
-// The scene as shown: `scene` with the settings applied (contours as polylines on the sphere).
+// The scene as shown: `scene` with the settings applied (contours as the heatmap's own lines).
 render::Scene apply_display_settings(render::Scene scene, const DisplaySettings& settings);
 
 // The field's value at a point of the sphere (the same formula as shaders/sphere.frag).

@@ -62,6 +62,9 @@ std::uint64_t scene_fingerprint(const render::Scene& s) {
     h.add(m->high);
     h.add(m->colorbar);
     h.add(m->colorbar_label);
+    h.add(m->contour_levels);
+    h.add(m->contour_color);
+    h.add(m->contour_width);
   }
   h.add(s.polylines.size());
   for (const render::Polyline& l : s.polylines) {

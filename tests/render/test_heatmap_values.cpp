@@ -1,6 +1,7 @@
-// The heatmap shows the engine's own numbers: the field evaluated per fragment (shaders/
-// sphere.frag), read back raw from a float target at chosen pixels, equals the engine's value
-// (Gaussian::log_density, eq. 6 / 12) at the sphere point under each pixel centre.
+// The heatmap shows the engine's own numbers: the field as drawn (baked into a texture, looked up
+// per fragment by shaders/sphere.frag), read back raw from a float target at chosen pixels,
+// equals the engine's value (Gaussian::log_density, eq. 6 / 12) at the sphere point under each
+// pixel centre, away from the antipodes of the means.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -71,6 +72,14 @@ void check_field(const std::string& field, bool orthographic) {
     }
     // Skip the rim, where a ray grazes the sphere and the hit point is ill-conditioned.
     if (std::abs(hit->normalized().dot(ray.direction)) < 0.05) continue;
+    // And the antipodes of the means (the cut locus), where the field is not smooth (a cone, and a
+    // jump of pi^2 (lambda_max - lambda_min) / 2 across it): the baked field (render/field_grid.hpp)
+    // smooths it over a texel, an error ~ h^2 pi^2 (lambda_max - lambda_min) / (8 rho^2) at angle
+    // rho from the antipode (h = 2/256 rad), under 1e-3 of the range beyond ~0.1 rad here.
+    // tests/render/test_field_grid.cpp holds it to its pointwise bound everywhere else.
+    bool at_antipode = false;
+    for (const auto& g : file.field->gaussians) at_antipode |= hit->normalized().dot(-g.mean()) > std::cos(0.15);
+    if (at_antipode) continue;
     REQUIRE_FALSE(std::isnan(got));
     const double expected = file.field->value(hit->normalized());
     worst = std::max(worst, std::abs(got - expected) / range);
