@@ -4,6 +4,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(CGAL REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 
@@ -49,6 +50,7 @@ add_library(riemlab_render STATIC
   osmesa_context.cpp
   overlay.cpp
   flat_batch.cpp
+  png_encoder.cpp
   renderer.cpp
   shader.cpp
   ${RIEMLAB_EMBEDDED_SHADERS}
@@ -59,7 +61,7 @@ target_include_directories(riemlab_render SYSTEM PUBLIC /usr/include/imgui)
 target_link_libraries(riemlab_render
   PUBLIC Eigen3::Eigen riemlab_engine riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
          PkgConfig::STB
-  PRIVATE riemlab_warnings)
+  PRIVATE PkgConfig::PNG riemlab_warnings)
 
 # The window provider, separate so that offscreen binaries never link GLFW.
 add_library(riemlab_render_window STATIC glfw_window.cpp)

@@ -27,8 +27,7 @@ struct FloatImage {
   float at(int x, int y) const { return values[static_cast<std::size_t>(y) * width + x]; }
 };
 
-// PNG bytes of `image` (stb_image_write at zlib level 2 with the "up" row filter, so that a
-// 1024x1024 frame encodes in well under 100 ms; see image.cpp).
+// PNG bytes of `image` (libpng, the "up" row filter at zlib level 2: render/png_encoder.hpp).
 std::vector<std::uint8_t> encode_png(const Image& image);
 
 // Writes `image` as PNG to `path` atomically: into a temporary file beside it, then renamed, so a

@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config     # toolchain
   libeigen3-dev                        # engine
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
+  libpng-dev                           # PNG encoding (render/png_encoder.cpp)
   catch2 libbenchmark-dev              # tests, benchmarks
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)
 )
