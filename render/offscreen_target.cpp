@@ -67,18 +67,35 @@ void OffscreenTarget::bind() const {
   gl_.Viewport(0, 0, spec_.width, spec_.height);
 }
 
+void OffscreenTarget::resolve() const {
+  if (spec_.format != TargetFormat::rgba8) {
+    throw std::logic_error("OffscreenTarget::resolve on a float target");
+  }
+  if (resolve_fbo_ == 0) return;
+  const int w = spec_.width, h = spec_.height;
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void OffscreenTarget::blit_to(GLuint fbo, int x, int y) const {
+  if (spec_.format != TargetFormat::rgba8) {
+    throw std::logic_error("OffscreenTarget::blit_to on a float target");
+  }
+  const int w = spec_.width, h = spec_.height;
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_ != 0 ? resolve_fbo_ : draw_fbo_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+  gl_.BlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+}
+
 Image OffscreenTarget::read_rgba() const {
   if (spec_.format != TargetFormat::rgba8) {
     throw std::logic_error("OffscreenTarget::read_rgba on a float target");
   }
   const int w = spec_.width, h = spec_.height;
-  GLuint read_fbo = draw_fbo_;
-  if (resolve_fbo_ != 0) {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    read_fbo = resolve_fbo_;
-  }
+  resolve();
+  const GLuint read_fbo = resolve_fbo_ != 0 ? resolve_fbo_ : draw_fbo_;
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
   gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -36,6 +36,12 @@ class OffscreenTarget {
   void bind() const;
   // Resolves (if multisampled) and reads the colour back, rows top-down. rgba8 only.
   Image read_rgba() const;
+  // Resolves the multisampled colour into the single-sample copy blit_to() reads (no-op for a
+  // single-sample target). rgba8 only.
+  void resolve() const;
+  // Copies the (resolved) colour unscaled into framebuffer `fbo` (0: a window's) with its lower
+  // left corner at (x, y), then binds `fbo` for drawing. rgba8 only; call resolve() first.
+  void blit_to(GLuint fbo, int x, int y) const;
   // Reads the float values back, rows top-down. r32f only.
   FloatImage read_float() const;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 
 namespace riemlab::gui {
@@ -26,6 +27,38 @@ std::string to_string(const FrameTimeSummary& s) {
   std::snprintf(buffer, sizeof buffer, "frame time over %d frames: mean %.2f ms, p95 %.2f ms, max %.2f ms",
                 s.frames, s.mean_ms, s.p95_ms, s.max_ms);
   return buffer;
+}
+
+std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, int warm_up) {
+  const std::size_t skip = frames.size() > static_cast<std::size_t>(warm_up)
+                               ? static_cast<std::size_t>(warm_up) : 0;
+  const std::vector<FrameRecord> kept(frames.begin() + static_cast<std::ptrdiff_t>(skip), frames.end());
+  const auto summary = [&](const std::function<bool(const FrameRecord&)>& which,
+                           double FrameRecord::*part) {
+    std::vector<double> t;
+    for (const FrameRecord& f : kept)
+      if (which(f)) t.push_back(f.*part);
+    return to_string(summarise_frame_times(t, 0));
+  };
+  const auto all = [](const FrameRecord&) { return true; };
+  const auto with_input = [](const FrameRecord& f) { return f.input; };
+  const auto drawn = [](const FrameRecord& f) { return f.drawn; };
+  const auto idle = [](const FrameRecord& f) { return !f.drawn; };
+  const auto line = [](const char* what, const std::string& text) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "  %-34s ", what);
+    return buffer + text;
+  };
+  std::vector<std::string> out;
+  out.push_back(summary(all, &FrameRecord::total_ms));
+  out.push_back(line("frames with input:", summary(with_input, &FrameRecord::total_ms)));
+  out.push_back(line("frames drawn:", summary(drawn, &FrameRecord::total_ms)));
+  out.push_back(line("  input + panels + rebuild:", summary(drawn, &FrameRecord::ui_ms)));
+  out.push_back(line("  3-D view:", summary(drawn, &FrameRecord::view_ms)));
+  out.push_back(line("  ImGui panel drawn:", summary(drawn, &FrameRecord::panel_ms)));
+  out.push_back(line("  swap (Xvfb):", summary(drawn, &FrameRecord::swap_ms)));
+  out.push_back(line("idle frames (nothing drawn):", summary(idle, &FrameRecord::total_ms)));
+  return out;
 }
 
 }  // namespace riemlab::gui

@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -29,6 +31,16 @@ namespace riemlab::gui {
 namespace {
 
 constexpr int kWarmUpFrames = 10;  // left out of the frame-time summary (shader JIT, first build)
+// After a frame that changed something, this many frames run without waiting for input: ImGui
+// settles (a key pressed in one frame is released in the next, auto-sized windows appear a frame
+// late, hover states follow the cursor).
+constexpr int kSettleFrames = 3;
+// Idle, the loop sleeps in glfwWaitEventsTimeout until input arrives, waking at most this often
+// (ImGui's timers: a text cursor's blink, tooltips).
+constexpr double kIdleWaitSeconds = 0.5;
+
+// Set by GLFW when the window's contents were lost (exposed, resized): redraw even if unchanged.
+std::atomic<bool> g_window_damaged{false};
 constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 // Replayed events, handed out frame by frame.
@@ -72,6 +84,41 @@ ViewRect view_rect(int window_width, int window_height) {
   return {0, 0, std::max(1, window_width - panel), std::max(1, window_height)};
 }
 
+// A 64-bit fingerprint of what ImGui is about to draw (vertices, indices, commands, clip rectangles,
+// textures): equal prints draw equal pixels, so an unchanged panel is not drawn again.
+std::uint64_t draw_data_fingerprint(const ImDrawData& data) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ull;
+  const auto mix = [&](std::uint64_t word) {
+    h ^= word + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  };
+  const auto bytes = [&](const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, c + i, 8);
+      mix(word);
+    }
+    std::uint64_t tail = 0;
+    std::memcpy(&tail, c + i, n - i);
+    mix(tail ^ (static_cast<std::uint64_t>(n) << 56));
+  };
+  bytes(&data.DisplaySize, sizeof data.DisplaySize);
+  for (int l = 0; l < data.CmdListsCount; ++l) {
+    const ImDrawList& list = *data.CmdLists[l];
+    bytes(list.VtxBuffer.Data, static_cast<std::size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+    bytes(list.IdxBuffer.Data, static_cast<std::size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+      bytes(&cmd.ClipRect, sizeof cmd.ClipRect);
+      mix(reinterpret_cast<std::uintptr_t>(cmd.TextureId));
+      mix((static_cast<std::uint64_t>(cmd.ElemCount) << 32) ^ cmd.IdxOffset ^
+          (static_cast<std::uint64_t>(cmd.VtxOffset) << 16) ^
+          (cmd.UserCallback != nullptr ? 1ull << 63 : 0));
+    }
+  }
+  return h;
+}
+
 void set_style() {
   ImGui::StyleColorsLight();
   ImGuiStyle& style = ImGui::GetStyle();
@@ -110,24 +157,27 @@ void write_screenshot(const std::string& path, const render::Image& image) {
   }
 }
 
-// One framebuffer of the 3-D view, and the fingerprint of the scene it holds, so an unchanged
-// view is not drawn again.
-struct ViewTarget {
+// The 4x multisampled 3-D view, drawn as `riemlab figures` draws offscreen: screenshots, and the
+// window's view at rest. Holds the fingerprint of the scene it shows, so it is drawn only when
+// that scene changed.
+struct QualityView {
   std::unique_ptr<render::OffscreenTarget> target;
   std::optional<std::uint64_t> holds;
 
-  void fit(const render::GlFunctions& gl, int width, int height, int samples) {
+  void fit(const render::GlFunctions& gl, int width, int height) {
     if (target && target->width() == width && target->height() == height) return;
     render::TargetSpec spec{width, height};
-    spec.samples = samples;
+    spec.samples = 4;
     target = std::make_unique<render::OffscreenTarget>(gl, spec);
     holds.reset();
   }
-  void draw(render::Renderer& renderer, const render::Scene& scene, const render::Viewport& viewport) {
-    const std::uint64_t print = scene_fingerprint(scene);
+  // Draws (if changed) and resolves `scene`; `print` is its fingerprint.
+  void draw(render::Renderer& renderer, const render::Scene& scene, std::uint64_t print,
+            const render::Viewport& viewport) {
     if (holds == print) return;
     target->bind();
     renderer.draw(scene, scene.camera, viewport);
+    target->resolve();
     holds = print;
   }
 };
@@ -195,27 +245,42 @@ int run_explorer(const GuiOptions& options) {
   ImGuiPlatform platform;
   set_style();
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow*) { g_window_damaged = true; });
   {
     // The whole GL lifetime (renderer, targets) sits in this scope, before ImGui and the window
     // are torn down in reverse order of their making.
     render::Renderer renderer(gl);
     GlfwInput input(window.handle());
-    ViewTarget quality;
-    // Whole frame; panels + input + rebuild; 3-D view; copying it beside the panel; drawing the
-    // panel; swapping (with --report-frame-times each part is finished before the next starts).
-    std::vector<double> frame_ms, ui_ms, view_ms, blit_ms, panel_ms, swap_ms;
+    QualityView quality;
+    std::vector<FrameRecord> frames;
     std::vector<InputEvent> deferred;
     render::Image last_view;
+    // What the window shows: the fingerprints of its view and panel, its size, whether its view
+    // is the resting (4x) one. A frame that would draw the same draws nothing.
+    std::optional<std::uint64_t> shown_view, shown_panel;
+    bool shown_resting = false;
+    int shown_width = -1, shown_height = -1;
+    int settle = kSettleFrames;
     auto previous = std::chrono::steady_clock::now();
     int exit_code = 0;
+    using Clock = std::chrono::steady_clock;
+    const auto ms = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
 
     for (int frame = 0;; ++frame) {
-      const auto start = std::chrono::steady_clock::now();
+      // Idle (nothing changed for a few frames, no replayed events to come, not driven frame by
+      // frame with --frames): sleep until input arrives.
+      const bool replay_pending = replay.last_frame() >= frame || !deferred.empty();
+      if (!options.frames && !replay_pending && settle == 0) glfwWaitEventsTimeout(kIdleWaitSeconds);
+      const auto start = Clock::now();
       std::vector<InputEvent> events = std::move(deferred);
       deferred.clear();
       for (InputEvent& e : input.poll(frame)) events.push_back(std::move(e));
       for (InputEvent& e : replay.take(frame)) events.push_back(std::move(e));
       events = split_clicks(std::move(events), deferred);
+      FrameRecord record;
+      record.input = !events.empty();
 
       const int width = window.framebuffer_width(), height = window.framebuffer_height();
       const ViewRect view = view_rect(width, height);
@@ -227,66 +292,75 @@ int run_explorer(const GuiOptions& options) {
       ImGui::NewFrame();
       explorer.frame(events, view);
       ImGui::Render();
-      const auto ui_done = std::chrono::steady_clock::now();
 
-      // The 3-D view, on the window's left: screenshots and the resting view are drawn into a 4x
-      // multisampled target exactly as `riemlab figures` draws offscreen.
-      quality.fit(gl, view.width, view.height, 4);
       const OutputRequests requests = explorer.take_output_requests();
       const bool last = options.frames && frame + 1 >= *options.frames;
+      quality.fit(gl, view.width, view.height);
       if (!requests.view_screenshots.empty() || (last && options.screenshot)) {
         // The scene without the handles' rings: what `riemlab figures` draws.
-        quality.draw(renderer, explorer.scene_to_draw(view.viewport(), false), view.viewport());
+        const render::Scene plain = explorer.scene_to_draw(view.viewport(), false);
+        quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
         last_view = quality.target->read_rgba();
         for (const std::string& path : requests.view_screenshots) write_screenshot(path, last_view);
       }
-      if (explorer.interacting()) {
-        // Dragging: straight into the window's left part (its rows and the view's coincide, so
-        // the renderer's viewport (0, 0, w, h) is the view), single-sample, redrawn every frame.
+      const render::Scene scene = explorer.scene_to_draw(view.viewport(), true);
+      const std::uint64_t view_print = scene_fingerprint(scene);
+      const std::uint64_t panel_print = draw_data_fingerprint(*ImGui::GetDrawData());
+      // At rest the view is the 4x multisampled one; while dragging, single-sample, drawn
+      // straight into the window.
+      const bool resting = !explorer.interacting();
+      const bool wants_window_shot = !requests.window_screenshots.empty() || (last && options.window_shot);
+      const bool changed = g_window_damaged.exchange(false) || width != shown_width ||
+                           height != shown_height || view_print != shown_view ||
+                           resting != shown_resting || panel_print != shown_panel;
+      const auto ui_done = Clock::now();
+      record.ui_ms = ms(start, ui_done);
+
+      if (changed || wants_window_shot) {
+        record.drawn = true;
+        settle = kSettleFrames;
+        // The view, in the window's left part: its rows and the view's coincide, so the
+        // renderer's viewport (0, 0, w, h) is the view. The renderer clears the whole window;
+        // ImGui then draws the panel over its part.
+        if (resting) {
+          quality.draw(renderer, scene, view_print, view.viewport());
+          quality.target->blit_to(0, view.x, height - view.y - view.height);
+        } else {
+          gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+          renderer.draw(scene, scene.camera, view.viewport());
+        }
+        if (options.report_frame_times) gl.Finish();  // to tell the view's share from the rest
+        const auto view_done = Clock::now();
         gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-        const render::Scene scene = explorer.scene_to_draw(view.viewport(), true);
-        renderer.draw(scene, scene.camera, view.viewport());
-        quality.holds.reset();
-      } else {
-        // Otherwise the 4x multisampled view, drawn only if it changed, copied into the window.
-        quality.draw(renderer, explorer.scene_to_draw(view.viewport(), true), view.viewport());
+        gl.Viewport(0, 0, width, height);
+        render::imgui_gl = &gl;
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (options.report_frame_times) gl.Finish();
+        const auto panel_done = Clock::now();
+        for (const std::string& path : requests.window_screenshots) {
+          write_screenshot(path, read_window(gl, width, height));
+        }
+        if (last && options.window_shot) write_screenshot(*options.window_shot, read_window(gl, width, height));
+        window.swap_buffers();
+        shown_view = view_print;
+        shown_panel = panel_print;
+        shown_resting = resting;
+        shown_width = width;
+        shown_height = height;
+        record.view_ms = ms(ui_done, view_done);
+        record.panel_ms = ms(view_done, panel_done);
+        record.swap_ms = ms(panel_done, Clock::now());
+      } else if (settle > 0) {
+        --settle;
       }
-      if (options.report_frame_times) gl.Finish();  // to tell the view's share from the rest
-      const auto view_done = std::chrono::steady_clock::now();
-      if (!explorer.interacting()) {
-        GLint view_fbo = 0;
-        quality.target->bind();
-        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &view_fbo);
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(view_fbo));
-        gl.BlitFramebuffer(0, 0, view.width, view.height, 0, 0, view.width, view.height,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      }
-      gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      gl.Viewport(0, 0, width, height);
-      if (options.report_frame_times) gl.Finish();
-      const auto blit_done = std::chrono::steady_clock::now();
-      render::imgui_gl = &gl;
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (options.report_frame_times) gl.Finish();
-      const auto panel_done = std::chrono::steady_clock::now();
-      for (const std::string& path : requests.window_screenshots) {
-        write_screenshot(path, read_window(gl, width, height));
-      }
-      if (last && options.window_shot) write_screenshot(*options.window_shot, read_window(gl, width, height));
-      window.swap_buffers();
-      const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-      frame_ms.push_back(ms(start, std::chrono::steady_clock::now()));
-      ui_ms.push_back(ms(start, ui_done));
-      view_ms.push_back(ms(ui_done, view_done));
-      blit_ms.push_back(ms(view_done, blit_done));
-      panel_ms.push_back(ms(blit_done, panel_done));
-      swap_ms.push_back(ms(panel_done, std::chrono::steady_clock::now()));
+      record.total_ms = ms(start, Clock::now());
+      frames.push_back(record);
 
       if (last || window.should_close() || explorer.quit_requested()) {
         if (options.screenshot) {
           if (last_view.rgba.empty()) {  // the window was closed before the last frame
-            quality.draw(renderer, explorer.scene_to_draw(view.viewport(), false), view.viewport());
+            const render::Scene plain = explorer.scene_to_draw(view.viewport(), false);
+            quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
             last_view = quality.target->read_rgba();
           }
           write_screenshot(*options.screenshot, last_view);
@@ -297,20 +371,15 @@ int run_explorer(const GuiOptions& options) {
       }
     }
     if (options.report_frame_times) {
-      std::printf("riemlab gui: %s (first %d frames left out; window %dx%d, view %dx%d)\n",
-                  to_string(summarise_frame_times(frame_ms, kWarmUpFrames)).c_str(), kWarmUpFrames,
-                  window.framebuffer_width(), window.framebuffer_height(),
-                  quality.target ? quality.target->width() : 0,
+      int drawn = 0;
+      for (const FrameRecord& f : frames) drawn += f.drawn;
+      std::printf("riemlab gui: %zu frames, %d drawn (first %d left out below; window %dx%d, view %dx%d)\n",
+                  frames.size(), drawn, kWarmUpFrames, window.framebuffer_width(),
+                  window.framebuffer_height(), quality.target ? quality.target->width() : 0,
                   quality.target ? quality.target->height() : 0);
-      std::printf("riemlab gui:   %-34s %s\n", "panels + input + rebuild:",
-                  to_string(summarise_frame_times(ui_ms, kWarmUpFrames)).c_str());
-      const auto part = [&](const char* what, const std::vector<double>& t) {
-        std::printf("riemlab gui:   %-34s %s\n", what, to_string(summarise_frame_times(t, kWarmUpFrames)).c_str());
-      };
-      part("3-D view (drawn if changed):", view_ms);
-      part("copy of the view beside the panel:", blit_ms);
-      part("ImGui panel drawn:", panel_ms);
-      part("swap (Xvfb):", swap_ms);
+      for (const std::string& line : frame_report(frames, kWarmUpFrames)) {
+        std::printf("riemlab gui: %s\n", line.c_str());
+      }
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext(imgui);
