@@ -5,7 +5,8 @@
 // built by its pure function (app/figures/), drawn, and written as OUT/NAME.png with OUT/NAME.json
 // beside it (the numbers the picture shows). Every configuration is read and every figure built
 // before anything is drawn, so a bad name or a malformed scene file fails before any file is
-// written; files are written under temporary names and renamed when complete.
+// written; files are written under temporary names and renamed when complete. Drawing (one GL
+// context) overlaps with encoding and writing the figures drawn before, on worker threads.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +25,9 @@ namespace riemlab::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Figures being encoded and written while the next one is drawn.
+constexpr std::size_t kFiguresInFlight = 2;
 
 struct Options {
   fs::path out = "figures";
@@ -119,14 +123,15 @@ int run_figures(Args args) {
     const json::Value config = figures::load_figure_config(o.scenes, f->name);
     built.push_back(figures::build_figure(*f, config, source));
   }
-  // 2. Draw and write them.
+  // 2. Draw them one after the other on the GL context while worker threads encode and write the
+  // ones drawn before (encoding a PNG takes about as long as drawing a figure).
   figures::prepare_output_dir(o.out);
   figures::FigureRenderer renderer;
-  for (const figures::Figure& fig : built) {
-    const render::Image image = renderer.draw(fig, o.width, o.height);
-    const fs::path written = figures::write_figure(o.out, fig, image);
+  figures::FigureWriterQueue writer(o.out, kFiguresInFlight, [&](const fs::path& written) {
     if (!o.quiet) std::printf("wrote %s (+ .json)\n", written.c_str());
-  }
+  });
+  for (const figures::Figure& fig : built) writer.submit(fig, renderer.draw(fig, o.width, o.height));
+  writer.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%zu figures (%dx%d) in %s/ in %.2f s\n", built.size(), o.width, o.height,

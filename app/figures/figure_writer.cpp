@@ -1,5 +1,6 @@
 #include "app/figures/figure_writer.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -70,6 +72,42 @@ fs::path write_figure(const fs::path& dir, const Figure& figure, const render::I
     throw std::runtime_error("writing " + figure.name + " into " + dir.string() + ": " + e.what());
   }
   return png_path;
+}
+
+FigureWriterQueue::FigureWriterQueue(fs::path dir, std::size_t in_flight,
+                                     std::function<void(const fs::path&)> written)
+    : dir_(std::move(dir)), in_flight_(std::max<std::size_t>(in_flight, 1)),
+      written_(std::move(written)) {}
+
+FigureWriterQueue::~FigureWriterQueue() {
+  for (auto& f : pending_) {
+    if (f.valid()) f.wait();
+  }
+}
+
+void FigureWriterQueue::collect_oldest() {
+  std::future<fs::path> oldest = std::move(pending_.front());
+  pending_.pop_front();
+  try {
+    const fs::path path = oldest.get();
+    if (written_) written_(path);
+  } catch (...) {
+    for (auto& f : pending_) f.wait();  // let the writes already started end first
+    pending_.clear();
+    throw;
+  }
+}
+
+void FigureWriterQueue::submit(const Figure& figure, render::Image image) {
+  while (pending_.size() >= in_flight_) collect_oldest();
+  pending_.push_back(std::async(std::launch::async,
+                                [dir = dir_, &figure, image = std::move(image)] {
+                                  return write_figure(dir, figure, image);
+                                }));
+}
+
+void FigureWriterQueue::finish() {
+  while (!pending_.empty()) collect_oldest();
 }
 
 }  // namespace riemlab::figures
