@@ -1,7 +1,8 @@
 # riemlab: the two commands of the README's quick start, and a few more.
 #   make run       install what is missing, build, regenerate the figures (the main job)
 #   make test      install what is missing, build, run the whole test suite (ctest)
-#   make bench     build and run the benchmarks (Google Benchmark)
+#   make bench     build and run the benchmarks (Google Benchmark), then the application's own
+#                  (riemlab figures, the explorer's frame times: bench/app_benchmarks.sh)
 #   make sanitize  build with ASan + UBSan in build-asan/ and run the whole test suite there
 #   make bless     re-bless the golden images after an intended change of the figures
 BUILD ?= build
@@ -29,6 +30,7 @@ test: build
 
 bench: build
 	./$(BUILD)/bench/riemlab_bench --benchmark_counters_tabular=true
+	./bench/app_benchmarks.sh $(BUILD)
 
 sanitize: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF

@@ -2,7 +2,11 @@
 # layer adds its workloads by adding a file.
 find_package(benchmark REQUIRED)
 file(GLOB RIEMLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-add_executable(riemlab_bench ${RIEMLAB_BENCH_SOURCES})
+add_executable(riemlab_bench ${RIEMLAB_BENCH_SOURCES} kernel_floor.cpp)
+# The floor of the S^2 kernels is compiled exactly like the kernels (engine/CMakeLists.txt).
+set_source_files_properties(kernel_floor.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+target_include_directories(riemlab_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_bench PRIVATE riemlab_engine benchmark::benchmark_main riemlab_warnings)
 if(TARGET riemlab_render)
   target_link_libraries(riemlab_bench PRIVATE riemlab_render)

@@ -1,15 +1,15 @@
-// Engine workloads on S^2 and R^1 x S^2, timed against the Python reference library.
+// Engine workloads on S^2 and R^1 x S^2.
 //
 // Each benchmark does the full work a user would time, on fixed-seed random data, every iteration
 // (nothing is cached across iterations: the batch functions validate every point and recompute
 // R_e^g on every call). Times are wall-clock (UseRealTime), so a busy machine shows in them; the
-// CPU column shows the calling thread's share. Counters:
-//   items_per_second  points (or inputs, or operations) per second of wall time
-//   x_reference       the reference library's time for the same workload divided by ours: the
-//                     speedup (goal: >= 50)
-// Reference times (Python, 2 cores): log-likelihood of 100,000 points 60 ms, Log_g of 100,000
-// points 43 ms, Exp_g of 100,000 tangent vectors 33 ms, weighted MLE of 1,000 points 5.5 ms,
-// product of 2 Gaussians 0.7 ms, conditioning on R1 x S2 at 100 inputs 35 ms.
+// CPU column shows the calling thread's share. Counter: items_per_second, points (or inputs, or
+// operations) per second of wall time.
+//
+// No speed-up over another library is computed here: a ratio is only meaningful when both sides
+// ran in one session on one machine, and the reference library is not part of this build. The
+// floor of the S^2 batch kernels (the least arithmetic per point) is measured beside them, in
+// bench_kernel_floor.cpp.
 //
 // The *_PerPoint variants loop over the per-point maps, the *_Batch ones call the batch functions
 // (vectorised S^2 kernels, manifold/simd_sphere2.hpp) on 1 and 2 threads (a persistent pool,
@@ -24,6 +24,7 @@
 #include <random>
 #include <vector>
 
+#include "bench/s2_bench_data.hpp"
 #include "engine/gaussian/batch.hpp"
 #include "engine/gaussian/condition.hpp"
 #include "engine/gaussian/mle.hpp"
@@ -40,43 +41,18 @@ using Point = S2::Point;
 using Tangent = S2::Tangent;
 using R1xS2 = riemlab::Product<riemlab::R1, riemlab::S2>;
 
-constexpr std::size_t kManyPoints = 100'000;
-constexpr unsigned kSeed = 20170101;
+using riemlab::bench::kManyPoints;
+using riemlab::bench::kSeed;
+using riemlab::bench::normal_tangents;
+using riemlab::bench::test_gaussian;
+using riemlab::bench::uniform_points;
 
-// Marks the benchmark with its item count and its speedup over the reference time.
-void report(benchmark::State& state, std::size_t items_per_iteration, double reference_seconds) {
+// Marks the benchmark with its item count.
+void report(benchmark::State& state, std::size_t items_per_iteration) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * items_per_iteration));
-  state.counters["x_reference"] =
-      benchmark::Counter(reference_seconds, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// Uniformly distributed points of S^2 (normalised standard normal vectors).
-std::vector<Point> uniform_points(std::size_t n, std::mt19937_64& rng) {
-  std::normal_distribution<double> normal;
-  std::vector<Point> points(n);
-  for (Point& p : points) {
-    do p = Point(normal(rng), normal(rng), normal(rng));
-    while (p.norm() < 1e-3);
-    p.normalize();
-  }
-  return points;
-}
-
-// A generic Gaussian on S^2: mean away from the poles, correlated, about 0.3 rad wide.
-riemlab::Gaussian<S2> test_gaussian() {
-  Eigen::Matrix2d sigma;
-  sigma << 0.09, 0.024, 0.024, 0.04;
-  return {Point(0.3, -0.5, 0.8).normalized(), sigma};
-}
-
-std::vector<Tangent> normal_tangents(std::size_t n, std::mt19937_64& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);  // |v| up to ~4 rad: beyond the antipode too
-  std::vector<Tangent> v(n);
-  for (Tangent& t : v) t = Tangent(normal(rng), normal(rng));
-  return v;
-}
-
-// ---- log-likelihood of one Gaussian at 100,000 points (reference 60 ms) ------------------------
+// ---- log-likelihood of one Gaussian at 100,000 points ------------------------------------------
 
 void BM_Engine_S2_LogLikelihood100k_PerPoint(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
@@ -88,7 +64,7 @@ void BM_Engine_S2_LogLikelihood100k_PerPoint(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, points.size(), 60e-3);
+  report(state, points.size());
 }
 BENCHMARK(BM_Engine_S2_LogLikelihood100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -103,16 +79,16 @@ void BM_Engine_S2_LogLikelihood100k_Batch(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, points.size(), 60e-3);
+  report(state, points.size());
 }
 BENCHMARK(BM_Engine_S2_LogLikelihood100k_Batch)
     ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// ---- Log_g of 100,000 points (reference 43 ms) -------------------------------------------------
+// ---- Log_g of 100,000 points -------------------------------------------------------------------
 
 void BM_Engine_S2_Log100k_PerPoint(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
-  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const Point g = riemlab::bench::test_base_point();
   const auto points = uniform_points(kManyPoints, rng);
   std::vector<Tangent> out(points.size());
   for (auto _ : state) {
@@ -120,13 +96,13 @@ void BM_Engine_S2_Log100k_PerPoint(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, points.size(), 43e-3);
+  report(state, points.size());
 }
 BENCHMARK(BM_Engine_S2_Log100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Engine_S2_Log100k_Batch(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
-  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const Point g = riemlab::bench::test_base_point();
   const auto points = uniform_points(kManyPoints, rng);
   std::vector<Tangent> out(points.size());
   const riemlab::BatchOptions options{static_cast<int>(state.range(0))};
@@ -135,16 +111,16 @@ void BM_Engine_S2_Log100k_Batch(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, points.size(), 43e-3);
+  report(state, points.size());
 }
 BENCHMARK(BM_Engine_S2_Log100k_Batch)
     ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// ---- Exp_g of 100,000 tangent vectors (reference 33 ms) ----------------------------------------
+// ---- Exp_g of 100,000 tangent vectors ----------------------------------------------------------
 
 void BM_Engine_S2_Exp100k_PerPoint(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
-  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const Point g = riemlab::bench::test_base_point();
   const auto tangents = normal_tangents(kManyPoints, rng);
   std::vector<Point> out(tangents.size());
   for (auto _ : state) {
@@ -152,13 +128,13 @@ void BM_Engine_S2_Exp100k_PerPoint(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, tangents.size(), 33e-3);
+  report(state, tangents.size());
 }
 BENCHMARK(BM_Engine_S2_Exp100k_PerPoint)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Engine_S2_Exp100k_Batch(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
-  const Point g = Point(-0.6, 0.2, 0.5).normalized();
+  const Point g = riemlab::bench::test_base_point();
   const auto tangents = normal_tangents(kManyPoints, rng);
   std::vector<Point> out(tangents.size());
   const riemlab::BatchOptions options{static_cast<int>(state.range(0))};
@@ -167,12 +143,12 @@ void BM_Engine_S2_Exp100k_Batch(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  report(state, tangents.size(), 33e-3);
+  report(state, tangents.size());
 }
 BENCHMARK(BM_Engine_S2_Exp100k_Batch)
     ->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// ---- weighted MLE of 1,000 points (reference 5.5 ms) -------------------------------------------
+// ---- weighted MLE of 1,000 points --------------------------------------------------------------
 
 void BM_Engine_S2_WeightedMle1000(benchmark::State& state) {
   std::mt19937_64 rng(kSeed);
@@ -188,12 +164,12 @@ void BM_Engine_S2_WeightedMle1000(benchmark::State& state) {
     iterations = estimate.report.iterations;
     benchmark::DoNotOptimize(estimate);
   }
-  report(state, 1, 5.5e-3);
+  report(state, 1);
   state.counters["gn_iterations"] = iterations;
 }
 BENCHMARK(BM_Engine_S2_WeightedMle1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// ---- product of 2 Gaussians to convergence (reference 0.7 ms) ----------------------------------
+// ---- product of 2 Gaussians to convergence -----------------------------------------------------
 
 void BM_Engine_S2_Product2(benchmark::State& state) {
   Eigen::Matrix2d sigma_a, sigma_b;
@@ -208,12 +184,12 @@ void BM_Engine_S2_Product2(benchmark::State& state) {
     iterations = estimate.report.iterations;
     benchmark::DoNotOptimize(estimate);
   }
-  report(state, 1, 0.7e-3);
+  report(state, 1);
   state.counters["gn_iterations"] = iterations;
 }
 BENCHMARK(BM_Engine_S2_Product2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// ---- conditioning on R1 x S2 at 100 time inputs (reference 35 ms) ------------------------------
+// ---- conditioning on R1 x S2 at 100 time inputs ------------------------------------------------
 
 riemlab::Gaussian<R1xS2> test_joint() {
   R1xS2::Point mean;
@@ -232,33 +208,21 @@ std::vector<riemlab::R1::Point> time_inputs() {
   return t;
 }
 
-void BM_Engine_R1xS2_Condition100_ConditionerOnce(benchmark::State& state) {
+// A Conditioner holds a copy of the joint Gaussian and the options, nothing precomputed: building
+// one per input (riemlab::condition) and reusing one measured the same (0.276 vs 0.286 ms in the
+// issue's run), so only this one, as a user calls it, is kept.
+void BM_Engine_R1xS2_Condition100(benchmark::State& state) {
   const auto joint = test_joint();
   const auto inputs = time_inputs();
   for (auto _ : state) {
-    const riemlab::Conditioner<R1xS2, 0> conditioner(joint);  // once per 100 inputs, as a user
+    const riemlab::Conditioner<R1xS2, 0> conditioner(joint);
     for (const auto& t : inputs) {
       auto estimate = conditioner(t);
       benchmark::DoNotOptimize(estimate);
     }
   }
-  report(state, inputs.size(), 35e-3);
+  report(state, inputs.size());
 }
-BENCHMARK(BM_Engine_R1xS2_Condition100_ConditionerOnce)
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
-
-void BM_Engine_R1xS2_Condition100_ConditionerPerCall(benchmark::State& state) {
-  const auto joint = test_joint();
-  const auto inputs = time_inputs();
-  for (auto _ : state) {
-    for (const auto& t : inputs) {
-      auto estimate = riemlab::condition<0>(joint, t);  // builds a Conditioner for every input
-      benchmark::DoNotOptimize(estimate);
-    }
-  }
-  report(state, inputs.size(), 35e-3);
-}
-BENCHMARK(BM_Engine_R1xS2_Condition100_ConditionerPerCall)
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_Engine_R1xS2_Condition100)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Mixtures (paper Sec. III-C, III-D, IV) on R1 x S2 with the toy example's data:
-//   EM, K = 3, 4 demonstrations x 100 points, time-based initialisation to convergence
-//     (the Python reference library: 62-80 ms on 2 cores);
-//   GMR at 100 time steps with K = 3 (reference: 150-180 ms);
+//   EM, K = 3, 4 demonstrations x 100 points, time-based initialisation to convergence;
+//   GMR at 100 time steps with K = 3;
 //   one TP-GMM reproduction of the toy example, 2 frames x 100 steps.
 // Gauss-Newton loops to |Delta| < 1e-10 unless stated; EM tolerance 1e-5 on the average
 // log-likelihood.

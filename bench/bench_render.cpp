@@ -1,9 +1,14 @@
 // Renderer workloads on llvmpipe (OSMesa): the heatmap of the true log-likelihood of a product of
-// 3 Gaussians on S^2 (paper eq. 12) at 1024x1024, evaluated per fragment, into the 4x
-// multisampled target (draw + resolve, glFinish each frame); the same into the float target the
-// tests read; and PNG encoding of the frame. Goal: >= 30 frames per second (<= 33 ms per frame).
+// 3 Gaussians on S^2 (paper eq. 12) at 1024x1024 with 4x MSAA and 1 sample (draw, glFinish each
+// frame; the field is baked once, before the timed frames, as it is once per edit); the same into
+// the float target the tests read; baking the field into its cube map (the cost of an edit: the GUI
+// drags at bake + draw per frame); and PNG encoding of a frame (with the file's size).
+// Goals (issue 15): <= 16 ms at 1 sample, <= 25 ms with 4x MSAA, PNG <= 30 ms.
 //
-//   ./build/bench/riemlab_bench --benchmark_filter=Render
+//   ./build/bench/riemlab_bench --benchmark_filter='Render|Bake'
+// The CPU column of the drawing and baking benchmarks is the whole process's (llvmpipe's and the
+// pool's threads included): on a shared machine it moves less than the wall-clock time.
+//   LP_NUM_THREADS=1 ... for llvmpipe on one thread
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -11,6 +16,7 @@
 
 #include "engine/gaussian/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
+#include "render/field_grid.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/osmesa_context.hpp"
@@ -65,7 +71,7 @@ void BM_RenderProductHeatmap1024(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
                                              benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderProductHeatmap1024)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderProductHeatmap1024)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_RenderProductFieldValues1024(benchmark::State& state) {
   auto& c = context();
@@ -80,7 +86,7 @@ void BM_RenderProductFieldValues1024(benchmark::State& state) {
     c.gl().Finish();
   }
 }
-BENCHMARK(BM_RenderProductFieldValues1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderProductFieldValues1024)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 void BM_RenderPngEncode1024(benchmark::State& state) {
   auto& c = context();
@@ -89,11 +95,29 @@ void BM_RenderPngEncode1024(benchmark::State& state) {
   render::OffscreenTarget target(c.gl(), {1024, 1024, 4});
   renderer.draw(scene, scene.camera, {1024, 1024});
   const render::Image image = target.read_rgba();
+  std::size_t bytes = 0;
   for (auto _ : state) {
     const std::vector<std::uint8_t> png = render::encode_png(image);
+    bytes = png.size();
     benchmark::DoNotOptimize(png.data());
   }
+  state.counters["png_kB"] = static_cast<double>(bytes) / 1000.0;
 }
 BENCHMARK(BM_RenderPngEncode1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The bake of one edit: the field of the 3 Gaussians at the 393,216 texel centres of the cube map,
+// with the engine's S^2 kernels, on 1 or 2 threads of the engine's pool (upload not included).
+void BM_BakeField(benchmark::State& state) {
+  const render::Scene scene = product_heatmap_scene();
+  for (auto _ : state) {
+    const render::FieldGrid grid =
+        render::bake_field(scene.sphere.heatmap->field, render::kFieldFaceSize,
+                           static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(grid.values.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 6 *
+                          render::kFieldFaceSize * render::kFieldFaceSize);
+}
+BENCHMARK(BM_BakeField)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
