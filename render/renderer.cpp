@@ -30,17 +30,20 @@ float surface_lift(const Camera& camera) {
                                                 : 0.004 * camera.distance);
 }
 
-// Clip positions of a quad that covers the unit sphere's image (two triangles).
+// Clip positions of triangles that cover the unit sphere's image: a polygon of kCoverSides sides
+// round the cone of rays that meet the sphere, cut at its centre (a square would leave a fifth of
+// its pixels to be shaded and discarded).
+constexpr int kCoverSides = 32;
 std::vector<Eigen::Vector4f> sphere_cover(const Camera& camera, const Viewport& viewport) {
   const std::vector<Eigen::Vector4f> full_screen = {
       {-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1}, {-1, -1, 0, 1}, {1, 1, 0, 1}, {-1, 1, 0, 1}};
   Eigen::Vector3d axis, u, v;
-  double half = 0.0;
+  double radius = 0.0;
   if (camera.orthographic) {
     axis = camera.forward();
     u = camera.right();
     v = camera.up();
-    half = 1.0;
+    radius = 1.0;
   } else {
     const Eigen::Vector3d to_center = -camera.eye();
     const double d = to_center.norm();
@@ -49,21 +52,27 @@ std::vector<Eigen::Vector4f> sphere_cover(const Camera& camera, const Viewport& 
     u = axis.unitOrthogonal();
     v = axis.cross(u);
     // The cone from the eye tangent to the sphere, cut at the sphere's centre: radius d / sqrt(d^2 - 1).
-    half = d / std::sqrt(d * d - 1.0);
+    radius = d / std::sqrt(d * d - 1.0);
   }
-  half *= 1.06;  // room for the anti-aliased rim
+  radius *= 1.06;  // room for the anti-aliased rim
+  const double corner_radius = radius / std::cos(std::numbers::pi / kCoverSides);  // circumscribed
   const Eigen::Matrix4d vp = camera.view_projection(viewport);
-  const Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  Eigen::Vector4f corner[4];
-  const double su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1};
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector4d clip = vp * (c + half * (su[k] * u + sv[k] * v)).homogeneous();
+  std::vector<Eigen::Vector4f> corner(kCoverSides);
+  for (int k = 0; k < kCoverSides; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kCoverSides;
+    const Eigen::Vector3d p = corner_radius * (std::cos(a) * u + std::sin(a) * v);
+    const Eigen::Vector4d clip = vp * p.homogeneous();
     if (clip.w() <= camera.near_plane() * 0.5) return full_screen;
-    // Keep the quad's depth inside the clip volume; sphere.frag writes the real depth.
-    corner[k] = Eigen::Vector4f(static_cast<float>(clip.x()), static_cast<float>(clip.y()), 0.0f,
-                                static_cast<float>(clip.w()));
+    // Keep the polygon's depth inside the clip volume; sphere.frag writes the real depth.
+    corner[static_cast<std::size_t>(k)] =
+        Eigen::Vector4f(static_cast<float>(clip.x()), static_cast<float>(clip.y()), 0.0f,
+                        static_cast<float>(clip.w()));
   }
-  return {corner[0], corner[1], corner[2], corner[0], corner[2], corner[3]};
+  std::vector<Eigen::Vector4f> triangles;  // a fan from corner 0
+  for (std::size_t k = 1; k + 1 < corner.size(); ++k) {
+    triangles.insert(triangles.end(), {corner[0], corner[k], corner[k + 1]});
+  }
+  return triangles;
 }
 
 void upload(const GlFunctions& gl, GLuint vbo, const void* data, std::size_t bytes) {
@@ -85,7 +94,6 @@ bool same_field(const SphereField& a, const SphereField& b) {
 
 Renderer::Renderer(const GlFunctions& gl)
     : gl_(gl),
-      sphere_program_(gl, shader_file("sphere.vert"), shader_file("sphere.frag")),
       mesh_program_(gl, shader_file("mesh.vert"), shader_file("mesh.frag")),
       flat_program_(gl, shader_file("flat.vert"), shader_file("flat.frag")) {
   // Sphere cover quad: clip positions only.
@@ -160,6 +168,24 @@ Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
   fields_.push_back(std::move(entry));
   return fields_.back();
+}
+
+const ShaderProgram& Renderer::sphere_program(SphereVariant variant) {
+  auto& program = sphere_programs_[static_cast<std::size_t>(variant)];
+  if (!program) {
+    const int v = static_cast<int>(variant), heatmap = v - static_cast<int>(SphereVariant::paper);
+    std::string defines;
+    if (variant == SphereVariant::values) {
+      defines = "#define FIELD 1\n#define OUTPUT_VALUE 1\n";
+    } else if (heatmap >= 0) {
+      defines = "#define FIELD 1\n#define COLORMAP " + std::to_string(heatmap % 2) +
+                "\n#define CONTOURS " + std::to_string(heatmap / 2) + "\n";
+    }
+    ShaderSource fragment = shader_file("sphere.frag");
+    fragment.text.insert(fragment.text.find('\n') + 1, defines);  // after "#version ..."
+    program = std::make_unique<ShaderProgram>(gl_, shader_file("sphere.vert"), fragment);
+  }
+  return *program;
 }
 
 const FieldGrid& Renderer::field_grid(const SphereField& field) { return field_texture(field).grid; }
@@ -296,7 +322,16 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
   }
   // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
   const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
-  const ShaderProgram& p = sphere_program_;
+  SphereVariant variant = SphereVariant::plain;
+  if (raw_values) {
+    variant = SphereVariant::values;
+  } else if (field != nullptr) {
+    const bool viridis = sphere.heatmap->colormap == Colormap::viridis;
+    const bool contours = sphere.heatmap->contour_levels > 0;
+    variant = static_cast<SphereVariant>(static_cast<int>(SphereVariant::paper) +
+                                         (viridis ? 1 : 0) + (contours ? 2 : 0));
+  }
+  const ShaderProgram& p = sphere_program(variant);
   p.use();
   const Eigen::Vector3f eye = camera.eye().cast<float>();
   const Eigen::Vector3f forward = camera.forward().cast<float>();
@@ -326,16 +361,17 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
     gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>((f + n) / (f - n)),
                  static_cast<float>(-2.0 * f * n / (f - n)), 0.0f);
   }
-  gl.Uniform1f(p.uniform("u_pixel_angle"), 2.0f * tan_half / static_cast<float>(viewport.height));
-  gl.Uniform1f(p.uniform("u_pixel_size"),
-               static_cast<float>(camera.ortho_height / viewport.height));
+  // World size of a pixel at the sphere (perspective: at the distance of its rim).
+  const double footprint =
+      camera.orthographic
+          ? camera.ortho_height / viewport.height
+          : 2.0 * std::tan(camera.fov_deg * std::numbers::pi / 360.0) / viewport.height *
+                std::sqrt(std::max(camera.eye().squaredNorm() - 1.0, 1e-6));
+  gl.Uniform1f(p.uniform("u_footprint"), static_cast<float>(footprint));
   const Eigen::Vector3f light = light_direction(camera);
   gl.Uniform3f(p.uniform("u_light_dir"), light.x(), light.y(), light.z());
   gl.Uniform4f(p.uniform("u_color"), sphere.color[0], sphere.color[1], sphere.color[2],
                sphere.color[3]);
-  gl.Uniform1i(p.uniform("u_output_value"), raw_values ? 1 : 0);
-
-  gl.Uniform1i(p.uniform("u_has_field"), field != nullptr ? 1 : 0);
   if (field != nullptr) {
     const Heatmap& h = *sphere.heatmap;
     gl.ActiveTexture(GL_TEXTURE0);
@@ -344,9 +380,8 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
     gl.Uniform1f(p.uniform("u_face_size"), static_cast<float>(field->grid.face_size));
     gl.Uniform2f(p.uniform("u_atlas_scale"), 1.0f / static_cast<float>(field->grid.width),
                  1.0f / static_cast<float>(field->grid.height));
-    gl.Uniform1i(p.uniform("u_colormap"), h.colormap == Colormap::viridis ? 1 : 0);
     gl.Uniform2f(p.uniform("u_range"), h.low, h.high);
-    gl.Uniform1i(p.uniform("u_contour_levels"), std::max(0, h.contour_levels));
+    gl.Uniform1f(p.uniform("u_contour_levels"), static_cast<float>(std::max(0, h.contour_levels)));
     gl.Uniform4f(p.uniform("u_contour_color"), h.contour_color[0], h.contour_color[1],
                  h.contour_color[2], h.contour_color[3]);
     gl.Uniform1f(p.uniform("u_contour_width"), h.contour_width);

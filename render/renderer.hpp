@@ -9,6 +9,7 @@
 //   write_png("out.png", target.read_rgba());
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -64,8 +65,13 @@ class Renderer {
   FieldTexture& field_texture(const SphereField& field);
   static constexpr std::size_t kCachedFields = 6;
 
+  // sphere.frag's variants (its FIELD, COLORMAP, CONTOURS, OUTPUT_VALUE), compiled on first use.
+  enum class SphereVariant { plain, values, paper, viridis, paper_contours, viridis_contours, count };
+  const ShaderProgram& sphere_program(SphereVariant variant);
+
   const GlFunctions& gl_;
-  ShaderProgram sphere_program_;
+  std::array<std::unique_ptr<ShaderProgram>, static_cast<std::size_t>(SphereVariant::count)>
+      sphere_programs_;
   ShaderProgram mesh_program_;
   ShaderProgram flat_program_;
   GLuint quad_vao_ = 0, quad_vbo_ = 0;
