@@ -6,6 +6,8 @@
 #include <functional>
 #include <numeric>
 
+#include <time.h>
+
 namespace riemlab::gui {
 
 FrameTimeSummary summarise_frame_times(const std::vector<double>& milliseconds, int warm_up) {
@@ -27,6 +29,12 @@ std::string to_string(const FrameTimeSummary& s) {
   std::snprintf(buffer, sizeof buffer, "frame time over %d frames: mean %.2f ms, p95 %.2f ms, max %.2f ms",
                 s.frames, s.mean_ms, s.p95_ms, s.max_ms);
   return buffer;
+}
+
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, int warm_up) {
@@ -53,11 +61,15 @@ std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, in
   out.push_back(summary(all, &FrameRecord::total_ms));
   out.push_back(line("frames with input:", summary(with_input, &FrameRecord::total_ms)));
   out.push_back(line("frames drawn:", summary(drawn, &FrameRecord::total_ms)));
+  out.push_back(line("  CPU time (all threads):", summary(drawn, &FrameRecord::cpu_ms)));
   out.push_back(line("  input + panels + rebuild:", summary(drawn, &FrameRecord::ui_ms)));
   out.push_back(line("  3-D view:", summary(drawn, &FrameRecord::view_ms)));
+  out.push_back(line("  3-D view, CPU time:", summary(drawn, &FrameRecord::view_cpu_ms)));
   out.push_back(line("  ImGui panel drawn:", summary(drawn, &FrameRecord::panel_ms)));
+  out.push_back(line("  ImGui panel drawn, CPU time:", summary(drawn, &FrameRecord::panel_cpu_ms)));
   out.push_back(line("  swap (Xvfb):", summary(drawn, &FrameRecord::swap_ms)));
   out.push_back(line("idle frames (nothing drawn):", summary(idle, &FrameRecord::total_ms)));
+  out.push_back(line("idle frames, CPU time:", summary(idle, &FrameRecord::cpu_ms)));
   return out;
 }
 

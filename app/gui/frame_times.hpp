@@ -29,11 +29,17 @@ struct FrameRecord {
   double view_ms = 0.0;   // the 3-D view: drawn into the window, or the resting 4x view copied in
   double panel_ms = 0.0;  // ImGui's draw data drawn
   double swap_ms = 0.0;
+  // CPU time of the whole process (llvmpipe's threads included) over the frame and over its view
+  // and panel parts: on a shared machine these move less than the wall-clock times.
+  double cpu_ms = 0.0, view_cpu_ms = 0.0, panel_cpu_ms = 0.0;
 };
 
+// CPU time used by the process so far, in milliseconds.
+double process_cpu_ms();
+
 // The report printed by --report-frame-times: every frame after the first `warm_up`, then the
-// frames with input, the frames drawn (with their parts) and the idle frames (nothing drawn),
-// one line each ("riemlab gui: ..." prefixed by the caller).
+// frames with input, the frames drawn (with their parts, wall and CPU time) and the idle frames
+// (nothing drawn), one line each ("riemlab gui: ..." prefixed by the caller).
 std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, int warm_up);
 
 }  // namespace riemlab::gui

@@ -182,6 +182,52 @@ struct QualityView {
   }
 };
 
+// True if everything ImGui draws lies in the panel, right of x = left (no tooltip, popup or hover
+// label over the view): the panel can then be drawn into its own framebuffer once and copied in
+// while only the view changes.
+bool inside_panel(const ImDrawData& data, float left) {
+  for (int l = 0; l < data.CmdListsCount; ++l) {
+    for (const ImDrawVert& v : data.CmdLists[l]->VtxBuffer) {
+      if (v.pos.x < left) return false;
+    }
+  }
+  return true;
+}
+
+// The panel drawn by ImGui into a framebuffer of its own (single-sample), with the fingerprint of
+// the draw data it holds.
+struct PanelView {
+  std::unique_ptr<render::OffscreenTarget> target;
+  std::optional<std::uint64_t> holds;
+
+  // Draws (if changed) the panel, the window's columns [left, left + width), then copies it in.
+  void draw_and_copy(const render::GlFunctions& gl, ImDrawData& data, std::uint64_t print,
+                     int left, int width, int height) {
+    if (!target || target->width() != width || target->height() != height) {
+      render::TargetSpec spec{width, height};
+      spec.samples = 1;
+      target = std::make_unique<render::OffscreenTarget>(gl, spec);
+      holds.reset();
+    }
+    if (holds != print) {
+      target->bind();
+      const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+      gl.ClearColor(bg.x, bg.y, bg.z, 1.0f);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      // ImGui draws the rectangle DisplayPos + [0, DisplaySize] into the bound framebuffer.
+      const ImVec2 pos = data.DisplayPos, size = data.DisplaySize;
+      data.DisplayPos = ImVec2(pos.x + static_cast<float>(left), pos.y);
+      data.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+      render::imgui_gl = &gl;
+      ImGui_ImplOpenGL3_RenderDrawData(&data);
+      data.DisplayPos = pos;
+      data.DisplaySize = size;
+      holds = print;
+    }
+    target->blit_to(0, left, 0);
+  }
+};
+
 // Writes the files asked for at exit; returns false if one could not be written.
 bool write_exit_files(const GuiOptions& options, Explorer& explorer, const GlfwInput& input) {
   bool ok = true;
@@ -252,6 +298,7 @@ int run_explorer(const GuiOptions& options) {
     render::Renderer renderer(gl);
     GlfwInput input(window.handle());
     QualityView quality;
+    PanelView panel;
     std::vector<FrameRecord> frames;
     std::vector<InputEvent> deferred;
     render::Image last_view;
@@ -274,6 +321,7 @@ int run_explorer(const GuiOptions& options) {
       const bool replay_pending = replay.last_frame() >= frame || !deferred.empty();
       if (!options.frames && !replay_pending && settle == 0) glfwWaitEventsTimeout(kIdleWaitSeconds);
       const auto start = Clock::now();
+      const double start_cpu = process_cpu_ms();
       std::vector<InputEvent> events = std::move(deferred);
       deferred.clear();
       for (InputEvent& e : input.poll(frame)) events.push_back(std::move(e));
@@ -314,6 +362,7 @@ int run_explorer(const GuiOptions& options) {
                            height != shown_height || view_print != shown_view ||
                            resting != shown_resting || panel_print != shown_panel;
       const auto ui_done = Clock::now();
+      const double ui_cpu = process_cpu_ms();
       record.ui_ms = ms(start, ui_done);
 
       if (changed || wants_window_shot) {
@@ -331,12 +380,21 @@ int run_explorer(const GuiOptions& options) {
         }
         if (options.report_frame_times) gl.Finish();  // to tell the view's share from the rest
         const auto view_done = Clock::now();
-        gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-        gl.Viewport(0, 0, width, height);
-        render::imgui_gl = &gl;
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        const double view_cpu = process_cpu_ms();
+        ImDrawData& draw_data = *ImGui::GetDrawData();
+        if (inside_panel(draw_data, static_cast<float>(view.width))) {
+          panel.draw_and_copy(gl, draw_data, panel_print, view.width, width - view.width, height);
+        } else {
+          gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+          gl.Viewport(0, 0, width, height);
+          render::imgui_gl = &gl;
+          ImGui_ImplOpenGL3_RenderDrawData(&draw_data);
+        }
         if (options.report_frame_times) gl.Finish();
         const auto panel_done = Clock::now();
+        const double panel_cpu = process_cpu_ms();
+        record.view_cpu_ms = view_cpu - ui_cpu;
+        record.panel_cpu_ms = panel_cpu - view_cpu;
         for (const std::string& path : requests.window_screenshots) {
           write_screenshot(path, read_window(gl, width, height));
         }
@@ -354,6 +412,7 @@ int run_explorer(const GuiOptions& options) {
         --settle;
       }
       record.total_ms = ms(start, Clock::now());
+      record.cpu_ms = process_cpu_ms() - start_cpu;
       frames.push_back(record);
 
       if (last || window.should_close() || explorer.quit_requested()) {
