@@ -16,7 +16,8 @@
 // throws; also where planar_norm would use std::hypot); for Exp a |v| beyond
 // trig::kSinCosKernelMax or NaN. The caller recomputes those lanes with the per-point map, which
 // applies the exact checks and raises the engine's errors. Each kernel returns whether it flagged
-// any lane.
+// any lane, and writes flags[0..n) only when it did (flagged lanes are rare: the arithmetic loop
+// does not store a flag per point).
 #pragma once
 
 #include <cstddef>
