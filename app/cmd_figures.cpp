@@ -4,14 +4,23 @@
 // SCENES/NAME.json (default: the source tree's assets/figures) is read and checked, the figure is
 // built by its pure function (app/figures/), drawn, and written as OUT/NAME.png with OUT/NAME.json
 // beside it (the numbers the picture shows). Every configuration is read and every figure built
-// before anything is drawn, so a bad name or a malformed scene file fails before any file is
-// written; files are written under temporary names and renamed when complete. Drawing (one GL
-// context) overlaps with encoding and writing the figures drawn before, on worker threads.
+// before any file is written, so a bad name or a malformed scene file fails before any file is
+// written; files are written under temporary names and renamed when complete.
+//
+// Three things overlap: a worker thread builds the figures in order, this thread draws each one
+// as soon as it is built (one GL context), and worker threads encode the PNGs of the figures
+// drawn before (and write them once every figure has been built).
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <future>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "app/cli/arguments.hpp"
@@ -26,8 +35,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Figures being encoded and written while the next one is drawn.
-constexpr std::size_t kFiguresInFlight = 2;
+// Figures being encoded while the next one is drawn.
+constexpr std::size_t kFiguresEncoding = 2;
 
 struct Options {
   fs::path out = "figures";
@@ -99,6 +108,63 @@ std::vector<const figures::FigureEntry*> select(const Options& o) {
   return out;
 }
 
+// Builds the chosen figures in order on a thread of its own and hands them out as they are ready.
+class FigureBuilder {
+ public:
+  FigureBuilder(std::vector<const figures::FigureEntry*> chosen, fs::path scenes)
+      : chosen_(std::move(chosen)), scenes_(std::move(scenes)), thread_([this] { build_all(); }) {}
+  ~FigureBuilder() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    thread_.join();
+  }
+  FigureBuilder(const FigureBuilder&) = delete;
+  FigureBuilder& operator=(const FigureBuilder&) = delete;
+
+  // The next figure in order (it stays valid while the builder lives), or nullptr when all have
+  // been handed out; rethrows the error of a figure that could not be read or built.
+  const figures::Figure* next() {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return built_.size() > taken_ || error_ || done_; });
+    if (built_.size() > taken_) return &built_[taken_++];
+    if (error_) std::rethrow_exception(error_);
+    return nullptr;
+  }
+
+ private:
+  void build_all() {
+    try {
+      for (const figures::FigureEntry* f : chosen_) {
+        const std::string source = (scenes_ / (std::string(f->name) + ".json")).string();
+        const json::Value config = figures::load_figure_config(scenes_, f->name);
+        figures::Figure figure = figures::build_figure(*f, config, source);
+        const std::lock_guard lock(mutex_);
+        if (stop_) return;
+        built_.push_back(std::move(figure));
+        ready_.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+    }
+    const std::lock_guard lock(mutex_);
+    done_ = true;
+    ready_.notify_one();
+  }
+
+  const std::vector<const figures::FigureEntry*> chosen_;
+  const fs::path scenes_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<figures::Figure> built_;  // a deque: references stay valid as it grows
+  std::size_t taken_ = 0;
+  std::exception_ptr error_;
+  bool done_ = false, stop_ = false;
+  std::thread thread_;  // last: started once the members above exist
+};
+
 }  // namespace
 
 int run_figures(Args args) {
@@ -116,25 +182,30 @@ int run_figures(Args args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // 1. Read every configuration and build every figure (pure, no files touched).
-  std::vector<figures::Figure> built;
-  for (const figures::FigureEntry* f : chosen) {
-    const std::string source = (o.scenes / (std::string(f->name) + ".json")).string();
-    const json::Value config = figures::load_figure_config(o.scenes, f->name);
-    built.push_back(figures::build_figure(*f, config, source));
+  FigureBuilder builder(chosen, o.scenes);  // reads and builds, from now on
+  std::promise<void> may_write;
+  figures::FigureWriterQueue writer(o.out, kFiguresEncoding, may_write.get_future().share(),
+                                    [&](const fs::path& written) {
+                                      if (!o.quiet) std::printf("wrote %s (+ .json)\n", written.c_str());
+                                    });
+  std::size_t count = 0;
+  try {
+    figures::FigureRenderer renderer;
+    while (const figures::Figure* fig = builder.next()) {
+      writer.submit(*fig, renderer.draw(*fig, o.width, o.height));
+      ++count;
+    }
+    // Every figure is built: files may be written.
+    figures::prepare_output_dir(o.out);
+    may_write.set_value();
+  } catch (...) {
+    may_write.set_exception(std::current_exception());  // the jobs write nothing
+    throw;
   }
-  // 2. Draw them one after the other on the GL context while worker threads encode and write the
-  // ones drawn before (encoding a PNG takes about as long as drawing a figure).
-  figures::prepare_output_dir(o.out);
-  figures::FigureRenderer renderer;
-  figures::FigureWriterQueue writer(o.out, kFiguresInFlight, [&](const fs::path& written) {
-    if (!o.quiet) std::printf("wrote %s (+ .json)\n", written.c_str());
-  });
-  for (const figures::Figure& fig : built) writer.submit(fig, renderer.draw(fig, o.width, o.height));
   writer.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu figures (%dx%d) in %s/ in %.2f s\n", built.size(), o.width, o.height,
+  std::printf("%zu figures (%dx%d) in %s/ in %.2f s\n", count, o.width, o.height,
               fs::absolute(o.out).lexically_normal().c_str(), seconds);
   return 0;
 }

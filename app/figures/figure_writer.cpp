@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <stdexcept>
 #include <string_view>
@@ -52,7 +53,11 @@ void prepare_output_dir(const fs::path& dir) {
 }
 
 fs::path write_figure(const fs::path& dir, const Figure& figure, const render::Image& image) {
-  const std::vector<std::uint8_t> png = render::encode_png(image);
+  return write_encoded_figure(dir, figure, render::encode_png(image));
+}
+
+fs::path write_encoded_figure(const fs::path& dir, const Figure& figure,
+                              const std::vector<std::uint8_t>& png) {
   const std::string numbers = json::dump(figure.numbers, 2) + "\n";
   const fs::path png_path = dir / (figure.name + ".png");
   const fs::path json_path = dir / (figure.name + ".json");
@@ -74,10 +79,11 @@ fs::path write_figure(const fs::path& dir, const Figure& figure, const render::I
   return png_path;
 }
 
-FigureWriterQueue::FigureWriterQueue(fs::path dir, std::size_t in_flight,
+FigureWriterQueue::FigureWriterQueue(fs::path dir, std::size_t encoding,
+                                     std::shared_future<void> may_write,
                                      std::function<void(const fs::path&)> written)
-    : dir_(std::move(dir)), in_flight_(std::max<std::size_t>(in_flight, 1)),
-      written_(std::move(written)) {}
+    : dir_(std::move(dir)), encoding_limit_(std::max<std::size_t>(encoding, 1)),
+      may_write_(std::move(may_write)), written_(std::move(written)) {}
 
 FigureWriterQueue::~FigureWriterQueue() {
   for (auto& f : pending_) {
@@ -85,29 +91,46 @@ FigureWriterQueue::~FigureWriterQueue() {
   }
 }
 
-void FigureWriterQueue::collect_oldest() {
-  std::future<fs::path> oldest = std::move(pending_.front());
-  pending_.pop_front();
-  try {
-    const fs::path path = oldest.get();
-    if (written_) written_(path);
-  } catch (...) {
-    for (auto& f : pending_) f.wait();  // let the writes already started end first
-    pending_.clear();
-    throw;
-  }
-}
-
 void FigureWriterQueue::submit(const Figure& figure, render::Image image) {
-  while (pending_.size() >= in_flight_) collect_oldest();
-  pending_.push_back(std::async(std::launch::async,
-                                [dir = dir_, &figure, image = std::move(image)] {
-                                  return write_figure(dir, figure, image);
-                                }));
+  {
+    std::unique_lock lock(mutex_);
+    encoded_.wait(lock, [&] { return encoding_ < encoding_limit_; });
+    ++encoding_;
+  }
+  pending_.push_back(std::async(std::launch::async, [this, &figure, image = std::move(image)]() mutable {
+    std::vector<std::uint8_t> png;
+    try {
+      png = render::encode_png(image);
+    } catch (...) {
+      const std::lock_guard lock(mutex_);
+      --encoding_;
+      encoded_.notify_one();
+      throw;
+    }
+    image = render::Image{};  // only the PNG's bytes wait
+    {
+      const std::lock_guard lock(mutex_);
+      --encoding_;
+      encoded_.notify_one();
+    }
+    may_write_.get();  // rethrows the caller's reason not to write
+    return write_encoded_figure(dir_, figure, png);
+  }));
 }
 
 void FigureWriterQueue::finish() {
-  while (!pending_.empty()) collect_oldest();
+  std::exception_ptr first;
+  while (!pending_.empty()) {
+    std::future<fs::path> oldest = std::move(pending_.front());
+    pending_.pop_front();
+    try {
+      const fs::path path = oldest.get();
+      if (written_) written_(path);
+    } catch (...) {
+      if (!first) first = std::current_exception();
+    }
+  }
+  if (first) std::rethrow_exception(first);
 }
 
 }  // namespace riemlab::figures

@@ -5,11 +5,15 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <condition_variable>
 #include <future>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "app/figures/figure.hpp"
 #include "render/image.hpp"
@@ -23,31 +27,39 @@ void prepare_output_dir(const std::filesystem::path& dir);
 // Returns the PNG's path. Throws std::runtime_error naming the file on failure.
 std::filesystem::path write_figure(const std::filesystem::path& dir, const Figure& figure,
                                    const render::Image& image);
+// The same with the picture already encoded (render::encode_png).
+std::filesystem::path write_encoded_figure(const std::filesystem::path& dir, const Figure& figure,
+                                           const std::vector<std::uint8_t>& png);
 
 // write_figure on worker threads, so that PNG encoding (the slowest part of a figure) overlaps
-// with drawing the next one on the GL thread. At most `in_flight` figures are being written at
-// once (submit waits for the oldest beyond that: memory stays bounded for large pictures).
-// Completions are reported in submission order, through `written` on the submitting thread; the
-// files are exactly those write_figure writes. The first failure is rethrown by submit() or
-// finish() once every write already started has ended.
+// with drawing the next one on the GL thread. Each job encodes at once, keeps only the PNG's bytes,
+// then waits for `may_write` before writing anything: the caller sets it when writing may start
+// (every figure built, the folder ready), or sets an exception to have the jobs write nothing. At
+// most `encoding` pictures are being encoded at once (submit waits beyond that: memory stays
+// bounded for large pictures). Completions are reported in submission order, through `written` on
+// the thread calling finish(); the files are exactly those write_figure writes. The first failure
+// is rethrown by finish() once every job has ended.
 class FigureWriterQueue {
  public:
-  FigureWriterQueue(std::filesystem::path dir, std::size_t in_flight,
+  FigureWriterQueue(std::filesystem::path dir, std::size_t encoding,
+                    std::shared_future<void> may_write,
                     std::function<void(const std::filesystem::path&)> written);
-  ~FigureWriterQueue();  // waits for the writes in flight (their errors are dropped)
+  ~FigureWriterQueue();  // waits for the jobs in flight (their errors are dropped)
   FigureWriterQueue(const FigureWriterQueue&) = delete;
   FigureWriterQueue& operator=(const FigureWriterQueue&) = delete;
 
-  // `figure` must outlive the queue's work on it (until finish() or the next submits return).
+  // `figure` must outlive the queue's work on it (until finish() or the destructor returns).
   void submit(const Figure& figure, render::Image image);
-  void finish();  // waits for every write
+  void finish();  // waits for every job, reports them in order, rethrows the first failure
 
  private:
-  void collect_oldest();
-
   std::filesystem::path dir_;
-  std::size_t in_flight_;
+  std::size_t encoding_limit_;
+  std::shared_future<void> may_write_;
   std::function<void(const std::filesystem::path&)> written_;
+  std::mutex mutex_;
+  std::condition_variable encoded_;
+  std::size_t encoding_ = 0;  // jobs still encoding
   std::deque<std::future<std::filesystem::path>> pending_;
 };
 
