@@ -46,7 +46,7 @@ std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, in
     std::vector<double> t;
     for (const FrameRecord& f : kept)
       if (which(f)) t.push_back(f.*part);
-    return to_string(summarise_frame_times(t, 0));
+    return t.empty() ? std::string("none") : to_string(summarise_frame_times(t, 0));
   };
   const auto all = [](const FrameRecord&) { return true; };
   const auto with_input = [](const FrameRecord& f) { return f.input; };
@@ -61,6 +61,11 @@ std::vector<std::string> frame_report(const std::vector<FrameRecord>& frames, in
   out.push_back(summary(all, &FrameRecord::total_ms));
   out.push_back(line("frames with input:", summary(with_input, &FrameRecord::total_ms)));
   out.push_back(line("frames drawn:", summary(drawn, &FrameRecord::total_ms)));
+  if (std::none_of(kept.begin(), kept.end(), drawn)) {
+    out.push_back(line("idle frames (nothing drawn):", summary(idle, &FrameRecord::total_ms)));
+    out.push_back(line("idle frames, CPU time:", summary(idle, &FrameRecord::cpu_ms)));
+    return out;
+  }
   out.push_back(line("  CPU time (all threads):", summary(drawn, &FrameRecord::cpu_ms)));
   out.push_back(line("  input + panels + rebuild:", summary(drawn, &FrameRecord::ui_ms)));
   out.push_back(line("  3-D view:", summary(drawn, &FrameRecord::view_ms)));

@@ -32,3 +32,8 @@ riemlab_add_test(test_gui_window test_gui_window.cpp LIBS riemlab_gui
                  ENVIRONMENT "${gui_window_environment}")
 target_compile_definitions(test_gui_window PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(test_gui_window riemlab)
+riemlab_add_test(test_gui_frame_report test_frame_report.cpp LIBS riemlab_gui)
+riemlab_add_test(test_gui_redraw test_gui_redraw.cpp LIBS riemlab_gui
+                 ENVIRONMENT "${gui_window_environment}")
+target_compile_definitions(test_gui_redraw PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
+add_dependencies(test_gui_redraw riemlab)

@@ -9,3 +9,4 @@ riemlab_add_test(render_geometry_test test_camera_mesh_png.cpp LIBS riemlab_rend
 riemlab_add_test(render_command_test test_render_command.cpp ${PROJECT_SOURCE_DIR}/app/cmd_render.cpp
                  LIBS riemlab_scenes LABELS render)
 riemlab_add_test(render_field_grid_test test_field_grid.cpp LIBS riemlab_scenes LABELS render)
+riemlab_add_test(render_png_test test_png_encoder.cpp LIBS riemlab_render LABELS render)
