@@ -170,15 +170,15 @@ Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
   return fields_.back();
 }
 
-const ShaderProgram& Renderer::sphere_program(SphereVariant variant) {
-  auto& program = sphere_programs_[static_cast<std::size_t>(variant)];
+const ShaderProgram& Renderer::sphere_program(SphereVariant variant, bool orthographic) {
+  auto& program = sphere_programs_[2 * static_cast<std::size_t>(variant) + (orthographic ? 1 : 0)];
   if (!program) {
     const int v = static_cast<int>(variant), heatmap = v - static_cast<int>(SphereVariant::paper);
-    std::string defines;
+    std::string defines = orthographic ? "#define ORTHOGRAPHIC 1\n" : "";
     if (variant == SphereVariant::values) {
-      defines = "#define FIELD 1\n#define OUTPUT_VALUE 1\n";
+      defines += "#define FIELD 1\n#define OUTPUT_VALUE 1\n";
     } else if (heatmap >= 0) {
-      defines = "#define FIELD 1\n#define COLORMAP " + std::to_string(heatmap % 2) +
+      defines += "#define FIELD 1\n#define COLORMAP " + std::to_string(heatmap % 2) +
                 "\n#define CONTOURS " + std::to_string(heatmap / 2) + "\n";
     }
     ShaderSource fragment = shader_file("sphere.frag");
@@ -331,35 +331,36 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
     variant = static_cast<SphereVariant>(static_cast<int>(SphereVariant::paper) +
                                          (viridis ? 1 : 0) + (contours ? 2 : 0));
   }
-  const ShaderProgram& p = sphere_program(variant);
+  const ShaderProgram& p = sphere_program(variant, camera.orthographic);
   p.use();
-  const Eigen::Vector3f eye = camera.eye().cast<float>();
-  const Eigen::Vector3f forward = camera.forward().cast<float>();
-  const Eigen::Vector3f right = camera.right().cast<float>();
-  const Eigen::Vector3f up = camera.up().cast<float>();
-  const float aspect = static_cast<float>(viewport.aspect());
-  const float tan_half = static_cast<float>(std::tan(camera.fov_deg * std::numbers::pi / 360.0));
-  const Eigen::Vector2f half_extent =
-      camera.orthographic
-          ? Eigen::Vector2f(static_cast<float>(camera.ortho_height / 2.0) * aspect,
-                            static_cast<float>(camera.ortho_height / 2.0))
-          : Eigen::Vector2f(tan_half * aspect, tan_half);
-  gl.Uniform2f(p.uniform("u_viewport"), static_cast<float>(viewport.width),
-               static_cast<float>(viewport.height));
-  gl.Uniform3f(p.uniform("u_eye"), eye.x(), eye.y(), eye.z());
-  gl.Uniform3f(p.uniform("u_forward"), forward.x(), forward.y(), forward.z());
-  gl.Uniform3f(p.uniform("u_right"), right.x(), right.y(), right.z());
-  gl.Uniform3f(p.uniform("u_up"), up.x(), up.y(), up.z());
-  gl.Uniform2f(p.uniform("u_half_extent"), half_extent.x(), half_extent.y());
-  gl.Uniform1i(p.uniform("u_orthographic"), camera.orthographic ? 1 : 0);
-  // ndc z as a function of the depth d along the view axis (d > 0 in front of the eye).
+  // The ray of pixel position p (gl_FragCoord, from the viewport's lower left corner) in
+  // sphere.frag: ray + p.x ray_dx + p.y ray_dy, from the eye (perspective, a direction with unit
+  // component along forward) or along forward (orthographic, a point of the eye's plane).
+  const Eigen::Vector3d eye = camera.eye(), forward = camera.forward();
+  const Eigen::Vector3d right = camera.right(), up = camera.up();
+  const double half_h = camera.orthographic ? camera.ortho_height / 2.0
+                                            : std::tan(camera.fov_deg * std::numbers::pi / 360.0);
+  const double half_w = half_h * viewport.aspect();
+  const Eigen::Vector3d ray = (camera.orthographic ? eye : forward) - half_w * right - half_h * up;
+  const Eigen::Vector3d ray_dx = (2.0 * half_w / viewport.width) * right;
+  const Eigen::Vector3d ray_dy = (2.0 * half_h / viewport.height) * up;
+  const auto uniform3 = [&](const char* name, const Eigen::Vector3d& v) {
+    gl.Uniform3f(p.uniform(name), static_cast<float>(v.x()), static_cast<float>(v.y()),
+                 static_cast<float>(v.z()));
+  };
+  uniform3("u_ray", ray);
+  uniform3("u_ray_dx", ray_dx);
+  uniform3("u_ray_dy", ray_dy);
+  uniform3("u_eye", eye);
+  uniform3("u_forward", forward);
+  // Window depth (glDepthRange 0..1) of the depth t along the view axis: 1/2 + ndc z / 2.
   const double n = camera.near_plane(), f = camera.far_plane();
   if (camera.orthographic) {
-    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>(-(f + n) / (f - n)),
-                 static_cast<float>(2.0 / (f - n)), 1.0f);
+    gl.Uniform2f(p.uniform("u_depth"), static_cast<float>(0.5 - 0.5 * (f + n) / (f - n)),
+                 static_cast<float>(1.0 / (f - n)));
   } else {
-    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>((f + n) / (f - n)),
-                 static_cast<float>(-2.0 * f * n / (f - n)), 0.0f);
+    gl.Uniform2f(p.uniform("u_depth"), static_cast<float>(0.5 + 0.5 * (f + n) / (f - n)),
+                 static_cast<float>(-f * n / (f - n)));
   }
   // World size of a pixel at the sphere (perspective: at the distance of its rim).
   const double footprint =
@@ -380,7 +381,8 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
     gl.Uniform1f(p.uniform("u_face_size"), static_cast<float>(field->grid.face_size));
     gl.Uniform2f(p.uniform("u_atlas_scale"), 1.0f / static_cast<float>(field->grid.width),
                  1.0f / static_cast<float>(field->grid.height));
-    gl.Uniform2f(p.uniform("u_range"), h.low, h.high);
+    const double scale = 1.0 / std::max(static_cast<double>(h.high) - h.low, 1e-30);
+    gl.Uniform2f(p.uniform("u_range"), static_cast<float>(scale), static_cast<float>(-h.low * scale));
     gl.Uniform1f(p.uniform("u_contour_levels"), static_cast<float>(std::max(0, h.contour_levels)));
     gl.Uniform4f(p.uniform("u_contour_color"), h.contour_color[0], h.contour_color[1],
                  h.contour_color[2], h.contour_color[3]);

@@ -65,12 +65,13 @@ class Renderer {
   FieldTexture& field_texture(const SphereField& field);
   static constexpr std::size_t kCachedFields = 6;
 
-  // sphere.frag's variants (its FIELD, COLORMAP, CONTOURS, OUTPUT_VALUE), compiled on first use.
+  // sphere.frag's variants (its FIELD, COLORMAP, CONTOURS, OUTPUT_VALUE; ORTHOGRAPHIC or not),
+  // compiled on first use.
   enum class SphereVariant { plain, values, paper, viridis, paper_contours, viridis_contours, count };
-  const ShaderProgram& sphere_program(SphereVariant variant);
+  const ShaderProgram& sphere_program(SphereVariant variant, bool orthographic);
 
   const GlFunctions& gl_;
-  std::array<std::unique_ptr<ShaderProgram>, static_cast<std::size_t>(SphereVariant::count)>
+  std::array<std::unique_ptr<ShaderProgram>, 2 * static_cast<std::size_t>(SphereVariant::count)>
       sphere_programs_;
   ShaderProgram mesh_program_;
   ShaderProgram flat_program_;

@@ -8,10 +8,15 @@
 // the value up at x, filtered bilinearly as a value (R32F, GL_LINEAR), then colours it. Colour
 // map, range and contour lines are per pixel, from the looked-up value.
 //
-// Variants, defined by the renderer after the #version line: FIELD (0 plain colour, 1 heatmap),
-// COLORMAP (0 paper, 1 viridis), CONTOURS (0, 1), OUTPUT_VALUE (1: the raw value into a float
-// target, no shading). llvmpipe runs both sides of a branch even when its condition is uniform,
-// so what a draw does not need is not compiled in.
+// Variants, defined by the renderer after the #version line: ORTHOGRAPHIC (0, 1), FIELD (0 plain
+// colour, 1 heatmap), COLORMAP (0 paper, 1 viridis), CONTOURS (0, 1), OUTPUT_VALUE (1: the raw
+// value into a float target, no shading). llvmpipe runs both sides of a branch even when its
+// condition is uniform, and each operation per pixel counts (a 1024x1024 frame is a million of
+// them): what a draw does not need is not compiled in, and what depends on the camera alone is
+// computed once on the CPU (the ray of each pixel is affine in its position).
+#ifndef ORTHOGRAPHIC
+#define ORTHOGRAPHIC 0
+#endif
 #ifndef FIELD
 #define FIELD 0
 #endif
@@ -25,20 +30,22 @@
 #define OUTPUT_VALUE 0
 #endif
 
-uniform vec2 u_viewport;        // pixels
+// The ray through pixel position p = gl_FragCoord.xy: perspective, from u_eye along
+// d = u_ray + p.x u_ray_dx + p.y u_ray_dy (not unit: d . forward = 1, so the parameter t of
+// u_eye + t d is the depth along the view axis); orthographic, from o = u_ray + p.x u_ray_dx +
+// p.y u_ray_dy along the unit forward u_forward.
+uniform vec3 u_ray;
+uniform vec3 u_ray_dx;
+uniform vec3 u_ray_dy;
 uniform vec3 u_eye;
 uniform vec3 u_forward;
-uniform vec3 u_right;
-uniform vec3 u_up;
-uniform vec2 u_half_extent;     // perspective: tan(fov/2) * (aspect, 1); ortho: half width/height
-uniform int u_orthographic;
-uniform vec3 u_depth_coeffs;    // perspective: ndc z = a + b / view_depth (a, b, 0); ortho: (a, b, 1)
+uniform vec2 u_depth;           // window depth = u_depth.x + u_depth.y / t (ortho: * t)
 uniform float u_footprint;      // world size of a pixel at the sphere (perspective: at its rim)
 
 uniform sampler2D u_field;      // the baked field: 3 x 2 faces of (N + 2)^2 texels
 uniform float u_face_size;      // N
 uniform vec2 u_atlas_scale;     // 1 / (atlas width, height)
-uniform vec2 u_range;           // (low, high) of the colour map
+uniform vec2 u_range;           // t = value * u_range.x + u_range.y: 0 at low, 1 at high
 uniform float u_contour_levels; // lines at low + (high - low) k / (levels + 1), k = 1..levels
 uniform vec4 u_contour_color;
 uniform float u_contour_width;  // pixels
@@ -92,42 +99,40 @@ vec3 colour_map(float t) {
 #endif
 
 void main() {
-  vec2 ndc = 2.0 * gl_FragCoord.xy / u_viewport - 1.0;
-  vec3 across = u_right * (ndc.x * u_half_extent.x) + u_up * (ndc.y * u_half_extent.y);
-  vec3 origin, dir;
-  if (u_orthographic == 1) {
-    origin = u_eye + across;
-    dir = u_forward;
-  } else {
-    origin = u_eye;
-    dir = normalize(u_forward + across);
-  }
-  // Closest approach of the ray to the centre, and the hit point.
-  float b = dot(origin, dir);
-  vec3 closest = origin - b * dir;
-  float d2 = dot(closest, closest);
-  vec3 x;
-  float t;  // distance along the ray to x
-  if (d2 <= 1.0) {
-    t = -b - sqrt(1.0 - d2);
-    x = origin + t * dir;
-  } else {
+  vec2 p = gl_FragCoord.xy;
+#if ORTHOGRAPHIC == 1
+  vec3 o = u_ray + p.x * u_ray_dx + p.y * u_ray_dy;
+  vec3 d = u_forward;
+  float b = dot(o, d);
+  float d2 = dot(o, o) - b * b;  // squared distance of the ray from the centre
+  float disc = 1.0 - d2;
+  float t = disc >= 0.0 ? -b - sqrt(disc) : -b;  // the hit, or the closest approach
+  vec3 x = o + t * d;
+  float depth = u_depth.x + u_depth.y * t;
+#else
+  vec3 d = u_ray + p.x * u_ray_dx + p.y * u_ray_dy;
+  float a = dot(d, d);
+  float inv_a = 1.0 / a;
+  float b = dot(u_eye, d);
+  float d2 = dot(u_eye, u_eye) - b * b * inv_a;  // squared distance of the ray from the centre
+  float disc = 1.0 - d2;
+  float t = (disc >= 0.0 ? -b - sqrt(disc * a) : -b) * inv_a;  // the hit, or the closest approach
+  vec3 x = u_eye + t * d;
+  float depth = u_depth.x + u_depth.y / t;
+#endif
+  if (disc < 0.0) {
 #if OUTPUT_VALUE == 1
     discard;
+#else
+    x *= inversesqrt(dot(x, x));  // the silhouette point nearest to this ray
 #endif
-    t = -b;
-    x = closest * inversesqrt(d2);  // the silhouette point nearest to this ray
   }
 #if OUTPUT_VALUE == 0
   // Anti-aliased silhouette: cover by the ray's distance inside it, in pixels (1 inside).
   float coverage = clamp(0.5 + (1.0 - sqrt(d2)) / u_footprint, 0.0, 1.0);
   if (coverage <= 0.0) discard;
 #endif
-  // Depth of x from its distance along the view axis (the projection's z row, without a mat4).
-  float view_depth = t * dot(dir, u_forward) + dot(origin - u_eye, u_forward);
-  float ndc_z = u_depth_coeffs.z == 1.0 ? u_depth_coeffs.x + u_depth_coeffs.y * view_depth
-                                        : u_depth_coeffs.x + u_depth_coeffs.y / view_depth;
-  gl_FragDepth = clamp(0.5 * ndc_z + 0.5, 0.0, 1.0);
+  gl_FragDepth = clamp(depth, 0.0, 1.0);
 
 #if FIELD == 1
   float value = textureLod(u_field, atlas_coordinate(x), 0.0).r;
@@ -136,13 +141,17 @@ void main() {
   frag_color = vec4(value, 0.0, 0.0, 1.0);
 #else
 #if FIELD == 1
-  float u = (value - u_range.x) / max(u_range.y - u_range.x, 1e-30);
+  float u = value * u_range.x + u_range.y;
   vec3 base = colour_map(clamp(u, 0.0, 1.0));
 #else
   vec3 base = u_color.rgb;
 #endif
   vec3 n = x;
-  vec3 view = normalize(u_eye - x);
+#if ORTHOGRAPHIC == 1
+  vec3 view = -u_forward;
+#else
+  vec3 view = -d * inversesqrt(a);
+#endif
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float s1 = max(dot(n, normalize(u_light_dir + view)), 0.0);
   float s4 = (s1 * s1) * (s1 * s1);
