@@ -2,7 +2,9 @@
 # The application rows of the benchmark table (issue 15), which Google Benchmark cannot time:
 #   - `riemlab figures`, all 16 at 1024x1024, the whole process (wall and CPU time);
 #   - the explorer under Xvfb at 1280x800 (--report-frame-times): idle (no input: nothing should
-#     be drawn) and orbiting the fig3a heatmap (bench/gui_orbit_events.json: a 200-frame drag);
+#     be drawn), orbiting the fig3a heatmap (bench/gui_orbit_events.json: a 200-frame drag of the
+#     background) and dragging one of its means (bench/gui_drag_events.json, 100 frames: each one
+#     rebuilds the figure, bakes its field and draws);
 #   - the explorer's CPU use while it waits for input, live (no --frames), over 5 seconds.
 # With a second build folder, each row is measured for both, one after the other, in this run.
 #
@@ -14,6 +16,7 @@ builds=("$@")
 [ ${#builds[@]} -eq 0 ] && builds=(build)
 scene="$root/assets/figures/fig3a.json"
 events="$here/gui_orbit_events.json"
+drag_events="$here/gui_drag_events.json"
 xvfb=(xvfb-run -a -s "-screen 0 1280x800x24")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -38,6 +41,9 @@ for build in "${builds[@]}"; do
   "${xvfb[@]}" "$bin" gui --scene "$scene" --frames 200 --report-frame-times 2>&1 | grep 'frame' || true
   echo "gui, orbiting fig3a (a drag of 200 frames):"
   "${xvfb[@]}" "$bin" gui --scene "$scene" --frames 240 --events "$events" --report-frame-times 2>&1 \
+    | grep 'frame' || true
+  echo "gui, dragging a mean of fig3a (100 frames):"
+  "${xvfb[@]}" "$bin" gui --scene "$scene" --frames 140 --events "$drag_events" --report-frame-times 2>&1 \
     | grep 'frame' || true
   # Live and idle: CPU time used over 5 s once the window is up.
   "${xvfb[@]}" "$bin" gui --scene "$scene" > "$work/live.log" 2>&1 &
