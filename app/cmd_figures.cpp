@@ -5,21 +5,31 @@
 // checked, the figure is built by its pure function (app/figures/), drawn, and written as
 // OUT/NAME.png with OUT/NAME.json beside it (the numbers the picture shows). The outputs are
 // checked first (none may be a configuration, a link or a device), then every configuration is
-// read and every figure built before anything is drawn, so a bad name or a malformed scene file
-// fails before any file is written; files are written under temporary names and renamed when
+// read and every figure built and drawn before any file is written, so a bad name or a malformed
+// scene file fails before any file is written; files are written under temporary names and renamed when
 // complete. Each figure has its own default size, 1024 pixels high and as wide as its panels need
 // (2048 for two panels); --size sets one size for all, --scale multiplies either (print
 // resolution: --scale 2), --svg also writes NAME.svg (render/svg_writer.hpp says what is vector).
 // Last, convergence.png and convergence.json: the iterations of every iterative operation of the
 // figures drawn (Sec. II-B).
+//
+// Three things overlap: a worker thread builds the figures in order, this thread draws each one
+// as soon as it is built (one GL context), and worker threads encode the PNGs of the figures
+// drawn before (and write them once every figure has been built).
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <future>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -37,6 +47,9 @@ namespace riemlab::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Figures being encoded while the next one is drawn.
+constexpr std::size_t kFiguresEncoding = 2;
 
 struct Options {
   fs::path out = "figures";
@@ -144,6 +157,63 @@ std::vector<const figures::FigureEntry*> select(const Options& o) {
   return out;
 }
 
+// Builds the chosen figures in order on a thread of its own and hands them out as they are ready.
+class FigureBuilder {
+ public:
+  FigureBuilder(std::vector<const figures::FigureEntry*> chosen, fs::path scenes)
+      : chosen_(std::move(chosen)), scenes_(std::move(scenes)), thread_([this] { build_all(); }) {}
+  ~FigureBuilder() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    thread_.join();
+  }
+  FigureBuilder(const FigureBuilder&) = delete;
+  FigureBuilder& operator=(const FigureBuilder&) = delete;
+
+  // The next figure in order (it stays valid while the builder lives), or nullptr when all have
+  // been handed out; rethrows the error of a figure that could not be read or built.
+  const figures::Figure* next() {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return built_.size() > taken_ || error_ || done_; });
+    if (built_.size() > taken_) return &built_[taken_++];
+    if (error_) std::rethrow_exception(error_);
+    return nullptr;
+  }
+
+ private:
+  void build_all() {
+    try {
+      for (const figures::FigureEntry* f : chosen_) {
+        const std::string source = (scenes_ / (std::string(f->name) + ".json")).string();
+        const json::Value config = figures::load_figure_config(scenes_, f->name);
+        figures::Figure figure = figures::build_figure(*f, config, source);
+        const std::lock_guard lock(mutex_);
+        if (stop_) return;
+        built_.push_back(std::move(figure));
+        ready_.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+    }
+    const std::lock_guard lock(mutex_);
+    done_ = true;
+    ready_.notify_one();
+  }
+
+  const std::vector<const figures::FigureEntry*> chosen_;
+  const fs::path scenes_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<figures::Figure> built_;  // a deque: references stay valid as it grows
+  std::size_t taken_ = 0;
+  std::exception_ptr error_;
+  bool done_ = false, stop_ = false;
+  std::thread thread_;  // last: started once the members above exist
+};
+
 }  // namespace
 
 int run_figures(Args args) {
@@ -179,28 +249,44 @@ int run_figures(Args args) {
   }
   add_outputs("convergence");
   io::check_outputs(outputs, inputs);
-  // 2. Read every configuration and build every figure (pure, no files touched).
-  std::vector<figures::Figure> built;
-  for (const figures::FigureEntry* f : chosen) {
-    const std::string source = (scenes / (std::string(f->name) + ".json")).string();
-    const json::Value config = figures::load_figure_config(scenes, f->name);
-    built.push_back(figures::build_figure(*f, config, source));
+  // 2. Build (on the builder's thread), draw (here) and encode (on the writer's workers); no file
+  //    is written until every figure has been built and drawn.
+  FigureBuilder builder(chosen, scenes);
+  std::promise<void> may_write;
+  figures::FigureWriterQueue writer(o.out, kFiguresEncoding, may_write.get_future().share(),
+                                    [&](const fs::path& written) {
+                                      if (!o.quiet) std::printf("wrote %s (+ .json%s)\n", written.c_str(), o.svg ? ", .svg" : "");
+                                    });
+  std::vector<figures::Figure> convergence;  // kept alive for the writer (it holds a reference)
+  std::vector<std::pair<std::string, std::string>> svgs;
+  std::size_t count = 0;
+  try {
+    figures::FigureRenderer renderer;
+    const auto draw = [&](const figures::Figure& fig) {
+      const auto [width, height] = picture_size(o, fig);
+      writer.submit(fig, renderer.draw(fig, width, height));
+      if (o.svg) svgs.emplace_back(fig.name, renderer.draw_svg(fig, width, height));
+    };
+    std::vector<figures::Figure> all;
+    while (const figures::Figure* fig = builder.next()) {
+      draw(*fig);
+      all.push_back(*fig);
+      ++count;
+    }
+    // The convergence table of every figure drawn, drawn as one more figure (Sec. II-B).
+    convergence.push_back(figures::convergence_figure(all));
+    draw(convergence.front());
+    // 3. Every figure is built and drawn: files may be written.
+    for (const auto& [name, svg] : svgs) figures::write_svg(o.out, name, svg);
+    may_write.set_value();
+  } catch (...) {
+    may_write.set_exception(std::current_exception());  // the jobs write nothing
+    throw;
   }
-  // The convergence table is drawn as one more figure.
-  built.push_back(figures::convergence_figure(built));
-  for (const figures::Figure& fig : built) picture_size(o, fig);  // sizes checked before drawing
-  // 3. Draw and write them.
-  figures::FigureRenderer renderer;
-  for (const figures::Figure& fig : built) {
-    const auto [width, height] = picture_size(o, fig);
-    const render::Image image = renderer.draw(fig, width, height);
-    const fs::path written = figures::write_figure(o.out, fig, image);
-    if (o.svg) figures::write_svg(o.out, fig.name, renderer.draw_svg(fig, width, height));
-    if (!o.quiet) std::printf("wrote %s (%dx%d, + .json%s)\n", written.c_str(), width, height, o.svg ? ", .svg" : "");
-  }
+  writer.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu figures and the convergence table in %s/ in %.2f s\n", built.size() - 1,
+  std::printf("%zu figures and the convergence table in %s/ in %.2f s\n", count,
               fs::absolute(o.out).lexically_normal().c_str(), seconds);
   return 0;
 }

@@ -1,9 +1,11 @@
 # The renderer: OpenGL 3.3 core, drawn into whatever context is current (OSMesa offscreen or a GLFW
-# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb, never on the engine (only on
-# its file writer, riemlab_files, for PNG files).
+# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb; on the engine only for its
+# file writer (riemlab_files, for PNG files) and for baking a heatmap's field with its vectorised
+# S^2 kernels and thread pool (field_grid.cpp).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(CGAL REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 
@@ -40,6 +42,7 @@ target_link_libraries(riemlab_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 add_library(riemlab_render STATIC
   camera.cpp
   colormap.cpp
+  field_grid.cpp
   gl_context.cpp
   gl_functions.cpp
   image.cpp
@@ -49,6 +52,7 @@ add_library(riemlab_render STATIC
   osmesa_context.cpp
   overlay.cpp
   flat_batch.cpp
+  png_encoder.cpp
   renderer.cpp
   shader.cpp
   svg_writer.cpp
@@ -59,9 +63,9 @@ target_include_directories(riemlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(riemlab_render SYSTEM PUBLIC /usr/include/imgui)
 # Link order matters: OSMesa must come before any libGL (none is linked here at all).
 target_link_libraries(riemlab_render
-  PUBLIC Eigen3::Eigen riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
-         PkgConfig::STB riemlab_files
-  PRIVATE riemlab_warnings)
+  PUBLIC Eigen3::Eigen riemlab_engine riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI
+         PkgConfig::OSMESA PkgConfig::STB riemlab_files
+  PRIVATE PkgConfig::PNG riemlab_warnings)
 
 # The window provider, separate so that offscreen binaries never link GLFW.
 add_library(riemlab_render_window STATIC glfw_window.cpp)

@@ -30,17 +30,20 @@ float surface_lift(const Camera& camera) {
                                                 : 0.004 * camera.distance);
 }
 
-// Clip positions of a quad that covers the unit sphere's image (two triangles).
+// Clip positions of triangles that cover the unit sphere's image: a polygon of kCoverSides sides
+// round the cone of rays that meet the sphere, cut at its centre (a square would leave a fifth of
+// its pixels to be shaded and discarded).
+constexpr int kCoverSides = 32;
 std::vector<Eigen::Vector4f> sphere_cover(const Camera& camera, const Viewport& viewport) {
   const std::vector<Eigen::Vector4f> full_screen = {
       {-1, -1, 0, 1}, {1, -1, 0, 1}, {1, 1, 0, 1}, {-1, -1, 0, 1}, {1, 1, 0, 1}, {-1, 1, 0, 1}};
   Eigen::Vector3d axis, u, v;
-  double half = 0.0;
+  double radius = 0.0;
   if (camera.orthographic) {
     axis = camera.forward();
     u = camera.right();
     v = camera.up();
-    half = 1.0;
+    radius = 1.0;
   } else {
     const Eigen::Vector3d to_center = -camera.eye();
     const double d = to_center.norm();
@@ -49,26 +52,42 @@ std::vector<Eigen::Vector4f> sphere_cover(const Camera& camera, const Viewport& 
     u = axis.unitOrthogonal();
     v = axis.cross(u);
     // The cone from the eye tangent to the sphere, cut at the sphere's centre: radius d / sqrt(d^2 - 1).
-    half = d / std::sqrt(d * d - 1.0);
+    radius = d / std::sqrt(d * d - 1.0);
   }
-  half *= 1.06;  // room for the anti-aliased rim
+  radius *= 1.06;  // room for the anti-aliased rim
+  const double corner_radius = radius / std::cos(std::numbers::pi / kCoverSides);  // circumscribed
   const Eigen::Matrix4d vp = camera.view_projection(viewport);
-  const Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  Eigen::Vector4f corner[4];
-  const double su[4] = {-1, 1, 1, -1}, sv[4] = {-1, -1, 1, 1};
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector4d clip = vp * (c + half * (su[k] * u + sv[k] * v)).homogeneous();
+  std::vector<Eigen::Vector4f> corner(kCoverSides);
+  for (int k = 0; k < kCoverSides; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kCoverSides;
+    const Eigen::Vector3d p = corner_radius * (std::cos(a) * u + std::sin(a) * v);
+    const Eigen::Vector4d clip = vp * p.homogeneous();
     if (clip.w() <= camera.near_plane() * 0.5) return full_screen;
-    // Keep the quad's depth inside the clip volume; sphere.frag writes the real depth.
-    corner[k] = Eigen::Vector4f(static_cast<float>(clip.x()), static_cast<float>(clip.y()), 0.0f,
-                                static_cast<float>(clip.w()));
+    // Keep the polygon's depth inside the clip volume; sphere.frag writes the real depth.
+    corner[static_cast<std::size_t>(k)] =
+        Eigen::Vector4f(static_cast<float>(clip.x()), static_cast<float>(clip.y()), 0.0f,
+                        static_cast<float>(clip.w()));
   }
-  return {corner[0], corner[1], corner[2], corner[0], corner[2], corner[3]};
+  std::vector<Eigen::Vector4f> triangles;  // a fan from corner 0
+  for (std::size_t k = 1; k + 1 < corner.size(); ++k) {
+    triangles.insert(triangles.end(), {corner[0], corner[k], corner[k + 1]});
+  }
+  return triangles;
 }
 
 void upload(const GlFunctions& gl, GLuint vbo, const void* data, std::size_t bytes) {
   gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
   gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+}
+
+bool same_field(const SphereField& a, const SphereField& b) {
+  if (a.combine != b.combine || a.terms.size() != b.terms.size()) return false;
+  for (std::size_t k = 0; k < a.terms.size(); ++k) {
+    const FieldTerm &s = a.terms[k], &t = b.terms[k];
+    if (s.rotation != t.rotation || s.precision != t.precision || s.constant != t.constant)
+      return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -118,23 +137,62 @@ Renderer::Renderer(const GlFunctions& gl)
   gl.BindVertexArray(0);
 }
 
-const ShaderProgram& Renderer::sphere_program(int terms) {
-  if (terms < 0 || terms > kMaxFieldTerms) {
-    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
-                                " field terms, got " + std::to_string(terms));
+Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (same_field(fields_[i].field, field)) {
+      std::rotate(fields_.begin() + static_cast<std::ptrdiff_t>(i),
+                  fields_.begin() + static_cast<std::ptrdiff_t>(i) + 1, fields_.end());
+      return fields_.back();
+    }
   }
-  auto& program = sphere_programs_[static_cast<std::size_t>(terms)];
+  FieldTexture entry;
+  if (fields_.size() >= kCachedFields) {  // reuse the least recently used one's texture
+    entry.texture = fields_.front().texture;
+    fields_.erase(fields_.begin());
+  } else {
+    gl_.GenTextures(1, &entry.texture);
+  }
+  entry.field = field;
+  entry.grid = bake_field(field);
+  ++bakes_;
+  gl_.BindTexture(GL_TEXTURE_2D, entry.texture);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, entry.grid.width, entry.grid.height, 0, GL_RED,
+                 GL_FLOAT, entry.grid.values.data());
+  // Bilinear filtering of the values; no mipmaps (a texel is about 3 pixels of a 1024-pixel view).
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  fields_.push_back(std::move(entry));
+  return fields_.back();
+}
+
+const ShaderProgram& Renderer::sphere_program(SphereVariant variant, bool orthographic) {
+  auto& program = sphere_programs_[2 * static_cast<std::size_t>(variant) + (orthographic ? 1 : 0)];
   if (!program) {
+    const int v = static_cast<int>(variant), heatmap = v - static_cast<int>(SphereVariant::paper);
+    std::string defines = orthographic ? "#define ORTHOGRAPHIC 1\n" : "";
+    if (variant == SphereVariant::values) {
+      defines += "#define FIELD 1\n#define OUTPUT_VALUE 1\n";
+    } else if (heatmap >= 0) {
+      defines += "#define FIELD 1\n#define COLORMAP " + std::to_string(heatmap % 2) +
+                "\n#define CONTOURS " + std::to_string(heatmap / 2) + "\n";
+    }
     ShaderSource fragment = shader_file("sphere.frag");
-    const std::size_t line_end = fragment.text.find('\n');  // after "#version ..."
-    fragment.text.insert(line_end + 1, "#define TERM_COUNT " + std::to_string(terms) + "\n");
+    fragment.text.insert(fragment.text.find('\n') + 1, defines);  // after "#version ..."
     program = std::make_unique<ShaderProgram>(gl_, shader_file("sphere.vert"), fragment);
   }
   return *program;
 }
 
+const FieldGrid& Renderer::field_grid(const SphereField& field) { return field_texture(field).grid; }
+
 Renderer::~Renderer() {
   overlay_.reset();
+  for (const FieldTexture& f : fields_) gl_.DeleteTextures(1, &f.texture);
   const GLuint vaos[] = {quad_vao_, flat_vao_, mesh_vao_};
   gl_.DeleteVertexArrays(3, vaos);
   const GLuint buffers[] = {quad_vbo_, flat_vbo_, mesh_vbo_, mesh_ibo_};
@@ -257,70 +315,78 @@ void Renderer::draw_field_values(const Scene& scene, const Camera& camera,
 void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
                            const Viewport& viewport, bool raw_values) {
   const GlFunctions& gl = gl_;
-  const std::size_t term_count = sphere.heatmap ? sphere.heatmap->field.terms.size() : 0;
-  if (term_count > static_cast<std::size_t>(kMaxFieldTerms)) {
-    throw std::invalid_argument("heatmap: at most 16 field terms, got " +
-                                std::to_string(term_count));
+  if (sphere.heatmap && sphere.heatmap->field.terms.size() > static_cast<std::size_t>(kMaxFieldTerms)) {
+    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
+                                " field terms, got " +
+                                std::to_string(sphere.heatmap->field.terms.size()));
   }
-  const ShaderProgram& p = sphere_program(static_cast<int>(term_count));
+  // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
+  const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
+  SphereVariant variant = SphereVariant::plain;
+  if (raw_values) {
+    variant = SphereVariant::values;
+  } else if (field != nullptr) {
+    const bool viridis = sphere.heatmap->colormap == Colormap::viridis;
+    const bool contours = sphere.heatmap->contour_levels > 0;
+    variant = static_cast<SphereVariant>(static_cast<int>(SphereVariant::paper) +
+                                         (viridis ? 1 : 0) + (contours ? 2 : 0));
+  }
+  const ShaderProgram& p = sphere_program(variant, camera.orthographic);
   p.use();
-  const Eigen::Vector3f eye = camera.eye().cast<float>();
-  const Eigen::Vector3f forward = camera.forward().cast<float>();
-  const Eigen::Vector3f right = camera.right().cast<float>();
-  const Eigen::Vector3f up = camera.up().cast<float>();
-  const float aspect = static_cast<float>(viewport.aspect());
-  const float tan_half = static_cast<float>(std::tan(camera.fov_deg * std::numbers::pi / 360.0));
-  const Eigen::Vector2f half_extent =
-      camera.orthographic
-          ? Eigen::Vector2f(static_cast<float>(camera.ortho_height / 2.0) * aspect,
-                            static_cast<float>(camera.ortho_height / 2.0))
-          : Eigen::Vector2f(tan_half * aspect, tan_half);
-  gl.Uniform2f(p.uniform("u_viewport"), static_cast<float>(viewport.width),
-               static_cast<float>(viewport.height));
-  gl.Uniform3f(p.uniform("u_eye"), eye.x(), eye.y(), eye.z());
-  gl.Uniform3f(p.uniform("u_forward"), forward.x(), forward.y(), forward.z());
-  gl.Uniform3f(p.uniform("u_right"), right.x(), right.y(), right.z());
-  gl.Uniform3f(p.uniform("u_up"), up.x(), up.y(), up.z());
-  gl.Uniform2f(p.uniform("u_half_extent"), half_extent.x(), half_extent.y());
-  gl.Uniform1i(p.uniform("u_orthographic"), camera.orthographic ? 1 : 0);
-  // ndc z as a function of the depth d along the view axis (d > 0 in front of the eye).
+  // The ray of pixel position p (gl_FragCoord, from the viewport's lower left corner) in
+  // sphere.frag: ray + p.x ray_dx + p.y ray_dy, from the eye (perspective, a direction with unit
+  // component along forward) or along forward (orthographic, a point of the eye's plane).
+  const Eigen::Vector3d eye = camera.eye(), forward = camera.forward();
+  const Eigen::Vector3d right = camera.right(), up = camera.up();
+  const double half_h = camera.orthographic ? camera.ortho_height / 2.0
+                                            : std::tan(camera.fov_deg * std::numbers::pi / 360.0);
+  const double half_w = half_h * viewport.aspect();
+  const Eigen::Vector3d ray = (camera.orthographic ? eye : forward) - half_w * right - half_h * up;
+  const Eigen::Vector3d ray_dx = (2.0 * half_w / viewport.width) * right;
+  const Eigen::Vector3d ray_dy = (2.0 * half_h / viewport.height) * up;
+  const auto uniform3 = [&](const char* name, const Eigen::Vector3d& v) {
+    gl.Uniform3f(p.uniform(name), static_cast<float>(v.x()), static_cast<float>(v.y()),
+                 static_cast<float>(v.z()));
+  };
+  uniform3("u_ray", ray);
+  uniform3("u_ray_dx", ray_dx);
+  uniform3("u_ray_dy", ray_dy);
+  uniform3("u_eye", eye);
+  uniform3("u_forward", forward);
+  // Window depth (glDepthRange 0..1) of the depth t along the view axis: 1/2 + ndc z / 2.
   const double n = camera.near_plane(), f = camera.far_plane();
   if (camera.orthographic) {
-    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>(-(f + n) / (f - n)),
-                 static_cast<float>(2.0 / (f - n)), 1.0f);
+    gl.Uniform2f(p.uniform("u_depth"), static_cast<float>(0.5 - 0.5 * (f + n) / (f - n)),
+                 static_cast<float>(1.0 / (f - n)));
   } else {
-    gl.Uniform3f(p.uniform("u_depth_coeffs"), static_cast<float>((f + n) / (f - n)),
-                 static_cast<float>(-2.0 * f * n / (f - n)), 0.0f);
+    gl.Uniform2f(p.uniform("u_depth"), static_cast<float>(0.5 + 0.5 * (f + n) / (f - n)),
+                 static_cast<float>(-f * n / (f - n)));
   }
-  gl.Uniform1f(p.uniform("u_pixel_angle"), 2.0f * tan_half / static_cast<float>(viewport.height));
-  gl.Uniform1f(p.uniform("u_pixel_size"),
-               static_cast<float>(camera.ortho_height / viewport.height));
+  // World size of a pixel at the sphere (perspective: at the distance of its rim).
+  const double footprint =
+      camera.orthographic
+          ? camera.ortho_height / viewport.height
+          : 2.0 * std::tan(camera.fov_deg * std::numbers::pi / 360.0) / viewport.height *
+                std::sqrt(std::max(camera.eye().squaredNorm() - 1.0, 1e-6));
+  gl.Uniform1f(p.uniform("u_footprint"), static_cast<float>(footprint));
   const Eigen::Vector3f light = light_direction(camera);
   gl.Uniform3f(p.uniform("u_light_dir"), light.x(), light.y(), light.z());
   gl.Uniform4f(p.uniform("u_color"), sphere.color[0], sphere.color[1], sphere.color[2],
                sphere.color[3]);
-  gl.Uniform1i(p.uniform("u_output_value"), raw_values ? 1 : 0);
-
-  int count = 0;
-  if (sphere.heatmap) {
+  if (field != nullptr) {
     const Heatmap& h = *sphere.heatmap;
-    const auto& terms = h.field.terms;
-    count = static_cast<int>(terms.size());
-    std::vector<float> rotations, precisions, constants;
-    for (const FieldTerm& t : terms) {
-      const Eigen::Matrix3f rt = t.rotation.transpose();
-      rotations.insert(rotations.end(), rt.data(), rt.data() + 9);
-      precisions.insert(precisions.end(), t.precision.data(), t.precision.data() + 4);
-      constants.push_back(t.constant);
-    }
-    if (count > 0) {
-      gl.UniformMatrix3fv(p.uniform("u_rotation_t"), count, GL_FALSE, rotations.data());
-      gl.UniformMatrix2fv(p.uniform("u_precision"), count, GL_FALSE, precisions.data());
-      gl.Uniform1fv(p.uniform("u_constant"), count, constants.data());
-    }
-    gl.Uniform1i(p.uniform("u_log_sum_exp"), h.field.combine == FieldCombine::log_sum_exp ? 1 : 0);
-    gl.Uniform1i(p.uniform("u_colormap"), h.colormap == Colormap::viridis ? 1 : 0);
-    gl.Uniform2f(p.uniform("u_range"), h.low, h.high);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, field->texture);
+    gl.Uniform1i(p.uniform("u_field"), 0);
+    gl.Uniform1f(p.uniform("u_face_size"), static_cast<float>(field->grid.face_size));
+    gl.Uniform2f(p.uniform("u_atlas_scale"), 1.0f / static_cast<float>(field->grid.width),
+                 1.0f / static_cast<float>(field->grid.height));
+    const double scale = 1.0 / std::max(static_cast<double>(h.high) - h.low, 1e-30);
+    gl.Uniform2f(p.uniform("u_range"), static_cast<float>(scale), static_cast<float>(-h.low * scale));
+    gl.Uniform1f(p.uniform("u_contour_levels"), static_cast<float>(std::max(0, h.contour_levels)));
+    gl.Uniform4f(p.uniform("u_contour_color"), h.contour_color[0], h.contour_color[1],
+                 h.contour_color[2], h.contour_color[3]);
+    gl.Uniform1f(p.uniform("u_contour_width"), h.contour_width);
   }
 
   const std::vector<Eigen::Vector4f> quad = sphere_cover(camera, viewport);

@@ -2,100 +2,86 @@
 // The unit sphere S^2, per fragment: ray-sphere intersection, the scalar field at the hit point x,
 // a colour map, Lambert + Blinn shading, exact depth, and an analytic anti-aliased silhouette.
 //
-// Field (paper eq. 12 and the Gaussian of eq. 6 on S^2, see NOTES.md): each term is
-//   term_k(x) = c_k - 1/2 u_k^T Lambda_k u_k,   u_k = Log_{mu_k}(x) = Log_e(R_k^T x),
-//   Log_e(y) = atan2(|y_xy|, y_z) y_xy / |y_xy|,
-// combined as a sum (a Gaussian, or the true log-likelihood of a product of Gaussians) or as a
-// log-sum-exp (a mixture, c_k including log pi_k).
-
-// TERM_COUNT (0 to 16) is defined by the renderer, which compiles one variant per count: loops
-// of constant length unroll and index the uniform arrays with constants, which llvmpipe runs far
-// faster than a loop bounded by a uniform.
-#ifndef TERM_COUNT
-#define TERM_COUNT 0
+// The field (paper eq. 12, or a Gaussian's / a mixture's log density, eq. 6) is not evaluated
+// here: the renderer bakes it once per field into the six faces of a cube map stored as one float
+// texture with a one-texel apron round each face (render/field_grid.hpp), and this shader looks
+// the value up at x, filtered bilinearly as a value (R32F, GL_LINEAR), then colours it. Colour
+// map, range and contour lines are per pixel, from the looked-up value.
+//
+// Variants, defined by the renderer after the #version line: ORTHOGRAPHIC (0, 1), FIELD (0 plain
+// colour, 1 heatmap), COLORMAP (0 paper, 1 viridis), CONTOURS (0, 1), OUTPUT_VALUE (1: the raw
+// value into a float target, no shading). llvmpipe runs both sides of a branch even when its
+// condition is uniform, and each operation per pixel counts (a 1024x1024 frame is a million of
+// them): what a draw does not need is not compiled in, and what depends on the camera alone is
+// computed once on the CPU (the ray of each pixel is affine in its position).
+#ifndef ORTHOGRAPHIC
+#define ORTHOGRAPHIC 0
 #endif
-const int kMaxTerms = 16;
-const int kTerms = TERM_COUNT;
+#ifndef FIELD
+#define FIELD 0
+#endif
+#ifndef COLORMAP
+#define COLORMAP 0
+#endif
+#ifndef CONTOURS
+#define CONTOURS 0
+#endif
+#ifndef OUTPUT_VALUE
+#define OUTPUT_VALUE 0
+#endif
 
-uniform vec2 u_viewport;        // pixels
+// The ray through pixel position p = gl_FragCoord.xy: perspective, from u_eye along
+// d = u_ray + p.x u_ray_dx + p.y u_ray_dy (not unit: d . forward = 1, so the parameter t of
+// u_eye + t d is the depth along the view axis); orthographic, from o = u_ray + p.x u_ray_dx +
+// p.y u_ray_dy along the unit forward u_forward.
+uniform vec3 u_ray;
+uniform vec3 u_ray_dx;
+uniform vec3 u_ray_dy;
 uniform vec3 u_eye;
 uniform vec3 u_forward;
-uniform vec3 u_right;
-uniform vec3 u_up;
-uniform vec2 u_half_extent;     // perspective: tan(fov/2) * (aspect, 1); ortho: half width/height
-uniform int u_orthographic;
-uniform vec3 u_depth_coeffs;     // perspective: ndc z = a + b / view_depth (a, b, 0); ortho: (a, b, 1)
-uniform float u_pixel_angle;    // perspective: world size of a pixel per unit distance
-uniform float u_pixel_size;     // orthographic: world size of a pixel
+uniform vec2 u_depth;           // window depth = u_depth.x + u_depth.y / t (ortho: * t)
+uniform float u_footprint;      // world size of a pixel at the sphere (perspective: at its rim)
 
-uniform int u_log_sum_exp;
-uniform mat3 u_rotation_t[kMaxTerms];  // R_e^mu transposed
-uniform mat2 u_precision[kMaxTerms];   // Lambda = Sigma^-1
-uniform float u_constant[kMaxTerms];
-uniform int u_colormap;         // 0 paper (blue to red), 1 viridis
-uniform vec2 u_range;           // (low, high) of the colour map
-uniform int u_output_value;     // 1: write the raw field value (float target), no shading
+uniform sampler2D u_field;      // the baked field: 3 x 2 faces of (N + 2)^2 texels
+uniform float u_face_size;      // N
+uniform vec2 u_atlas_scale;     // 1 / (atlas width, height)
+uniform vec2 u_range;           // t = value * u_range.x + u_range.y: 0 at low, 1 at high
+uniform float u_contour_levels; // lines at low + (high - low) k / (levels + 1), k = 1..levels
+uniform vec4 u_contour_color;
+uniform float u_contour_width;  // pixels
 
 uniform vec4 u_color;           // plain colour; its alpha is the opacity of the sphere
 uniform vec3 u_light_dir;       // towards the light, world
 
 out vec4 frag_color;
 
-// atan2(s, z) for s >= 0, in [0, pi]: the angle of a unit vector from the pole. Reduced to
-// atan(t), t in [0, 1], by the octant, with the polynomial of Abramowitz & Stegun 4.4.49 (error
-// 2e-8 on [0, 1]). Accurate near both poles (unlike acos) and much cheaper on llvmpipe than the
-// built-in atan.
-float angle_from_pole(float s, float z) {
-  float az = abs(z);
-  float t = min(s, az) / max(max(s, az), 1e-30);
-  float t2 = t * t;
-  float p = -0.0161657367 + t2 * 0.0028662257;
-  p = 0.0429096138 + t2 * p;
-  p = -0.0752896400 + t2 * p;
-  p = 0.1065626393 + t2 * p;
-  p = -0.1420889944 + t2 * p;
-  p = 0.1999355085 + t2 * p;
-  p = -0.3333314528 + t2 * p;
-  float r = t + t * t2 * p;
-  r = s > az ? 1.57079633 - r : r;
-  return z < 0.0 ? 3.14159265 - r : r;
-}
-
-// term_k(x) = c_k - 1/2 Log_k(x)^T Lambda_k Log_k(x), Log_k(x) = angle * dir with y = R_k^T x
-// (Log_e in the mean's frame), angle the angle of y from the pole and dir = y_xy / |y_xy|.
-float field_term(int k, vec3 x) {
-  vec3 y = u_rotation_t[k] * x;
-  float s = length(y.xy);
-  float angle = angle_from_pole(s, y.z);
-  vec2 dir = s > 1e-20 ? y.xy / s : vec2(1.0, 0.0);
-  float q = angle * angle * dot(dir, u_precision[k] * dir);
-  return u_constant[k] - 0.5 * q;
-}
-
-float field(vec3 x) {
-  if (u_log_sum_exp == 0) {
-    float sum = 0.0;
-    for (int k = 0; k < kTerms; ++k) sum += field_term(k, x);
-    return sum;
+// The atlas coordinate of direction r: its cube face (GL's table, field_grid.hpp), the face
+// coordinates (s, t) in [0, 1], then the face's block of the atlas, past its apron.
+vec2 atlas_coordinate(vec3 r) {
+  vec3 a = abs(r);
+  float face, ma;
+  vec2 st;
+  if (a.x >= a.y && a.x >= a.z) {
+    face = r.x > 0.0 ? 0.0 : 1.0;
+    ma = a.x;
+    st = vec2(r.x > 0.0 ? -r.z : r.z, -r.y);
+  } else if (a.y >= a.z) {
+    face = r.y > 0.0 ? 2.0 : 3.0;
+    ma = a.y;
+    st = vec2(r.x, r.y > 0.0 ? r.z : -r.z);
+  } else {
+    face = r.z > 0.0 ? 4.0 : 5.0;
+    ma = a.z;
+    st = vec2(r.z > 0.0 ? r.x : -r.x, -r.y);
   }
-  float terms[kMaxTerms];
-  float top = -3.4e38;
-  for (int k = 0; k < kTerms; ++k) {
-    terms[k] = field_term(k, x);
-    top = max(top, terms[k]);
-  }
-  float sum = 0.0;
-  for (int k = 0; k < kTerms; ++k) sum += exp(terms[k] - top);
-  return top + log(sum);
+  st = 0.5 * st / ma + 0.5;
+  vec2 block = vec2(face - 3.0 * floor(face / 3.0), floor(face / 3.0)) * (u_face_size + 2.0);
+  return (block + 1.0 + st * u_face_size) * u_atlas_scale;
 }
 
-// MATLAB-jet-like: low blue, high red.
-vec3 paper_map(float t) {
-  return clamp(vec3(1.5) - abs(4.0 * t - vec3(3.0, 2.0, 1.0)), 0.0, 1.0);
-}
-
+#if COLORMAP == 1
 // Viridis, 9 samples at t = 0, 1/8, ..., 1, linearly interpolated (same table as colormap.cpp).
-vec3 viridis_map(float t) {
+vec3 colour_map(float t) {
   const vec3 stops[9] = vec3[9](vec3(0.267, 0.005, 0.329), vec3(0.283, 0.141, 0.458),
                                 vec3(0.230, 0.322, 0.546), vec3(0.164, 0.471, 0.558),
                                 vec3(0.128, 0.567, 0.551), vec3(0.135, 0.659, 0.518),
@@ -105,64 +91,82 @@ vec3 viridis_map(float t) {
   int i = min(int(x), 7);
   return mix(stops[i], stops[i + 1], x - float(i));
 }
+#else
+// MATLAB-jet-like: low blue, high red.
+vec3 colour_map(float t) {
+  return clamp(vec3(1.5) - abs(4.0 * t - vec3(3.0, 2.0, 1.0)), 0.0, 1.0);
+}
+#endif
 
 void main() {
-  vec2 ndc = 2.0 * gl_FragCoord.xy / u_viewport - 1.0;
-  vec3 origin, dir;
-  if (u_orthographic == 1) {
-    origin = u_eye + u_right * (ndc.x * u_half_extent.x) + u_up * (ndc.y * u_half_extent.y);
-    dir = u_forward;
-  } else {
-    origin = u_eye;
-    dir = normalize(u_forward + u_right * (ndc.x * u_half_extent.x) + u_up * (ndc.y * u_half_extent.y));
+  vec2 p = gl_FragCoord.xy;
+#if ORTHOGRAPHIC == 1
+  vec3 o = u_ray + p.x * u_ray_dx + p.y * u_ray_dy;
+  vec3 d = u_forward;
+  float b = dot(o, d);
+  float d2 = dot(o, o) - b * b;  // squared distance of the ray from the centre
+  float disc = 1.0 - d2;
+  float t = disc >= 0.0 ? -b - sqrt(disc) : -b;  // the hit, or the closest approach
+  vec3 x = o + t * d;
+  float depth = u_depth.x + u_depth.y * t;
+#else
+  vec3 d = u_ray + p.x * u_ray_dx + p.y * u_ray_dy;
+  float a = dot(d, d);
+  float inv_a = 1.0 / a;
+  float b = dot(u_eye, d);
+  float d2 = dot(u_eye, u_eye) - b * b * inv_a;  // squared distance of the ray from the centre
+  float disc = 1.0 - d2;
+  float t = (disc >= 0.0 ? -b - sqrt(disc * a) : -b) * inv_a;  // the hit, or the closest approach
+  vec3 x = u_eye + t * d;
+  float depth = u_depth.x + u_depth.y / t;
+#endif
+  if (disc < 0.0) {
+#if OUTPUT_VALUE == 1
+    discard;
+#else
+    x *= inversesqrt(dot(x, x));  // the silhouette point nearest to this ray
+#endif
   }
-  // Closest approach of the ray to the centre, and the hit point.
-  float b = dot(origin, dir);
-  vec3 closest = origin - b * dir;
-  float d2 = dot(closest, closest);
-  // World size of a pixel at the sphere (perspective: at the distance of its rim).
-  float footprint = u_orthographic == 1 ? u_pixel_size
-                                        : u_pixel_angle * sqrt(max(dot(u_eye, u_eye) - 1.0, 1e-6));
-  vec3 x;
-  float coverage = 1.0;
-  float t;  // distance along the ray to x
-  if (d2 <= 1.0) {
-    t = -b - sqrt(1.0 - d2);
-    x = origin + t * dir;
-  } else {
-    if (u_output_value == 1) discard;
-    t = -b;
-    x = closest * inversesqrt(d2);  // the silhouette point nearest to this ray
-  }
-  if (u_output_value == 0 && d2 > 1.0 - 4.0 * footprint) {
-    // Anti-aliased silhouette, within a few pixels of the rim: cover by the ray's distance
-    // inside it, in pixels.
-    coverage = clamp(0.5 + (1.0 - sqrt(d2)) / footprint, 0.0, 1.0);
-    if (coverage <= 0.0) discard;
-  }
-  // Depth of x from its distance along the view axis (the projection's z row, without a mat4).
-  float view_depth = t * dot(dir, u_forward) + dot(origin - u_eye, u_forward);
-  float ndc_z = u_depth_coeffs.z == 1.0 ? u_depth_coeffs.x + u_depth_coeffs.y * view_depth
-                                        : u_depth_coeffs.x + u_depth_coeffs.y / view_depth;
-  gl_FragDepth = clamp(0.5 * ndc_z + 0.5, 0.0, 1.0);
+#if OUTPUT_VALUE == 0
+  // Anti-aliased silhouette: cover by the ray's distance inside it, in pixels (1 inside).
+  float coverage = clamp(0.5 + (1.0 - sqrt(d2)) / u_footprint, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+#endif
+  gl_FragDepth = clamp(depth, 0.0, 1.0);
 
-  float value = kTerms > 0 ? field(x) : 0.0;
-  if (u_output_value == 1) {
-    frag_color = vec4(value, 0.0, 0.0, 1.0);
-    return;
-  }
+#if FIELD == 1
+  float value = textureLod(u_field, atlas_coordinate(x), 0.0).r;
+#endif
+#if OUTPUT_VALUE == 1
+  frag_color = vec4(value, 0.0, 0.0, 1.0);
+#else
+#if FIELD == 1
+  float u = value * u_range.x + u_range.y;
+  vec3 base = colour_map(clamp(u, 0.0, 1.0));
+#else
   vec3 base = u_color.rgb;
-  if (kTerms > 0) {
-    float t = clamp((value - u_range.x) / max(u_range.y - u_range.x, 1e-30), 0.0, 1.0);
-    base = u_colormap == 1 ? viridis_map(t) : paper_map(t);
-  }
+#endif
   vec3 n = x;
-  vec3 view = normalize(u_eye - x);
+#if ORTHOGRAPHIC == 1
+  vec3 view = -u_forward;
+#else
+  vec3 view = -d * inversesqrt(a);
+#endif
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float s1 = max(dot(n, normalize(u_light_dir + view)), 0.0);
   float s4 = (s1 * s1) * (s1 * s1);
   float s16 = (s4 * s4) * (s4 * s4);
   float specular = s16 * s16 * s16;  // s1^48 without pow (exp2/log2 are slow on llvmpipe)
   vec3 lit = base * (0.55 + 0.45 * diffuse) + vec3(0.12 * specular);
+#if FIELD == 1 && CONTOURS == 1
+  // Distance to the nearest level in pixels: |level index - nearest integer| over its
+  // screen-space rate of change; the line unlit, as polylines are.
+  float k = u * (u_contour_levels + 1.0);
+  float nearest = clamp(floor(k + 0.5), 1.0, u_contour_levels);
+  float pixels = abs(k - nearest) / max(fwidth(k), 1e-30);
+  float line = clamp(0.5 * u_contour_width + 0.5 - pixels, 0.0, 1.0) * u_contour_color.a;
+  lit = mix(lit, u_contour_color.rgb, line);
+#endif
   frag_color = vec4(lit, u_color.a * coverage);
+#endif
 }

@@ -10,3 +10,4 @@ riemlab_add_test(figures_bimanual_test test_bimanual_figures.cpp LIBS riemlab_fi
                  LABELS figures bimanual)
 riemlab_add_test(figures_label_test test_label_layout.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_defects_test test_figure_defects.cpp LIBS riemlab_figures LABELS figures)
+riemlab_add_test(figures_writer_queue_test test_figure_writer_queue.cpp LIBS riemlab_figures LABELS figures)
