@@ -2,7 +2,6 @@
 # Header-only templates for the math (products of manifolds are composed at compile time), plus a
 # small compiled part for I/O (JSON, CSV), the vectorised S^2 batch kernels and the thread pool
 # of the batch functions.
-find_package(Threads REQUIRED)
 add_library(riemlab_engine STATIC
   io/csv.cpp
   io/json_files.cpp
@@ -15,11 +14,19 @@ add_library(riemlab_engine STATIC
 )
 target_include_directories(riemlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen Threads::Threads PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_engine engine)
+# The I/O code needs neither Eigen nor the engine's templates; with them precompiled, GCC 12 warns
+# falsely (-Warray-bounds) about the std::string operations inlined into json_parse.cpp.
+set_source_files_properties(io/csv.cpp io/json_files.cpp io/json_parse.cpp io/json_value.cpp
+  io/json_write.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # The S^2 kernels must be branch-free for GCC to vectorise them (without -fno-math-errno std::sqrt
 # keeps a branch to the errno-setting library call; without -fno-trapping-math a division selected
 # by a condition stays behind a branch), and must not fuse multiply-adds (their AVX-512 build could,
 # and the results would no longer be bit for bit the per-point maps'). None of the three flags
 # changes a computed value: no reassociation, no fast-math.
+# (Their flags differ from the precompiled headers', which GCC would then refuse with a warning.)
 set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
+  SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
+add_subdirectory(instantiations)

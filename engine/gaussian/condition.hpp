@@ -97,59 +97,66 @@ class Conditioner {
   // The conditional N(x_O | x_I); `initial` starts the iteration elsewhere than mu_O (the
   // teaching mode steps through it one iteration at a time).
   Estimate<Output> operator()(const typename Input::Point& x_in,
-                              const std::optional<typename Output::Point>& initial = {}) const {
-    using OutMatrix = typename Output::Matrix;
-    using OutTangent = typename Output::Tangent;
-    constexpr std::string_view op = "condition";
-    Input::check_point(x_in, "condition: input x_I");
-
-    typename P::Point x = joint_.mean();
-    Inputs::put_point(x, Input::project(x_in));
-    if (initial) {
-      Output::check_point(*initial, "condition: initial output estimate");
-      Outputs::put_point(x, Output::project(*initial));
-    }
-
-    // Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18). Without transport the output
-    // blocks of R are the identity (Lambda used as is for the output), while the input deviation
-    // is still measured at mu_I, as the reference does: Lambda_OI R_I^T Log_xI(mu_I) =
-    // -Lambda_OI Log_muI(x_I). For a Euclidean input (Fig. 9) R_I = I: this is plain Lambda.
-    auto precision_at = [&](const typename P::Point& at) {
-      typename P::Matrix r = P::transport(joint_.mean(), at);
-      if (!options_.parallel_transport)
-        for (const int k : Outputs::tangent) {
-          r.row(k).setZero();
-          r.col(k).setZero();
-          r(k, k) = 1.0;
-        }
-      return typename P::Matrix(r * joint_.precision() * r.transpose());
-    };
-
-    ConvergenceReport report;
-    for (;;) {
-      const typename P::Tangent eps = P::log(x, joint_.mean());
-      const typename P::Matrix lambda = precision_at(x);
-      const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(lambda);
-      const auto lambda_oi = detail::take_block<P, Outputs, Inputs>(lambda);
-      const OutTangent delta =
-          Outputs::take_tangent(eps) +
-          lambda_oo.llt().solve(lambda_oi * Inputs::take_tangent(eps));
-      typename P::Tangent step = P::Tangent::Zero();
-      for (std::size_t k = 0; k < Outputs::tangent.size(); ++k) step[Outputs::tangent[k]] = delta[k];
-      x = P::exp(x, step);  // moves the output factors only: Exp_g(0) = g on every factor
-      if (detail::record_step(report, delta.norm(), options_.gauss_newton, op)) break;
-    }
-    detail::finish(report, options_.gauss_newton, op);
-    const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(precision_at(x));
-    const OutMatrix sigma = lambda_oo.llt().solve(OutMatrix::Identity());
-    return {Gaussian<Output>(Outputs::take_point(x), 0.5 * (sigma + sigma.transpose())),
-            std::move(report)};
-  }
+                              const std::optional<typename Output::Point>& initial = {}) const;
 
  private:
   Gaussian<P> joint_;
   ConditionOptions options_;
 };
+
+// Outside the class, so that it is not inline: for the products declared in
+// engine/instantiations/condition_extern.hpp it is compiled once, there.
+template <class P, std::size_t... In>
+auto Conditioner<P, In...>::operator()(const typename Input::Point& x_in,
+                                       const std::optional<typename Output::Point>& initial) const
+    -> Estimate<Output> {
+  using OutMatrix = typename Output::Matrix;
+  using OutTangent = typename Output::Tangent;
+  constexpr std::string_view op = "condition";
+  Input::check_point(x_in, "condition: input x_I");
+
+  typename P::Point x = joint_.mean();
+  Inputs::put_point(x, Input::project(x_in));
+  if (initial) {
+    Output::check_point(*initial, "condition: initial output estimate");
+    Outputs::put_point(x, Output::project(*initial));
+  }
+
+  // Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18). Without transport the output
+  // blocks of R are the identity (Lambda used as is for the output), while the input deviation
+  // is still measured at mu_I, as the reference does: Lambda_OI R_I^T Log_xI(mu_I) =
+  // -Lambda_OI Log_muI(x_I). For a Euclidean input (Fig. 9) R_I = I: this is plain Lambda.
+  auto precision_at = [&](const typename P::Point& at) {
+    typename P::Matrix r = P::transport(joint_.mean(), at);
+    if (!options_.parallel_transport)
+      for (const int k : Outputs::tangent) {
+        r.row(k).setZero();
+        r.col(k).setZero();
+        r(k, k) = 1.0;
+      }
+    return typename P::Matrix(r * joint_.precision() * r.transpose());
+  };
+
+  ConvergenceReport report;
+  for (;;) {
+    const typename P::Tangent eps = P::log(x, joint_.mean());
+    const typename P::Matrix lambda = precision_at(x);
+    const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(lambda);
+    const auto lambda_oi = detail::take_block<P, Outputs, Inputs>(lambda);
+    const OutTangent delta =
+        Outputs::take_tangent(eps) +
+        lambda_oo.llt().solve(lambda_oi * Inputs::take_tangent(eps));
+    typename P::Tangent step = P::Tangent::Zero();
+    for (std::size_t k = 0; k < Outputs::tangent.size(); ++k) step[Outputs::tangent[k]] = delta[k];
+    x = P::exp(x, step);  // moves the output factors only: Exp_g(0) = g on every factor
+    if (detail::record_step(report, delta.norm(), options_.gauss_newton, op)) break;
+  }
+  detail::finish(report, options_.gauss_newton, op);
+  const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(precision_at(x));
+  const OutMatrix sigma = lambda_oo.llt().solve(OutMatrix::Identity());
+  return {Gaussian<Output>(Outputs::take_point(x), 0.5 * (sigma + sigma.transpose())),
+          std::move(report)};
+}
 
 // N(x_O | x_I) for the input factors In... of the joint Gaussian's product manifold.
 template <std::size_t... In, class P>
@@ -160,3 +167,5 @@ auto condition(const Gaussian<P>& joint,
 }
 
 }  // namespace riemlab
+
+#include "engine/instantiations/condition_extern.hpp"

@@ -54,15 +54,7 @@ class Gaussian {
 
   // Validates both: the mean must be on the manifold (it is then projected exactly onto it), the
   // covariance symmetric positive definite. Throws DomainError or CovarianceError.
-  Gaussian(const Point& mean, const Matrix& covariance)
-      : mean_(validated_mean(mean)),
-        at_mean_(mean_),
-        covariance_(checked_covariance(covariance, context())),
-        cholesky_(covariance_) {
-    precision_ = cholesky_.solve(Matrix::Identity());
-    const double log_det = 2.0 * cholesky_.matrixL().toDenseMatrix().diagonal().array().log().sum();
-    log_normalizer_ = -0.5 * (kDim * std::log(2.0 * std::numbers::pi) + log_det);
-  }
+  Gaussian(const Point& mean, const Matrix& covariance);
 
   const Point& mean() const { return mean_; }
   const Matrix& covariance() const { return covariance_; }
@@ -117,4 +109,20 @@ class Gaussian {
   double log_normalizer_ = 0.0;
 };
 
+// Outside the class, so that it is not inline: for the manifolds declared in
+// engine/instantiations/gaussian_extern.hpp it is compiled once, there, not in every
+// translation unit that makes a Gaussian.
+template <Manifold M>
+Gaussian<M>::Gaussian(const Point& mean, const Matrix& covariance)
+    : mean_(validated_mean(mean)),
+      at_mean_(mean_),
+      covariance_(checked_covariance(covariance, context())),
+      cholesky_(covariance_) {
+  precision_ = cholesky_.solve(Matrix::Identity());
+  const double log_det = 2.0 * cholesky_.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  log_normalizer_ = -0.5 * (kDim * std::log(2.0 * std::numbers::pi) + log_det);
+}
+
 }  // namespace riemlab
+
+#include "engine/instantiations/gaussian_extern.hpp"

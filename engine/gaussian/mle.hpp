@@ -175,3 +175,5 @@ Estimate<M> mle(const std::vector<typename M::Point>& points,
 }
 
 }  // namespace riemlab
+
+#include "engine/instantiations/mle_extern.hpp"

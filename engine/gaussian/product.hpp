@@ -88,3 +88,5 @@ Estimate<M> product(const std::vector<Gaussian<M>>& factors,
 }
 
 }  // namespace riemlab
+
+#include "engine/instantiations/product_extern.hpp"

@@ -224,3 +224,5 @@ EmFit<M> fit_em(const std::vector<typename M::Point>& data, const Gmm<M>& initia
 }
 
 }  // namespace riemlab
+
+#include "engine/instantiations/em_extern.hpp"

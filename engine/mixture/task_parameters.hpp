@@ -28,15 +28,7 @@ class TaskParameters {
 
   // Throws DomainError if b is not on the manifold, DataError if A is not finite or not
   // invertible (the local <-> global map must be one to one).
-  TaskParameters(const Matrix& a, const Point& b) : a_(a), b_(checked_origin(b)) {
-    if (!a.allFinite())
-      throw DataError("TaskParameters on " + M::name() + ": A " + format(a) + " is not finite");
-    Eigen::FullPivLU<Matrix> lu(a);
-    if (!lu.isInvertible())
-      throw DataError("TaskParameters on " + M::name() + ": A " + format(a) +
-                      " is not invertible");
-    a_inverse_ = lu.solve(Matrix::Identity());
-  }
+  TaskParameters(const Matrix& a, const Point& b);
 
   // The frame at b with A = I.
   static TaskParameters translation(const Point& b) { return TaskParameters(Matrix::Identity(), b); }
@@ -82,4 +74,19 @@ class TaskParameters {
   Matrix a_inverse_;
 };
 
+// Outside the class, so that it is not inline: for the manifolds declared in
+// engine/instantiations/task_parameters_extern.hpp it is compiled once, there.
+template <Manifold M>
+TaskParameters<M>::TaskParameters(const Matrix& a, const Point& b) : a_(a), b_(checked_origin(b)) {
+  if (!a.allFinite())
+    throw DataError("TaskParameters on " + M::name() + ": A " + format(a) + " is not finite");
+  Eigen::FullPivLU<Matrix> lu(a);
+  if (!lu.isInvertible())
+    throw DataError("TaskParameters on " + M::name() + ": A " + format(a) +
+                    " is not invertible");
+  a_inverse_ = lu.solve(Matrix::Identity());
+}
+
 }  // namespace riemlab
+
+#include "engine/instantiations/task_parameters_extern.hpp"

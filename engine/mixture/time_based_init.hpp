@@ -101,3 +101,5 @@ Gmm<P> init_time_based(std::span<const typename P::Point> data, int k,
 }
 
 }  // namespace riemlab
+
+#include "engine/instantiations/time_based_init_extern.hpp"

@@ -61,22 +61,7 @@ class TpGmm {
 
   // Steps 1-3 at every input.
   Reproduction reproduce(std::span<const TaskParameters<P>> frames,
-                         std::span<const InputPoint> inputs) const {
-    if (inputs.empty()) throw DataError("TpGmm::reproduce: no inputs");
-    Reproduction out{global_models(frames), {}, {}};
-    for (const Gmm<P>& g : out.global_models)
-      out.frame_gmr.push_back(Regression(g, options_.gmr)(inputs));
-    std::vector<Gaussian<Output>> factors;
-    factors.reserve(frames.size());
-    ProductOptions<Output> product_options{options_.product, options_.product_parallel_transport, {}};
-    out.product.reserve(inputs.size());
-    for (std::size_t s = 0; s < inputs.size(); ++s) {
-      factors.clear();
-      for (std::size_t j = 0; j < frames.size(); ++j) factors.push_back(out.frame_gmr[j][s].gaussian);
-      out.product.push_back(product<Output>(std::span<const Gaussian<Output>>(factors), product_options));
-    }
-    return out;
-  }
+                         std::span<const InputPoint> inputs) const;
   Reproduction reproduce(const std::vector<TaskParameters<P>>& frames,
                          const std::vector<InputPoint>& inputs) const {
     return reproduce(std::span<const TaskParameters<P>>(frames), std::span<const InputPoint>(inputs));
@@ -87,4 +72,27 @@ class TpGmm {
   TpGmmOptions options_;
 };
 
+// Outside the class, so that it is not inline: for the products declared in
+// engine/instantiations/tpgmm_extern.hpp it is compiled once, there.
+template <class P, std::size_t... In>
+auto TpGmm<P, In...>::reproduce(std::span<const TaskParameters<P>> frames,
+                                std::span<const InputPoint> inputs) const -> Reproduction {
+  if (inputs.empty()) throw DataError("TpGmm::reproduce: no inputs");
+  Reproduction out{global_models(frames), {}, {}};
+  for (const Gmm<P>& g : out.global_models)
+    out.frame_gmr.push_back(Regression(g, options_.gmr)(inputs));
+  std::vector<Gaussian<Output>> factors;
+  factors.reserve(frames.size());
+  ProductOptions<Output> product_options{options_.product, options_.product_parallel_transport, {}};
+  out.product.reserve(inputs.size());
+  for (std::size_t s = 0; s < inputs.size(); ++s) {
+    factors.clear();
+    for (std::size_t j = 0; j < frames.size(); ++j) factors.push_back(out.frame_gmr[j][s].gaussian);
+    out.product.push_back(product<Output>(std::span<const Gaussian<Output>>(factors), product_options));
+  }
+  return out;
+}
+
 }  // namespace riemlab
+
+#include "engine/instantiations/tpgmm_extern.hpp"

@@ -1,0 +1,14 @@
+// Extern declarations of the conditioning of a Gaussian (gaussian/condition.hpp, eqs. 16-18)
+// for the manifolds of manifolds.hpp, compiled once in condition.cpp beside this file.
+// Included at the end of engine/gaussian/condition.hpp.
+#pragma once
+
+#include "engine/gaussian/condition.hpp"
+#include "engine/instantiations/manifolds.hpp"
+
+namespace riemlab {
+
+extern template class Conditioner<instantiated::R1xS2, 0>;
+extern template class Conditioner<instantiated::Bimanual, 0, 1, 2>;
+
+}  // namespace riemlab

@@ -1,0 +1,22 @@
+// Extern declarations of the product of Gaussians (gaussian/product.hpp, eqs. 12-15)
+// for the manifolds of manifolds.hpp, compiled once in product.cpp beside this file.
+// Included at the end of engine/gaussian/product.hpp.
+#pragma once
+
+#include "engine/gaussian/product.hpp"
+#include "engine/instantiations/manifolds.hpp"
+
+namespace riemlab {
+
+extern template Estimate<S2> product<S2>(std::span<const Gaussian<S2>>, const ProductOptions<S2>&);
+extern template Estimate<S2> product<S2>(
+    const std::vector<Gaussian<S2>>&, const ProductOptions<S2>&);
+extern template Estimate<S3> product<S3>(std::span<const Gaussian<S3>>, const ProductOptions<S3>&);
+extern template Estimate<S3> product<S3>(
+    const std::vector<Gaussian<S3>>&, const ProductOptions<S3>&);
+extern template Estimate<instantiated::R1xS2> product<instantiated::R1xS2>(
+    std::span<const Gaussian<instantiated::R1xS2>>, const ProductOptions<instantiated::R1xS2>&);
+extern template Estimate<instantiated::R1xS2> product<instantiated::R1xS2>(
+    const std::vector<Gaussian<instantiated::R1xS2>>&, const ProductOptions<instantiated::R1xS2>&);
+
+}  // namespace riemlab
