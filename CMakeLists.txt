@@ -15,6 +15,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RIEMLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIEMLAB_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RIEMLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(RIEMLAB_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache, when installed and no other launcher is given. With precompiled headers it needs the
+# sloppiness pch_defines,time_macros (else every translation unit using a PCH misses the cache)
+# and -fpch-preprocess; both are set here, also for -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
+if(RIEMLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(RIEMLAB_CCACHE_PROGRAM ccache)
+  if(RIEMLAB_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${RIEMLAB_CCACHE_PROGRAM})
+  endif()
+endif()
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "(^|/)ccache$")
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CMAKE_CXX_COMPILER_LAUNCHER})
+  add_compile_options(-fpch-preprocess)
+  message(STATUS "riemlab: compiling through ccache")
+endif()
 
 # Warnings for the project's own code only (third-party headers are included as SYSTEM).
 add_library(riemlab_warnings INTERFACE)
@@ -27,6 +44,8 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+include(cmake/precompiled_headers.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(render)

@@ -12,6 +12,7 @@ add_executable(riemlab
   cmd_bimanual_data.cpp
 )
 target_link_libraries(riemlab PRIVATE riemlab_engine riemlab_warnings)
+riemlab_use_pch(riemlab engine)
 target_link_libraries(riemlab PRIVATE riemlab_figures)
 target_link_libraries(riemlab PRIVATE riemlab_gui)
 if(TARGET riemlab_render)

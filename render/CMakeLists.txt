@@ -58,6 +58,7 @@ target_link_libraries(riemlab_render
   PUBLIC Eigen3::Eigen riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI PkgConfig::OSMESA
          PkgConfig::STB
   PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_render eigen)
 
 # The window provider, separate so that offscreen binaries never link GLFW.
 add_library(riemlab_render_window STATIC glfw_window.cpp)

@@ -19,12 +19,20 @@ target_compile_definitions(riemlab_test_support PUBLIC
   RIEMLAB_REFERENCE_DIR="${RIEMLAB_REFERENCE_DIR}"
   RIEMLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One precompiled header for every test binary: the engine's (cmake/precompiled_headers.cmake)
+# and Catch2.
+set(riemlab_pch_tests_list ${riemlab_pch_engine_list} <catch2/catch.hpp>)
+if(RIEMLAB_PCH)
+  riemlab_add_pch(tests Eigen3::Eigen Threads::Threads Catch2::Catch2)
+endif()
+
 # riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]): a
 # Catch2 binary whose test cases each become a ctest test, run with ENVIRONMENT if given.
 function(riemlab_add_test name)
   cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE riemlab_test_support Catch2::Catch2WithMain riemlab_warnings ${ARG_LIBS})
+  riemlab_use_pch(${name} tests)
   set(properties "")
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")

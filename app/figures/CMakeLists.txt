@@ -24,3 +24,4 @@ target_include_directories(riemlab_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(riemlab_figures PRIVATE
   RIEMLAB_FIGURE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets/figures")
 target_link_libraries(riemlab_figures PUBLIC riemlab_engine riemlab_render riemlab_scenes PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_figures engine)

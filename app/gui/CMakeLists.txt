@@ -28,3 +28,4 @@ target_compile_definitions(riemlab_gui PRIVATE RIEMLAB_ASSETS_DIR="${PROJECT_SOU
 target_link_libraries(riemlab_gui
   PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_scenes
   PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_gui engine)

@@ -8,3 +8,4 @@ add_library(riemlab_scenes STATIC
   sphere_field.cpp
 )
 target_link_libraries(riemlab_scenes PUBLIC riemlab_engine riemlab_render PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_scenes engine)
