@@ -1,6 +1,6 @@
 # riemlab: the two commands of the README's quick start, and a few more.
-#   make run       install what is missing, build, regenerate the figures (the main job)
-#   make test      install what is missing, build, run the whole test suite (ctest)
+#   make run       install what is missing, build the riemlab program, regenerate the figures
+#   make test      install what is missing, build everything, run the whole test suite (ctest)
 #   make bench     build and run the benchmarks (Google Benchmark)
 #   make sanitize  build with ASan + UBSan in build-asan/ and run the whole test suite there
 #   make bless     re-bless the golden images after an intended change of the figures
@@ -20,7 +20,9 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# The figures need only the riemlab program (and the libraries it links), not the tests.
+run: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target riemlab
 	./$(BUILD)/app/riemlab figures --out figures
 	@echo "The paper's figures are in $(CURDIR)/figures/ (NAME.png, with NAME.json holding the numbers each one shows)."
 

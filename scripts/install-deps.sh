@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config     # toolchain
+  ccache time                          # compiler cache (used when installed), build-times.sh
   libeigen3-dev                        # engine
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   catch2 libbenchmark-dev              # tests, benchmarks
