@@ -252,12 +252,12 @@ int run_figures(Args args) {
   // 2. Build (on the builder's thread), draw (here) and encode (on the writer's workers); no file
   //    is written until every figure has been built and drawn.
   FigureBuilder builder(chosen, scenes);
+  std::vector<figures::Figure> convergence;  // outlives the writer, whose jobs refer to it
   std::promise<void> may_write;
   figures::FigureWriterQueue writer(o.out, kFiguresEncoding, may_write.get_future().share(),
                                     [&](const fs::path& written) {
                                       if (!o.quiet) std::printf("wrote %s (+ .json%s)\n", written.c_str(), o.svg ? ", .svg" : "");
                                     });
-  std::vector<figures::Figure> convergence;  // kept alive for the writer (it holds a reference)
   std::vector<std::pair<std::string, std::string>> svgs;
   std::size_t count = 0;
   try {

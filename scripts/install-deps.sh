@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config     # toolchain
+  ccache time                          # compiler cache (used when installed), build-times.sh
   libeigen3-dev nlohmann-json3-dev     # engine (nlohmann-json: the JSON reader and writer)
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   libpng-dev                           # PNG encoding (render/png_encoder.cpp)

@@ -26,3 +26,4 @@ target_include_directories(riemlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_gui
   PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_scenes
   PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_gui engine)
