@@ -165,10 +165,14 @@ struct SelectFactors;
 
 template <class P, std::size_t... I>
 struct SelectFactors<P, std::index_sequence<I...>> {
-  // One factor stands for itself (the output of R1 x S2 given time is S2, not Product<S2>).
-  using type = std::conditional_t<sizeof...(I) == 1,
-                                  typename P::template Factor<(I + ... + 0)>,
-                                  Product<typename P::template Factor<I>...>>;
+  using type = Product<typename P::template Factor<I>...>;
+};
+// One factor stands for itself (the output of R1 x S2 given time is S2, not Product<S2>). A
+// specialisation: std::conditional_t on Factor<(I + ...)> named a factor whose index is the sum
+// of the indices, out of range (a compile error) for e.g. factors {2, 3} of a product of four.
+template <class P, std::size_t I>
+struct SelectFactors<P, std::index_sequence<I>> {
+  using type = typename P::template Factor<I>;
 };
 
 template <std::size_t N, std::size_t... In>
