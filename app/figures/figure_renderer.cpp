@@ -83,6 +83,16 @@ render::Image FigureRenderer::draw(const Figure& figure, int width, int height) 
   return picture;
 }
 
+render::Image FigureRenderer::draw_scene(const render::Scene& scene, int width, int height) {
+  if (width < 1 || height < 1)
+    throw std::invalid_argument("scene size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " must be positive");
+  render::OffscreenTarget& t = target(width, height, render::TargetFormat::rgba8);
+  t.bind();
+  renderer_.draw(scene, scene.camera, {width, height});
+  return t.read_rgba();
+}
+
 render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel, int width,
                                                 int height) {
   const int count = static_cast<int>(figure.panels.size());

@@ -41,6 +41,10 @@ class FigureRenderer {
   // The whole figure, width x height (each at least 16 pixels).
   render::Image draw(const Figure& figure, int width, int height);
 
+  // One scene drawn as it is (no scaling), width x height: the pixels `riemlab render` writes
+  // for a scene file (the Python module's riemlab.render).
+  render::Image draw_scene(const render::Scene& scene, int width, int height);
+
   // The raw heatmap values of one panel under each pixel of that panel's viewport (NaN off the
   // sphere), for tests of what the colours mean.
   render::FloatImage field_values(const Figure& figure, int panel, int width, int height);
