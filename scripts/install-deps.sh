@@ -9,6 +9,7 @@ packages=(
   libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
   catch2 libbenchmark-dev              # tests, benchmarks
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
 )
 
 missing=()

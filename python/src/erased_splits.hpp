@@ -1,0 +1,219 @@
+// The splits part of GaussianImpl<M> and GmmImpl<M> (erased_impl.hpp): marginals, conditioning
+// (16-18) and GMR (19-25) for the splits of a product into input and output factors.
+//
+// A split is a set of input factors, some but not all, given as a bit mask. It is supported when
+// its input and its output sub-products are supported manifolds themselves (kSupported, from the
+// list in python/CMakeLists.txt), since the module returns Gaussians on them; a marginal is
+// supported when its sub-product is. The tables below hold one function per mask, nullptr for
+// those that are not supported. RIEMLAB_PYTHON_SPLITS(M) instantiates the part.
+#pragma once
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/gaussian/condition.hpp"
+#include "engine/mixture/gmr.hpp"
+#include "python/src/erased_impl.hpp"
+
+namespace riemlab::python::erased {
+
+// The set bits of Mask (below K) as an index sequence: the factors a split takes.
+template <unsigned Mask, std::size_t K>
+constexpr auto bits_of() {
+  std::array<std::size_t, std::popcount(Mask)> out{};
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < K; ++i)
+    if ((Mask >> i) & 1u) out[n++] = i;
+  return out;
+}
+template <auto Array, class Seq = std::make_index_sequence<Array.size()>>
+struct ToSequence;
+template <auto Array, std::size_t... J>
+struct ToSequence<Array, std::index_sequence<J...>> {
+  using type = std::index_sequence<Array[J]...>;
+};
+template <class P, unsigned Mask>
+using FactorsOf = typename ToSequence<bits_of<Mask, P::kFactors>()>::type;
+
+// GMR prepared once from a GMM on P with the factors In... as input.
+template <class P, std::size_t... In>
+class GmrImpl final : public GmrBase {
+  using Regression = Gmr<P, In...>;
+  using Input = typename Regression::Input;
+  using Output = typename Regression::Output;
+
+ public:
+  GmrImpl(const Gmm<P>& gmm, const GmrOptions& options) : gmr_(gmm, options) {}
+  const ManifoldApi& input() const override { return manifold_api<Input>(); }
+  const ManifoldApi& output() const override { return manifold_api<Output>(); }
+
+  // The engine's batch call is a loop of single calls (gmr.hpp); this one names the failing row.
+  std::vector<GmrAnswer> predict(Rows inputs) const override {
+    const auto x = rows_as<typename Input::Point>(inputs);
+    const ManifoldApi& output_api = manifold_api<Output>();
+    std::vector<GmrAnswer> out;
+    out.reserve(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      GmrResult<Output> r = indexed("GMR", "input", i, [&] { return gmr_(x[i]); });
+      out.push_back({output_api.adopt(&r.gaussian), std::move(r.responsibilities),
+                     std::move(r.mean_report)});
+    }
+    return out;
+  }
+
+ private:
+  Regression gmr_;
+};
+
+// Conditioning and GMR with the factors In... of P as input.
+template <class P, std::size_t... In>
+struct SplitOps {
+  using Conditional = Conditioner<P, In...>;
+  using Input = typename Conditional::Input;
+  using Output = typename Conditional::Output;
+  static constexpr bool kSupported = python::kSupported<Input> && python::kSupported<Output>;
+
+  static std::vector<Estimated> condition(const Gaussian<P>& joint, Rows inputs,
+                                          const ConditionOptions& options) {
+    const Conditional conditioner(joint, options);
+    const auto x = rows_as<typename Input::Point>(inputs);
+    const ManifoldApi& output_api = manifold_api<Output>();
+    std::vector<Estimated> out;
+    out.reserve(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Estimate<Output> e = indexed("condition", "input", i, [&] { return conditioner(x[i]); });
+      out.push_back({output_api.adopt(&e.gaussian), std::move(e.report)});
+    }
+    return out;
+  }
+  static GmrPtr gmr(const Gmm<P>& gmm, const GmrOptions& options) {
+    return std::make_shared<const GmrImpl<P, In...>>(gmm, options);
+  }
+};
+
+template <class P, std::size_t... Fs>
+struct MarginalOps {
+  using Sub = SubProduct<P, Fs...>;
+  static constexpr bool kSupported = python::kSupported<Sub>;
+  static GaussianPtr marginal(const Gaussian<P>& joint) {
+    const Gaussian<Sub> m = riemlab::marginal<Fs...>(joint);
+    return manifold_api<Sub>().adopt(&m);
+  }
+};
+
+template <class P, class Seq>
+struct SplitOpsOf;
+template <class P, std::size_t... In>
+struct SplitOpsOf<P, std::index_sequence<In...>> {
+  using type = SplitOps<P, In...>;
+};
+template <class P, class Seq>
+struct MarginalOpsOf;
+template <class P, std::size_t... Fs>
+struct MarginalOpsOf<P, std::index_sequence<Fs...>> {
+  using type = MarginalOps<P, Fs...>;
+};
+
+// Tables indexed by mask - 1: splits for masks 1 .. 2^K - 2 (some but not all factors),
+// marginals for 1 .. 2^K - 1; nullptr where not supported.
+template <class P>
+struct Splits {
+  static constexpr unsigned kAll = (1u << P::kFactors) - 1;
+  using ConditionFn = std::vector<Estimated> (*)(const Gaussian<P>&, Rows, const ConditionOptions&);
+  using GmrFn = GmrPtr (*)(const Gmm<P>&, const GmrOptions&);
+  using MarginalFn = GaussianPtr (*)(const Gaussian<P>&);
+
+  template <class Ops>
+  static constexpr ConditionFn condition_of() {
+    if constexpr (Ops::kSupported) return &Ops::condition;
+    else return nullptr;
+  }
+  template <class Ops>
+  static constexpr GmrFn gmr_of() {
+    if constexpr (Ops::kSupported) return &Ops::gmr;
+    else return nullptr;
+  }
+  template <class Ops>
+  static constexpr MarginalFn marginal_of() {
+    if constexpr (Ops::kSupported) return &Ops::marginal;
+    else return nullptr;
+  }
+  template <unsigned... M>
+  static constexpr std::array<ConditionFn, sizeof...(M)> conditions(std::integer_sequence<unsigned, M...>) {
+    return {condition_of<typename SplitOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
+  }
+  template <unsigned... M>
+  static constexpr std::array<GmrFn, sizeof...(M)> gmrs(std::integer_sequence<unsigned, M...>) {
+    return {gmr_of<typename SplitOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
+  }
+  template <unsigned... M>
+  static constexpr std::array<MarginalFn, sizeof...(M)> marginals(std::integer_sequence<unsigned, M...>) {
+    return {marginal_of<typename MarginalOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
+  }
+
+  [[noreturn]] static void unsupported(unsigned mask, const char* operation, const char* what) {
+    throw DimensionError(std::string(operation) + ": the " + what + " of the factors with mask " +
+                         std::to_string(mask) + " of " + P::name() + " is not supported");
+  }
+  static std::vector<Estimated> condition(const Gaussian<P>& g, unsigned mask, Rows inputs,
+                                          const ConditionOptions& options) {
+    static constexpr auto table = conditions(std::make_integer_sequence<unsigned, kAll - 1>{});
+    if (mask == 0 || mask >= kAll || !table[mask - 1]) unsupported(mask, "condition", "split");
+    return table[mask - 1](g, inputs, options);
+  }
+  static GmrPtr gmr(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options) {
+    static constexpr auto table = gmrs(std::make_integer_sequence<unsigned, kAll - 1>{});
+    if (mask == 0 || mask >= kAll || !table[mask - 1]) unsupported(mask, "GMR", "split");
+    return table[mask - 1](gmm, options);
+  }
+  static GaussianPtr marginal(const Gaussian<P>& g, unsigned mask) {
+    static constexpr auto table = marginals(std::make_integer_sequence<unsigned, kAll>{});
+    if (mask == 0 || mask > kAll || !table[mask - 1]) unsupported(mask, "marginal", "sub-product");
+    return table[mask - 1](g);
+  }
+};
+
+template <Manifold M>
+GaussianPtr GaussianImpl<M>::marginal(unsigned mask) const {
+  if constexpr (factor_count<M>() > 1) {
+    return Splits<M>::marginal(g_, mask);
+  } else {
+    if (mask != 1) throw DimensionError("marginal: " + M::name() + " has one factor (0)");
+    return adopt(g_);
+  }
+}
+template <Manifold M>
+std::vector<Estimated> GaussianImpl<M>::condition(unsigned mask, Rows inputs,
+                                                  const ConditionOptions& options) const {
+  if constexpr (factor_count<M>() > 1) {
+    return Splits<M>::condition(g_, mask, inputs, options);
+  } else {
+    (void)mask, (void)inputs, (void)options;
+    throw DimensionError("condition: " + M::name() + " is not a product of manifolds, so it has "
+                         "no input and output factors to condition on");
+  }
+}
+template <Manifold M>
+GmrPtr GmmImpl<M>::gmr(unsigned mask, const GmrOptions& options) const {
+  if constexpr (factor_count<M>() > 1) {
+    return Splits<M>::gmr(g_, mask, options);
+  } else {
+    (void)mask, (void)options;
+    throw DimensionError("GMR: " + M::name() + " is not a product of manifolds, so it has no "
+                         "input and output factors to regress between");
+  }
+}
+
+}  // namespace riemlab::python::erased
+
+// Instantiates the splits part for one manifold.
+#define RIEMLAB_PYTHON_SPLITS(...)                                                                 \
+  template riemlab::python::GaussianPtr riemlab::python::erased::GaussianImpl<__VA_ARGS__>::marginal( \
+      unsigned) const;                                                                             \
+  template std::vector<riemlab::python::Estimated>                                                 \
+  riemlab::python::erased::GaussianImpl<__VA_ARGS__>::condition(unsigned, riemlab::python::Rows,   \
+                                                                const riemlab::ConditionOptions&) const; \
+  template riemlab::python::GmrPtr riemlab::python::erased::GmmImpl<__VA_ARGS__>::gmr(               \
+      unsigned, const riemlab::GmrOptions&) const;
