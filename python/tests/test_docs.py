@@ -1,0 +1,28 @@
+"""The walk-throughs of docs/python.md run as written (every ```python block, in order)."""
+import re
+
+import pytest
+
+from conftest import SOURCE
+
+BLOCKS = re.findall(r"```python\n(.*?)```", (SOURCE / "docs/python.md").read_text(), re.S)
+
+
+def test_there_are_walk_throughs():
+    assert len(BLOCKS) >= 2
+
+
+@pytest.mark.parametrize("index", range(len(BLOCKS)))
+def test_walk_through_runs(index, capsys):
+    namespace = {}
+    exec(compile(BLOCKS[index], f"docs/python.md block {index}", "exec"), namespace)
+    printed = capsys.readouterr().out
+    assert printed
+    if "toy" in namespace:  # Fig. 5: the reproduction equals the C++ example's to rounding
+        difference = float(printed.rsplit("apart from the C++ toy example:", 1)[1].split()[0])
+        assert difference < 1e-12
+    if "with_transport" in namespace:  # Fig. 9: on the geodesic with transport, off it without
+        lines = dict(line.split(":", 1) for line in printed.splitlines() if ":" in line)
+        assert float(lines["off the geodesic, with transport"]) < 1e-12
+        assert float(lines["off the geodesic, without transport"]) > 1e-3
+        assert float(lines["apart from the closed form"]) < 1e-12
