@@ -291,10 +291,13 @@ single g): the transported vectors R v, (N, dim) or (dim,). Covariances move as 
              return s.api ? repr_of(*s.api) : "riemlab.manifold('" + s.key + "') (not supported)";
            })
       .def("__str__", [](const PyManifold& s) { return s.name(); })
-      .def("__reduce__", [](const PyManifold& s) {
-        return py::make_tuple(py::module_::import("riemlab").attr("manifold"),
-                              py::make_tuple(s.get().key()));
-      });
+      // Pickled by its key (a supported manifold only: get() raises the listing error otherwise).
+      .def(py::pickle([](const PyManifold& s) { return py::make_tuple(s.get().key()); },
+                      [](const py::tuple& state) {
+                        if (state.size() != 1)
+                          throw py::value_error("riemlab.Manifold: pickled state must be (key,)");
+                        return manifold_named(state[0].cast<std::string>());
+                      }));
 
   m.def("manifold", &manifold_named, "name"_a,
         R"doc(The manifold of that name: "R3", "S2", "S3", or a product as the paper writes it, "R1xS2", "R3 x S3 x R3 x S3".

@@ -80,7 +80,11 @@ def test_every_manifold_through_every_operation(key):
     g = x[0]
     v = m.log(g, x)
     assert v.shape == (40, m.dim)
-    assert_near(m.exp(g, v), x, 1e-9, f"{key} exp(log)")
+    # Exp_g(Log_g(x)) is x, or on an S3 factor possibly -x (the same rotation: Log_g(q) =
+    # Log_g(-q), footnote 2), so it is compared through the logarithm at x, which is zero for both.
+    assert_near(m.log(x, m.exp(g, v)), np.zeros((40, m.dim)), 1e-9, f"{key} exp(log)")
+    if "S3" not in key:
+        assert_near(m.exp(g, v), x, 1e-9, f"{key} exp(log)")
     assert_near(m.log(g, m.exp(g, 0.3 * v)), 0.3 * v, 1e-9, f"{key} log(exp)")
     assert_near(m.log(x, x), np.zeros((40, m.dim)), 1e-12, f"{key} log at itself")
     r = m.transport(g, x[1])
