@@ -1,4 +1,5 @@
-"""The walk-throughs of docs/python.md run as written (every ```python block, in order)."""
+"""The walk-throughs of docs/python.md run as written (every ```python block, in order), and so
+does the example of the README's Python section."""
 import re
 
 import pytest
@@ -6,6 +7,7 @@ import pytest
 from conftest import SOURCE
 
 BLOCKS = re.findall(r"```python\n(.*?)```", (SOURCE / "docs/python.md").read_text(), re.S)
+README_PYTHON = (SOURCE / "README.md").read_text().split("\n## Python\n", 1)[-1].split("\n## ", 1)[0]
 
 
 def test_there_are_walk_throughs():
@@ -26,3 +28,12 @@ def test_walk_through_runs(index, capsys):
         assert float(lines["off the geodesic, with transport"]) < 1e-12
         assert float(lines["off the geodesic, without transport"]) > 1e-3
         assert float(lines["apart from the closed form"]) < 1e-12
+
+
+def test_the_readme_example_runs(capsys):
+    blocks = re.findall(r"```python\n(.*?)```", README_PYTHON, re.S)
+    assert len(blocks) == 1, "the README's Python section holds one Python example"
+    namespace = {}
+    exec(compile(blocks[0], "README.md, Python", "exec"), namespace)
+    assert capsys.readouterr().out
+    assert namespace["image"].shape == (1024, 1024, 4) and namespace["fit"].report.converged
