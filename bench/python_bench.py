@@ -100,11 +100,14 @@ UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 def cpp_time(bench, name, repetitions, min_time):
     """The median real time (s) of one C++ benchmark."""
-    pattern = "^" + name.replace("/", "\\/") + "$"
-    out = subprocess.run([str(bench), f"--benchmark_filter={pattern}", f"--benchmark_repetitions={repetitions}",
+    # Benchmarks timed with UseRealTime() carry the suffix /real_time.
+    pattern = "^" + name + "(/real_time)?$"
+    run = subprocess.run([str(bench), f"--benchmark_filter={pattern}", f"--benchmark_repetitions={repetitions}",
                           "--benchmark_report_aggregates_only=true", "--benchmark_format=json",
-                          f"--benchmark_min_time={min_time}"], check=True, capture_output=True, text=True).stdout
-    for b in json.loads(out)["benchmarks"]:
+                          f"--benchmark_min_time={min_time}"], capture_output=True, text=True)
+    if run.returncode != 0 or not run.stdout.strip():
+        raise RuntimeError(f"{bench}: benchmark {name}: {run.stderr.strip() or 'no output'}")
+    for b in json.loads(run.stdout)["benchmarks"]:
         if b.get("aggregate_name") == "median":
             return b["real_time"] * UNIT[b["time_unit"]]
     raise RuntimeError(f"{bench}: no median for {name} (is the benchmark there?)")
