@@ -32,8 +32,9 @@ endif()
 # The supported manifolds, in the order riemlab.manifolds() lists them: R^1 ... R^6, S^2, S^3, every
 # product the project uses, and R2xR3 (the output of the project's conditioning of R2xR1xR3 on
 # its R1). Products are written as in the paper, factors R1 ... R6, S2, S3. A marginal or a
-# conditioning is offered when its sub-products are in the list. Every manifold costs 15-30 s of
-# compiler time (README, "Python"): the list is what the project needs, not every product.
+# conditioning is offered when its sub-products are in the list. Every manifold costs 13-60 s of
+# compiler CPU time (docs/python.md, "Supported manifolds"): the list is what the project needs,
+# not every product.
 set(RIEMLAB_PYTHON_MANIFOLDS
   R1 R2 R3 R4 R5 R6 S2 S3
   R1xS2 S2xR1 R1xS3 S2xS2 R1xR2 R3xS3 R2xR3
