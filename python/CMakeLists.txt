@@ -197,9 +197,14 @@ foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
 endforeach()
 
 # The project's static libraries go into a shared object: they must be position independent.
-set_property(TARGET riemlab_engine riemlab_render riemlab_scenes riemlab_figures
-                    riemlab_sphere_mesh riemlab_imgui_gl3
-             PROPERTY POSITION_INDEPENDENT_CODE ON)
+# (Each one that exists: riemlab_files is the engine's file layer where it is a library of its
+# own.)
+foreach(riemlab_library IN ITEMS riemlab_engine riemlab_files riemlab_render riemlab_scenes
+                                 riemlab_figures riemlab_sphere_mesh riemlab_imgui_gl3)
+  if(TARGET ${riemlab_library})
+    set_property(TARGET ${riemlab_library} PROPERTY POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
 
 pybind11_add_module(riemlab_python MODULE NO_EXTRAS
   src/module.cpp
