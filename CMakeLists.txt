@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RIEMLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RIEMLAB_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RIEMLAB_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(RIEMLAB_BUILD_PYTHON "Build the Python module riemlab (pybind11) and its tests" ON)
 option(RIEMLAB_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache, when installed and no other launcher is given. With precompiled headers it needs the
@@ -31,6 +32,14 @@ if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "(^|/)ccache$")
       ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CMAKE_CXX_COMPILER_LAUNCHER})
   add_compile_options(-fpch-preprocess)
   message(STATUS "riemlab: compiling through ccache")
+endif()
+
+# The Python module is a shared library linking the project's static libraries: every translation
+# unit is compiled position independent, with one flag for all (a precompiled header is used only
+# by code compiled with the flags it was built with; -fPIC for libraries and -fPIE for programs
+# would leave half of them without).
+if(RIEMLAB_BUILD_PYTHON)
+  add_compile_options(-fPIC)
 endif()
 
 # Warnings for the project's own code only (third-party headers are included as SYSTEM).
@@ -57,4 +66,7 @@ if(RIEMLAB_BUILD_TESTS)
 endif()
 if(RIEMLAB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(RIEMLAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -46,6 +46,10 @@ class FigureRenderer {
   // panel's labels and colour bar as vectors, the rest of the 3-D panels as an embedded PNG.
   std::string draw_svg(const Figure& figure, int width, int height);
 
+  // One scene drawn as it is (no scaling), width x height: the pixels `riemlab render` writes
+  // for a scene file (the Python module's riemlab.render).
+  render::Image draw_scene(const render::Scene& scene, int width, int height);
+
   // The raw heatmap values of one panel under each pixel of that panel's viewport (NaN off the
   // sphere), for tests of what the colours mean.
   render::FloatImage field_values(const Figure& figure, int panel, int width, int height);
