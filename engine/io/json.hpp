@@ -131,6 +131,21 @@ class Value {
   bool is_root_ = true;
 };
 
+// Sees the member lookups made on one thread: while installed, every find() on that thread (and
+// so operator[], contains() and the *_or readers, which go through it) reports the object looked
+// into and the key, found or not. For readers that must tell which members a builder used, e.g.
+// to reject unknown keys in figure configurations (app/figures/figure_config.cpp).
+class LookupObserver {
+ public:
+  virtual void looked_up(const Value& object, std::string_view key, bool found) = 0;
+
+ protected:
+  ~LookupObserver() = default;
+};
+
+// Installs `observer` for the calling thread (nullptr: none); returns the one it replaces.
+LookupObserver* observe_lookups(LookupObserver* observer);
+
 // Reads and parses a file; ParseError messages use the path as the source name.
 Value parse_file(const std::string& path);
 

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "engine/io/json.hpp"
 #include "engine/io/json_text.hpp"
@@ -112,10 +113,24 @@ const Value::Object& Value::as_object() const { return get<Object>("an object");
 Value::Array& Value::as_array() { return const_cast<Array&>(std::as_const(*this).as_array()); }
 Value::Object& Value::as_object() { return const_cast<Object&>(std::as_const(*this).as_object()); }
 
+namespace {
+thread_local LookupObserver* lookup_observer = nullptr;
+}  // namespace
+
+LookupObserver* observe_lookups(LookupObserver* observer) {
+  return std::exchange(lookup_observer, observer);
+}
+
 const Value* Value::find(std::string_view key) const {
-  for (const auto& [k, v] : as_object())
-    if (k == key) return &v;
-  return nullptr;
+  const Value* found = nullptr;
+  for (const auto& [k, v] : as_object()) {
+    if (k == key) {
+      found = &v;
+      break;
+    }
+  }
+  if (lookup_observer != nullptr) lookup_observer->looked_up(*this, key, found != nullptr);
+  return found;
 }
 
 const Value& Value::operator[](std::string_view key) const {
