@@ -12,30 +12,56 @@ namespace {
 Eigen::Vector2d perpendicular(const Eigen::Vector2d& d) { return {-d.y(), d.x()}; }
 
 // Splits a polyline into dashes by world arc length: on for `dash`, off for `gap`, from the start.
+// At most kMaxDashesPerLine dashes: a longer pattern is stretched by one factor. The switch
+// points are computed from their index (j periods, plus the dash), never by adding up tiny
+// lengths, so the loop advances whatever the sizes. A segment without a finite length (a point
+// at infinity) ends the dash it is in.
 std::vector<std::vector<Eigen::Vector3f>> dashes(const std::vector<Eigen::Vector3f>& points,
                                                  float dash, float gap) {
-  if (points.size() < 2 || dash <= 0.0f || gap <= 0.0f) return {points};
+  if (points.size() < 2 || !(dash > 0.0f) || !(gap > 0.0f)) return {points};
+  const auto length_of = [&](std::size_t i) {
+    return (points[i + 1].cast<double>() - points[i].cast<double>()).norm();
+  };
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double length = length_of(i);
+    if (std::isfinite(length)) total += length;
+  }
+  double on_length = dash, period = static_cast<double>(dash) + gap;
+  if (total / period > kMaxDashesPerLine) {
+    const double stretch = total / period / kMaxDashesPerLine;
+    on_length *= stretch;
+    period *= stretch;
+  }
   std::vector<std::vector<Eigen::Vector3f>> out;
   std::vector<Eigen::Vector3f> current = {points.front()};
   bool on = true;
-  double s = 0.0, next_switch = dash;
+  double j = 0.0;  // the period the arc length s is in
+  double s = 0.0;
+  const auto next_switch = [&] { return on ? j * period + on_length : (j + 1.0) * period; };
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const Eigen::Vector3f a = points[i], b = points[i + 1];
-    const double length = (b - a).norm();
+    const Eigen::Vector3d a = points[i].cast<double>(), b = points[i + 1].cast<double>();
+    const double length = length_of(i);
+    if (!std::isfinite(length)) {
+      if (on && current.size() >= 2) out.push_back(std::move(current));
+      current.clear();
+      if (on && b.allFinite()) current = {points[i + 1]};
+      continue;
+    }
     if (length <= 0.0) continue;
-    while (next_switch < s + length) {
-      const Eigen::Vector3f p = a + (b - a) * static_cast<float>((next_switch - s) / length);
+    for (double at = next_switch(); at < s + length; at = next_switch()) {
+      const Eigen::Vector3f p = (a + (b - a) * ((at - s) / length)).cast<float>();
       if (on) {
         current.push_back(p);
-        out.push_back(std::move(current));
+        if (current.size() >= 2) out.push_back(std::move(current));
         current.clear();
       } else {
         current = {p};
+        j += 1.0;
       }
       on = !on;
-      next_switch += on ? dash : gap;
     }
-    if (on) current.push_back(b);
+    if (on) current.push_back(points[i + 1]);
     s += length;
   }
   if (on && current.size() >= 2) out.push_back(std::move(current));
@@ -59,7 +85,7 @@ FlatBatch::Projected FlatBatch::project(const Eigen::Vector3f& world, float lift
   }
   const Eigen::Vector4d clip = view_projection_ * p.homogeneous();
   Projected out;
-  out.visible = clip.w() > 1e-9;
+  out.visible = clip.w() > 1e-9 && clip.allFinite();  // a point at infinity breaks the line
   if (!out.visible) return out;
   out.pixel = {(clip.x() / clip.w() + 1.0) * 0.5 * viewport_.width,
                (1.0 - clip.y() / clip.w()) * 0.5 * viewport_.height};
@@ -125,7 +151,7 @@ void FlatBatch::add_strip(const std::vector<Projected>& points,
 }
 
 void FlatBatch::add_polyline(const Polyline& line, float lift) {
-  if (line.points.size() < 2 || line.width <= 0.0f) return;
+  if (line.points.size() < 2 || !(line.width > 0.0f)) return;
   std::vector<Eigen::Vector3f> points = line.points;
   bool closed = line.closed;
   std::vector<std::vector<Eigen::Vector3f>> pieces;
@@ -158,7 +184,7 @@ void FlatBatch::add_polyline(const Polyline& line, float lift) {
       const double half = 0.5 * (line.width_unit == WidthUnit::pixels
                                      ? line.width
                                      : line.width * pixels_per_world(q.w));
-      widths.push_back(half);
+      widths.push_back(std::min(half, 0.5 * kMaxPixelSize));
     }
     if (closed && !broken && run.size() >= 2 &&
         (run.front().pixel - run.back().pixel).norm() < 1e-3) {
@@ -171,8 +197,8 @@ void FlatBatch::add_polyline(const Polyline& line, float lift) {
 
 void FlatBatch::add_marker(const Marker& marker, float lift) {
   const Projected c = project(marker.position, lift);
-  if (!c.visible || marker.size <= 0.0f) return;
-  const double r = 0.5 * marker.size;
+  if (!c.visible || !(marker.size > 0.0f)) return;
+  const double r = 0.5 * std::min(static_cast<double>(marker.size), kMaxPixelSize);
   const auto vertex = [&](const Eigen::Vector2d& offset, const Color& color) {
     return FlatVertex{to_clip(c.pixel + offset, c.z, c.w), color};
   };
@@ -262,6 +288,29 @@ void FlatBatch::add_frame(const Frame& frame, float lift) {
     axis.color = frame.colors[static_cast<std::size_t>(k)];
     axis.width = frame.width;
     add_polyline(axis, lift);
+  }
+}
+
+void add_scene_lines(const Scene& scene, float lift, FlatBatch& opaque, FlatBatch& translucent) {
+  for (const Polyline& line : scene.polylines) {
+    (line.color.w() >= 1.0f ? opaque : translucent).add_polyline(line, lift);
+  }
+  for (const Marker& marker : scene.markers) {
+    (marker.color.w() >= 1.0f ? opaque : translucent).add_marker(marker, lift);
+  }
+  for (const Frame& frame : scene.frames) opaque.add_frame(frame, lift);
+  for (const TangentPlane& plane : scene.tangent_planes) {
+    if (plane.border.w() > 0.0f && plane.border_width > 0.0f) {
+      const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size;
+      const Eigen::Vector3f v = plane.basis.col(1) * plane.half_size;
+      Polyline border;
+      border.points = {plane.center - u - v, plane.center + u - v, plane.center + u + v,
+                       plane.center - u + v};
+      border.closed = true;
+      border.color = plane.border;
+      border.width = plane.border_width;
+      (plane.border.w() >= 1.0f ? opaque : translucent).add_polyline(border, lift);
+    }
   }
 }
 

@@ -55,4 +55,8 @@ class FlatBatch {
   std::vector<FlatVertex> vertices_;
 };
 
+// The lines and markers of a scene (polylines, markers, frame axes, tangent-plane borders), each
+// into `opaque` or `translucent` by its alpha: what the Renderer draws of them.
+void add_scene_lines(const Scene& scene, float lift, FlatBatch& opaque, FlatBatch& translucent);
+
 }  // namespace riemlab::render

@@ -161,26 +161,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vi
   const float lift = surface_lift(camera);
   const bool sphere_opaque = scene.sphere.color.w() >= 1.0f;
   FlatBatch opaque(camera, viewport), translucent(camera, viewport);
-  for (const Polyline& line : scene.polylines) {
-    (line.color.w() >= 1.0f ? opaque : translucent).add_polyline(line, lift);
-  }
-  for (const Marker& marker : scene.markers) {
-    (marker.color.w() >= 1.0f ? opaque : translucent).add_marker(marker, lift);
-  }
-  for (const Frame& frame : scene.frames) opaque.add_frame(frame, lift);
-  for (const TangentPlane& plane : scene.tangent_planes) {
-    if (plane.border.w() > 0.0f && plane.border_width > 0.0f) {
-      const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size;
-      const Eigen::Vector3f v = plane.basis.col(1) * plane.half_size;
-      Polyline border;
-      border.points = {plane.center - u - v, plane.center + u - v, plane.center + u + v,
-                       plane.center - u + v};
-      border.closed = true;
-      border.color = plane.border;
-      border.width = plane.border_width;
-      (plane.border.w() >= 1.0f ? opaque : translucent).add_polyline(border, lift);
-    }
-  }
+  add_scene_lines(scene, lift, opaque, translucent);
 
   // Opaque surfaces, then opaque lines and markers.
   if (scene.sphere.visible && sphere_opaque) draw_sphere(scene.sphere, camera, viewport, false);

@@ -7,7 +7,9 @@
 // framebuffer's resolution.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,67 @@
 #include "render/colormap.hpp"
 
 namespace riemlab::render {
+
+// ---- limits ----
+// What a scene may hold, so that any scene is drawn in bounded time and memory, and every number
+// is representable in the float precision it is drawn in (GL vertices, uniforms, Dear ImGui's
+// draw lists). docs/scene-format.md, "Limits", lists each with its value and why; readers of
+// scene files and figure configurations refuse what exceeds them with an error naming the field
+// and the limit (app/scenes/scene_limits.hpp), and the drawing code stays bounded for any scene.
+
+// Images: memory (4x multisampled colour and depth) and time grow with the pixel count.
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr long long kMaxImagePixels = 4096LL * 4096LL;
+// Positions in world units (the unit sphere is at the origin); also the camera's target.
+inline constexpr double kMaxWorldCoordinate = 1e3;
+// The camera: beyond these the view matrices lose every digit of float precision.
+inline constexpr double kMinCameraDistance = 1e-3, kMaxCameraDistance = 1e4;
+inline constexpr double kMinFovDeg = 0.01, kMaxFovDeg = 179.0;
+inline constexpr double kMinOrthoHeight = 1e-3, kMaxOrthoHeight = 1e4;
+// Sizes in pixels (line widths, marker diameters, outline widths) and font heights.
+inline constexpr double kMaxPixelSize = 1024.0;
+inline constexpr double kMaxFontSize = 512.0;
+// Pixel positions and extents (labels, offsets, charts), however far outside the image.
+inline constexpr double kMaxPixelCoordinate = 1e5;
+// Counts of primitives, and points over all polylines (each point costs up to 6 vertices).
+inline constexpr int kMaxPolylines = 10'000;
+inline constexpr long long kMaxLinePoints = 200'000;
+inline constexpr int kMaxMarkers = 100'000;
+inline constexpr int kMaxFrames = 10'000;
+inline constexpr int kMaxTangentPlanes = 1'000;
+inline constexpr int kMaxEllipsoids = 256;  // each a 1,280-triangle shell, often translucent
+inline constexpr int kMaxLabels = 10'000;
+// A dashed polyline draws at most this many dashes: a longer pattern is stretched to fit.
+inline constexpr int kMaxDashesPerLine = 10'000;
+// Bytes of any one text (labels, titles, tick labels): Dear ImGui 1.86 draws a text with 16-bit
+// indices, at most 16,383 glyphs at once.
+inline constexpr int kMaxTextBytes = 1'000;
+// Charts.
+inline constexpr int kMaxCharts = 64;
+inline constexpr int kMaxChartTicks = 50;            // x_ticks, y_ticks
+inline constexpr int kMaxChartCategories = 100;      // x_tick_labels
+inline constexpr long long kMaxChartPoints = 1'000'000;  // points over all chart lines
+inline constexpr int kMaxChartBoxes = 1'000;
+inline constexpr int kMaxChartOutliers = 10'000;     // over all boxes
+inline constexpr int kMaxMatrixSide = 100;           // rows, columns of a chart's matrix
+// A value range [low, high] (chart axes, colour ranges): in float, |low|, |high| at most
+// kMaxRangeMagnitude and high - low at least kMinRangeSpan and at least kMinRelativeSpan of the
+// larger magnitude, so that the range keeps ~20 bits of resolution where it is drawn.
+inline constexpr double kMaxRangeMagnitude = 1e30;
+inline constexpr double kMinRangeSpan = 1e-30;
+inline constexpr double kMinRelativeSpan = 1e-6;
+// The heatmap: field terms, and the magnitude of every number of its per-fragment form.
+inline constexpr int kMaxFieldTerms = 16;
+inline constexpr double kMaxFieldMagnitude = 1e30;
+
+// Whether [low, high] is a range that can be drawn: the limits above, checked on the float
+// values it is drawn with (so [0, 1e-46], which is [0, 0] in float, is not).
+inline bool drawable_range(double low, double high) {
+  if (!(std::abs(low) <= kMaxRangeMagnitude && std::abs(high) <= kMaxRangeMagnitude)) return false;
+  const double l = static_cast<float>(low), h = static_cast<float>(high);
+  const double span = h - l;
+  return span >= kMinRangeSpan && span >= kMinRelativeSpan * std::max(std::abs(l), std::abs(h));
+}
 
 using Color = Eigen::Vector4f;
 
@@ -39,7 +102,6 @@ enum class FieldCombine {
   log_sum_exp,    // log sum_k exp(term_k(x)): a mixture's log density, constant_k = log pi_k + c_k
 };
 
-constexpr int kMaxFieldTerms = 16;
 
 struct SphereField {
   FieldCombine combine = FieldCombine::sum;
