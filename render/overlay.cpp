@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "render/colormap.hpp"
 
@@ -27,10 +30,10 @@ ImU32 to_u32(const Eigen::Vector3f& c) { return to_u32(Color(c[0], c[1], c[2], 1
 // Keeps the caller's ImGui context and GL table, restores them when the overlay is done.
 class ContextSwitch {
  public:
-  ContextSwitch(ImGuiContext* context, const GlFunctions& gl)
+  ContextSwitch(ImGuiContext* context, const GlFunctions* gl)
       : previous_(ImGui::GetCurrentContext()), previous_gl_(imgui_gl) {
     ImGui::SetCurrentContext(context);
-    imgui_gl = &gl;
+    if (gl != nullptr) imgui_gl = gl;
   }
   ~ContextSwitch() {
     ImGui::SetCurrentContext(previous_);
@@ -50,9 +53,95 @@ std::string format_value(double v) {
   return buffer;
 }
 
+// A text cut to at most kMaxTextBytes bytes, at a UTF-8 character boundary.
+std::string_view bounded_text(const char* s) {
+  std::string_view text(s);
+  if (text.size() <= static_cast<std::size_t>(kMaxTextBytes)) return text;
+  std::size_t end = static_cast<std::size_t>(kMaxTextBytes);
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
+// The part of segment a-b inside the rectangle [lo, hi] (Liang-Barsky), in double, so that data
+// far outside a chart's axes never reach the float draw lists. False if none of it is inside.
+bool clip_segment(Eigen::Vector2d& a, Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+                  const Eigen::Vector2d& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const Eigen::Vector2d d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double p[2] = {-d[axis], d[axis]};
+    const double q[2] = {a[axis] - lo[axis], hi[axis] - a[axis]};
+    for (int k = 0; k < 2; ++k) {
+      if (p[k] == 0.0) {
+        if (q[k] < 0.0) return false;
+        continue;
+      }
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+  }
+  if (!(t0 <= t1)) return false;
+  const Eigen::Vector2d start = a + t0 * d, end = a + t1 * d;
+  a = start;
+  b = end;
+  return true;
+}
+
+// A run of a chart line that never moves leftward (a time series) covers, within one pixel
+// column, the pixels between its lowest and highest point there: it is drawn through its first,
+// lowest, highest and last points in each column, in their order, so that the cost of a line
+// is bounded by the chart's width in pixels, however many points it has. Returns the run as it
+// is if it turns back or has no column of more than two points.
+std::vector<ImVec2> column_extremes(const std::vector<ImVec2>& run) {
+  bool crowded = false;
+  for (std::size_t i = 1; i < run.size(); ++i) {
+    if (run[i].x < run[i - 1].x) return run;  // it turns back: kept as it is
+    crowded = crowded || (i >= 2 && std::floor(run[i].x) == std::floor(run[i - 2].x));
+  }
+  if (!crowded) return run;
+  std::vector<ImVec2> out;
+  std::size_t first = 0;
+  while (first < run.size()) {
+    const float column = std::floor(run[first].x);
+    std::size_t last = first, low = first, high = first;
+    while (last + 1 < run.size() && std::floor(run[last + 1].x) == column) {
+      ++last;
+      if (run[last].y < run[low].y) low = last;
+      if (run[last].y > run[high].y) high = last;
+    }
+    std::size_t keep[4] = {first, std::min(low, high), std::max(low, high), last};
+    for (int k = 0; k < 4; ++k) {
+      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(run[keep[k]]);
+    }
+    first = last + 1;
+  }
+  return out;
+}
+
+// Points per AddPolyline call: Dear ImGui 1.86 puts 5 normals per point on the stack (alloca)
+// and draws one call with 16-bit indices, so a long line is drawn in pieces sharing their ends.
+constexpr std::size_t kPolylinePiece = 2048;
+
 }  // namespace
 
-Overlay::Overlay(const GlFunctions& gl) : gl_(gl) {
+Overlay Overlay::headless() {
+  Overlay overlay;
+  overlay.init_fonts();
+  const ContextSwitch use(overlay.context_, nullptr);
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Build();  // what the GL backend does on its first frame
+  // As the GL3 backend: large draw lists are split by vertex offsets.
+  io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
+  return overlay;
+}
+
+Overlay::Overlay(Overlay&& other) noexcept
+    : gl_(other.gl_), context_(std::exchange(other.context_, nullptr)) {
+  for (int i = 0; i < 3; ++i) fonts_[i] = other.fonts_[i];
+}
+
+void Overlay::init_fonts() {
   ImGuiContext* previous = ImGui::GetCurrentContext();
   context_ = ImGui::CreateContext();
   {
@@ -76,6 +165,16 @@ Overlay::Overlay(const GlFunctions& gl) : gl_(gl) {
         fonts_[i] = io.Fonts->AddFontDefault(&config);
       }
     }
+  }
+  // ContextSwitch restored `previous`; CreateContext may have made ours current if none was.
+  if (previous == nullptr) ImGui::SetCurrentContext(nullptr);
+}
+
+Overlay::Overlay(const GlFunctions& gl) : gl_(&gl) {
+  init_fonts();
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  {
+    const ContextSwitch use(context_, gl_);
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
       ImGui::DestroyContext(context_);
       context_ = nullptr;
@@ -83,13 +182,11 @@ Overlay::Overlay(const GlFunctions& gl) : gl_(gl) {
       throw std::runtime_error("Dear ImGui: the OpenGL3 backend failed to initialise");
     }
   }
-  // ContextSwitch restored `previous`; CreateContext may have made ours current if none was.
-  if (previous == nullptr) ImGui::SetCurrentContext(nullptr);
 }
 
 Overlay::~Overlay() {
   if (context_ == nullptr) return;
-  {
+  if (gl_ != nullptr) {
     const ContextSwitch use(context_, gl_);
     ImGui_ImplOpenGL3_Shutdown();
   }
@@ -111,19 +208,35 @@ ImFont* Overlay::font_for(float size) const {
 
 void Overlay::text(ImDrawList& list, float size, float x, float y, const Color& color,
                    const char* s, float align_x, float align_y) const {
+  if (!(std::abs(x) <= kMaxPixelCoordinate && std::abs(y) <= kMaxPixelCoordinate && size > 0.0f)) return;
+  size = std::min(size, static_cast<float>(kMaxFontSize));
   ImFont* font = font_for(size);
-  const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s);
+  const std::string_view t = bounded_text(s);
+  const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, t.data(), t.data() + t.size());
   list.AddText(font, size, ImVec2(std::round(x - align_x * extent.x), std::round(y - align_y * extent.y)),
-               to_u32(color), s);
+               to_u32(color), t.data(), t.data() + t.size());
+}
+
+float Overlay::text_width(float size, const char* s) const {
+  const std::string_view t = bounded_text(s);
+  return font_for(size)->CalcTextSizeA(size, 1e9f, 0.0f, t.data(), t.data() + t.size()).x;
 }
 
 void Overlay::draw(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+  if (gl_ == nullptr) throw std::logic_error("Overlay::draw: a headless overlay draws nothing");
+  const ImDrawData& lists = draw_lists(scene, camera, viewport);
+  const ContextSwitch use(context_, gl_);
+  ImGui_ImplOpenGL3_RenderDrawData(const_cast<ImDrawData*>(&lists));
+}
+
+const ImDrawData& Overlay::draw_lists(const Scene& scene, const Camera& camera,
+                                      const Viewport& viewport) {
   const ContextSwitch use(context_, gl_);
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(viewport.width), static_cast<float>(viewport.height));
   io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
   io.DeltaTime = 1.0f / 60.0f;
-  ImGui_ImplOpenGL3_NewFrame();
+  if (gl_ != nullptr) ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   ImDrawList& list = *ImGui::GetForegroundDrawList();
   for (const Chart& chart : scene.charts) draw_chart(list, chart);
@@ -132,7 +245,7 @@ void Overlay::draw(const Scene& scene, const Camera& camera, const Viewport& vie
   }
   for (const Label& label : scene.labels) draw_label(list, scene, label, camera, viewport);
   ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  return *ImGui::GetDrawData();
 }
 
 void Overlay::draw_label(ImDrawList& list, const Scene& scene, const Label& label,
@@ -162,7 +275,17 @@ void Overlay::draw_colorbar(ImDrawList& list, const Heatmap& heatmap,
   const float font = std::clamp(h / 48.0f, 12.0f, 28.0f);
   const float bar_w = std::max(12.0f, font * 1.1f);
   const float top = 0.18f * h, bottom = 0.82f * h;
-  const float right_margin = font * 4.5f;
+  const bool ranged = drawable_range(heatmap.low, heatmap.high);
+  const int ticks = 5;
+  std::string labels[ticks];
+  float widest = 0.0f;
+  for (int i = 0; i < ticks && ranged; ++i) {
+    const float t = static_cast<float>(i) / (ticks - 1);
+    labels[i] = format_value(heatmap.low + t * (static_cast<double>(heatmap.high) - heatmap.low));
+    widest = std::max(widest, text_width(font, labels[i].c_str()));
+  }
+  // Room on the right for the widest tick label, so that none is cut at the image's edge.
+  const float right_margin = std::max(font * 4.5f, widest + font * 0.9f);
   const float x0 = w - right_margin - bar_w, x1 = w - right_margin;
   const int strips = 64;
   for (int i = 0; i < strips; ++i) {
@@ -176,22 +299,27 @@ void Overlay::draw_colorbar(ImDrawList& list, const Heatmap& heatmap,
   }
   const Color ink = rgba(0.1f, 0.1f, 0.1f);
   list.AddRect(ImVec2(x0, top), ImVec2(x1, bottom), to_u32(ink), 0.0f, 0, 1.0f);
-  const int ticks = 5;
-  for (int i = 0; i < ticks; ++i) {
+  for (int i = 0; i < ticks && ranged; ++i) {
     const float t = static_cast<float>(i) / (ticks - 1);
     const float y = bottom - t * (bottom - top);
-    const double value = heatmap.low + t * (static_cast<double>(heatmap.high) - heatmap.low);
     list.AddLine(ImVec2(x1, y), ImVec2(x1 + font * 0.35f, y), to_u32(ink), 1.0f);
-    text(list, font, x1 + font * 0.5f, y, ink, format_value(value).c_str(), 0.0f, 0.5f);
+    text(list, font, x1 + font * 0.5f, y, ink, labels[i].c_str(), 0.0f, 0.5f);
   }
   if (!heatmap.colorbar_label.empty()) {
-    text(list, font, 0.5f * (x0 + x1), top - font * 0.6f, ink, heatmap.colorbar_label.c_str(), 0.5f,
-         1.0f);
+    // Centred over the bar, but kept inside the image.
+    const float half = 0.5f * text_width(font, heatmap.colorbar_label.c_str());
+    const float centre = std::min(0.5f * (x0 + x1), w - half - 2.0f);
+    text(list, font, centre, top - font * 0.6f, ink, heatmap.colorbar_label.c_str(), 0.5f, 1.0f);
   }
 }
 
 void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
-  const float fs = chart.font_size;
+  const float fs = std::min(chart.font_size, static_cast<float>(kMaxFontSize));
+  if (!(fs > 0.0f) || !chart.origin.allFinite() || !chart.size.allFinite() ||
+      !(chart.origin.cwiseAbs().maxCoeff() <= kMaxPixelCoordinate) ||
+      !(chart.size.cwiseAbs().maxCoeff() <= kMaxPixelCoordinate)) {
+    return;
+  }
   const ImVec2 c0(chart.origin.x(), chart.origin.y());
   const ImVec2 c1(chart.origin.x() + chart.size.x(), chart.origin.y() + chart.size.y());
   if (chart.background.w() > 0.0f) list.AddRectFilled(c0, c1, to_u32(chart.background));
@@ -203,37 +331,55 @@ void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
     draw_matrix(list, chart, *chart.matrix);
     return;
   }
-  // Plot area inside the chart rectangle.
-  const float left = c0.x + fs * 4.0f, right = c1.x - fs * 1.0f;
-  const float top = c0.y + fs * (chart.title.empty() ? 1.0f : 2.4f), bottom = c1.y - fs * 3.2f;
-  if (right <= left || bottom <= top) return;
+  const bool ranged = drawable_range(chart.x_range.x(), chart.x_range.y()) &&
+                      drawable_range(chart.y_range.x(), chart.y_range.y());
   const float xr0 = chart.x_range.x(), xr1 = chart.x_range.y();
   const float yr0 = chart.y_range.x(), yr1 = chart.y_range.y();
+  // The tick labels, so that the plot area leaves room for them inside the chart's rectangle.
+  const int y_ticks = ranged ? std::min(chart.y_ticks, kMaxChartTicks) : 0;
+  const int x_ticks = ranged ? std::min(chart.x_ticks, kMaxChartTicks) : 0;
+  const std::size_t categories =
+      ranged ? std::min(chart.x_tick_labels.size(), static_cast<std::size_t>(kMaxChartCategories)) : 0;
+  std::vector<std::string> y_labels, x_labels;
+  float widest_y = 0.0f;
+  for (int i = 0; i < y_ticks && y_ticks > 1; ++i) {
+    y_labels.push_back(format_value(yr0 + (yr1 - yr0) * i / (y_ticks - 1)));
+    widest_y = std::max(widest_y, text_width(fs, y_labels.back().c_str()));
+  }
+  if (categories == 0) {
+    for (int i = 0; i < x_ticks && x_ticks > 1; ++i) {
+      x_labels.push_back(format_value(xr0 + (xr1 - xr0) * i / (x_ticks - 1)));
+    }
+  }
+  const float last_x_half = x_labels.empty() ? 0.0f : 0.5f * text_width(fs, x_labels.back().c_str());
+  // Plot area inside the chart rectangle.
+  const float left = c0.x + std::max(fs * 4.0f, widest_y + 12.0f);
+  const float right = c1.x - std::max(fs * 1.0f, last_x_half + 2.0f);
+  const float top = c0.y + fs * (chart.title.empty() ? 1.0f : 2.4f), bottom = c1.y - fs * 3.2f;
+  if (right <= left || bottom <= top) return;
   const auto px = [&](float x) { return left + (x - xr0) / (xr1 - xr0) * (right - left); };
   const auto py = [&](float y) { return bottom - (y - yr0) / (yr1 - yr0) * (bottom - top); };
   const ImU32 ink = to_u32(chart.axis_color);
   const ImU32 grid = to_u32(rgba(0.85f, 0.85f, 0.85f));
   // Ticks and grid.
-  for (int i = 0; i < chart.y_ticks && chart.y_ticks > 1; ++i) {
-    const float v = yr0 + (yr1 - yr0) * i / (chart.y_ticks - 1);
+  for (std::size_t i = 0; i < y_labels.size(); ++i) {
+    const float v = yr0 + (yr1 - yr0) * static_cast<float>(i) / (y_ticks - 1);
     const float y = py(v);
     list.AddLine(ImVec2(left, y), ImVec2(right, y), grid, 1.0f);
     list.AddLine(ImVec2(left - 5.0f, y), ImVec2(left, y), ink, 1.0f);
-    text(list, fs, left - 8.0f, y, chart.axis_color, format_value(v).c_str(), 1.0f, 0.5f);
+    text(list, fs, left - 8.0f, y, chart.axis_color, y_labels[i].c_str(), 1.0f, 0.5f);
   }
-  if (!chart.x_tick_labels.empty()) {
-    for (std::size_t i = 0; i < chart.x_tick_labels.size(); ++i) {
-      const float x = px(static_cast<float>(i + 1));
-      list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
-      text(list, fs, x, bottom + 8.0f, chart.axis_color, chart.x_tick_labels[i].c_str(), 0.5f, 0.0f);
-    }
-  } else {
-    for (int i = 0; i < chart.x_ticks && chart.x_ticks > 1; ++i) {
-      const float v = xr0 + (xr1 - xr0) * i / (chart.x_ticks - 1);
-      const float x = px(v);
-      list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
-      text(list, fs, x, bottom + 8.0f, chart.axis_color, format_value(v).c_str(), 0.5f, 0.0f);
-    }
+  for (std::size_t i = 0; i < categories; ++i) {
+    const float x = px(static_cast<float>(i + 1));
+    if (!(x >= left - 1.0f && x <= right + 1.0f)) continue;  // outside the x range
+    list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
+    text(list, fs, x, bottom + 8.0f, chart.axis_color, chart.x_tick_labels[i].c_str(), 0.5f, 0.0f);
+  }
+  for (std::size_t i = 0; i < x_labels.size(); ++i) {
+    const float v = xr0 + (xr1 - xr0) * static_cast<float>(i) / (x_ticks - 1);
+    const float x = px(v);
+    list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
+    text(list, fs, x, bottom + 8.0f, chart.axis_color, x_labels[i].c_str(), 0.5f, 0.0f);
   }
   list.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), ink, 1.5f);
   list.AddLine(ImVec2(left, top), ImVec2(left, bottom), ink, 1.5f);
@@ -244,37 +390,97 @@ void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
   if (!chart.y_label.empty()) {
     text(list, fs, left, top - 4.0f, chart.axis_color, chart.y_label.c_str(), 0.5f, 1.0f);
   }
+  if (!ranged) return;
   list.PushClipRect(ImVec2(left, top), ImVec2(right, bottom), true);
-  for (const ChartBox& box : chart.boxes) {
-    const float x0 = px(box.x - box.half_width), x1 = px(box.x + box.half_width), xm = px(box.x);
+  // Boxes are axis-aligned: their coordinates are clamped to just outside the plot area, which
+  // the clip rectangle hides, so that values far outside the ranges stay finite in float.
+  const auto cx = [&](float x) { return std::clamp(px(x), left - 10.0f, right + 10.0f); };
+  const auto cy = [&](float y) { return std::clamp(py(y), top - 10.0f, bottom + 10.0f); };
+  const std::size_t boxes = std::min(chart.boxes.size(), static_cast<std::size_t>(kMaxChartBoxes));
+  for (std::size_t b = 0; b < boxes; ++b) {
+    const ChartBox& box = chart.boxes[b];
+    const float x0 = cx(box.x - box.half_width), x1 = cx(box.x + box.half_width), xm = cx(box.x);
     const ImU32 stroke = to_u32(box.stroke);
-    list.AddLine(ImVec2(xm, py(box.whisker_low)), ImVec2(xm, py(box.q1)), stroke, 1.2f);
-    list.AddLine(ImVec2(xm, py(box.q3)), ImVec2(xm, py(box.whisker_high)), stroke, 1.2f);
+    list.AddLine(ImVec2(xm, cy(box.whisker_low)), ImVec2(xm, cy(box.q1)), stroke, 1.2f);
+    list.AddLine(ImVec2(xm, cy(box.q3)), ImVec2(xm, cy(box.whisker_high)), stroke, 1.2f);
     const float cap = 0.25f * (x1 - x0);
-    list.AddLine(ImVec2(xm - cap, py(box.whisker_low)), ImVec2(xm + cap, py(box.whisker_low)), stroke, 1.2f);
-    list.AddLine(ImVec2(xm - cap, py(box.whisker_high)), ImVec2(xm + cap, py(box.whisker_high)), stroke, 1.2f);
-    list.AddRectFilled(ImVec2(x0, py(box.q3)), ImVec2(x1, py(box.q1)), to_u32(box.fill));
-    list.AddRect(ImVec2(x0, py(box.q3)), ImVec2(x1, py(box.q1)), stroke, 0.0f, 0, 1.2f);
-    list.AddLine(ImVec2(x0, py(box.median)), ImVec2(x1, py(box.median)), stroke, 2.5f);
-    for (float o : box.outliers) list.AddCircle(ImVec2(xm, py(o)), 3.0f, stroke, 12, 1.0f);
-  }
-  for (const ChartLine& line : chart.lines) {
-    std::vector<ImVec2> points;
-    points.reserve(line.points.size());
-    for (const Eigen::Vector2f& p : line.points) points.emplace_back(px(p.x()), py(p.y()));
-    if (points.size() >= 2) {
-      list.AddPolyline(points.data(), static_cast<int>(points.size()), to_u32(line.color), 0,
-                       line.width);
+    list.AddLine(ImVec2(xm - cap, cy(box.whisker_low)), ImVec2(xm + cap, cy(box.whisker_low)), stroke, 1.2f);
+    list.AddLine(ImVec2(xm - cap, cy(box.whisker_high)), ImVec2(xm + cap, cy(box.whisker_high)), stroke, 1.2f);
+    list.AddRectFilled(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), to_u32(box.fill));
+    list.AddRect(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), stroke, 0.0f, 0, 1.2f);
+    list.AddLine(ImVec2(x0, cy(box.median)), ImVec2(x1, cy(box.median)), stroke, 2.5f);
+    const std::size_t outliers = std::min(box.outliers.size(), static_cast<std::size_t>(kMaxChartOutliers));
+    for (std::size_t k = 0; k < outliers; ++k) {
+      const float y = py(box.outliers[k]);
+      if (!(y >= top - 4.0f && y <= bottom + 4.0f) || !(xm >= left - 4.0f && xm <= right + 4.0f)) continue;
+      list.AddCircle(ImVec2(xm, y), 3.0f, stroke, 12, 1.0f);
     }
+  }
+  // Lines: each segment clipped to the plot area in double, runs of visible points kept, points
+  // closer than kMinStep pixels to the last one kept dropped, a rightward run reduced to its
+  // extremes per pixel column (column_extremes), drawn in pieces (kPolylinePiece).
+  constexpr double kMinStep = 0.02;
+  const double margin = 4.0;
+  const Eigen::Vector2d lo(left - margin, top - margin), hi(right + margin, bottom + margin);
+  const double sx = (right - left) / (static_cast<double>(xr1) - xr0);
+  const double sy = (bottom - top) / (static_cast<double>(yr1) - yr0);
+  const auto pixel = [&](const Eigen::Vector2f& p) {
+    return Eigen::Vector2d(left + (p.x() - static_cast<double>(xr0)) * sx,
+                           bottom - (p.y() - static_cast<double>(yr0)) * sy);
+  };
+  long long budget = kMaxChartPoints;
+  for (const ChartLine& line : chart.lines) {
+    const ImU32 colour = to_u32(line.color);
+    const float width = std::clamp(line.width, 0.0f, static_cast<float>(kMaxPixelSize));
+    if (!(width > 0.0f)) continue;
+    std::vector<ImVec2> run;
+    const auto flush = [&] {
+      const std::vector<ImVec2> drawn = column_extremes(run);
+      if (drawn.size() < run.size()) {
+        // Reduced, it turns back and forth within columns: separate segments, as a polyline's
+        // joins at such hairpins degenerate in Dear ImGui.
+        for (std::size_t i = 0; i + 1 < drawn.size(); ++i) list.AddLine(drawn[i], drawn[i + 1], colour, width);
+        run.clear();
+        return;
+      }
+      for (std::size_t first = 0; first + 1 < drawn.size(); first += kPolylinePiece - 1) {
+        const std::size_t n = std::min(kPolylinePiece, drawn.size() - first);
+        list.AddPolyline(drawn.data() + first, static_cast<int>(n), colour, 0, width);
+      }
+      run.clear();
+    };
+    const std::size_t n = static_cast<std::size_t>(
+        std::min<long long>(static_cast<long long>(line.points.size()), budget));
+    budget -= static_cast<long long>(n);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      Eigen::Vector2d a = pixel(line.points[i]), b = pixel(line.points[i + 1]);
+      if (!a.allFinite() || !b.allFinite() || !clip_segment(a, b, lo, hi)) {
+        flush();
+        continue;
+      }
+      const ImVec2 fa(static_cast<float>(a.x()), static_cast<float>(a.y()));
+      const ImVec2 fb(static_cast<float>(b.x()), static_cast<float>(b.y()));
+      const auto near = [&](const ImVec2& p, const ImVec2& q) {
+        return std::abs(p.x - q.x) < kMinStep && std::abs(p.y - q.y) < kMinStep;
+      };
+      if (run.empty() || !near(run.back(), fa)) {
+        flush();
+        run.push_back(fa);
+      }
+      // The end of a segment is kept if it moved, or if it is the end of the line or of its run.
+      if (!near(run.back(), fb) || i + 2 == n) run.push_back(fb);
+    }
+    flush();
   }
   list.PopClipRect();
 }
 
 void Overlay::draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& m) const {
-  if (m.rows <= 0 || m.cols <= 0 || m.values.size() != static_cast<std::size_t>(m.rows) * m.cols) {
+  if (m.rows <= 0 || m.cols <= 0 || m.rows > kMaxMatrixSide || m.cols > kMaxMatrixSide ||
+      m.values.size() != static_cast<std::size_t>(m.rows) * m.cols || !drawable_range(m.low, m.high)) {
     return;
   }
-  const float fs = chart.font_size;
+  const float fs = std::min(chart.font_size, static_cast<float>(kMaxFontSize));
   const float label_w = m.row_labels.empty() ? 4.0f : fs * 3.0f;
   const float label_h = m.col_labels.empty() ? 4.0f : fs * 1.6f;
   const float left = chart.origin.x() + label_w;

@@ -11,23 +11,36 @@
 struct ImGuiContext;
 struct ImFont;
 struct ImDrawList;
+struct ImDrawData;
 
 namespace riemlab::render {
 
 class Overlay {
  public:
   explicit Overlay(const GlFunctions& gl);  // needs a current context
+  // Without GL: builds the same draw lists (draw_lists()) and draws nothing. For tests and the
+  // fuzzers, which look at the geometry without a context.
+  static Overlay headless();
   ~Overlay();
+  Overlay(Overlay&& other) noexcept;
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
 
   // True if the scene has anything for the overlay to draw.
   static bool needed(const Scene& scene);
 
+  // Builds the draw lists and draws them into the bound framebuffer (not for a headless overlay).
   void draw(const Scene& scene, const Camera& camera, const Viewport& viewport);
 
+  // Builds the draw lists of the scene's overlay, as draw() does, without drawing them. Valid
+  // until the next call.
+  const ImDrawData& draw_lists(const Scene& scene, const Camera& camera, const Viewport& viewport);
+
  private:
+  Overlay() = default;
+  void init_fonts();  // makes the ImGui context and adds the fonts
   ImFont* font_for(float size) const;
+  float text_width(float size, const char* text) const;
   void draw_label(ImDrawList& list, const Scene& scene, const Label& label, const Camera& camera,
                   const Viewport& viewport) const;
   void draw_colorbar(ImDrawList& list, const Heatmap& heatmap, const Viewport& viewport) const;
@@ -36,7 +49,7 @@ class Overlay {
   void text(ImDrawList& list, float size, float x, float y, const Color& color,
             const char* text, float align_x = 0.0f, float align_y = 0.0f) const;
 
-  const GlFunctions& gl_;
+  const GlFunctions* gl_ = nullptr;  // nullptr: headless
   ImGuiContext* context_ = nullptr;
   ImFont* fonts_[3] = {nullptr, nullptr, nullptr};  // rasterised at kFontSizes
 };
