@@ -3,6 +3,7 @@ add_library(riemlab_scenes STATIC
   camera_json.cpp
   chart_json.cpp
   json_fields.cpp
+  scene_limits.cpp
   scene_file.cpp
   sphere_curves.cpp
   sphere_field.cpp

@@ -1,5 +1,7 @@
 #include "app/scenes/camera_json.hpp"
 
+#include <cmath>
+
 #include "app/scenes/json_fields.hpp"
 
 namespace riemlab::scenes {
@@ -20,21 +22,22 @@ render::Camera camera_from_json(const json::Value& v) {
   check_members(v, {"azimuth_deg", "elevation_deg", "distance", "target", "projection", "fov_deg",
                     "ortho_height"});
   render::Camera c;
-  if (const auto* x = v.find("azimuth_deg")) c.azimuth_deg = x->number();
-  if (const auto* x = v.find("elevation_deg")) {
-    c.elevation_deg = x->number();
-    if (!(c.elevation_deg >= -90.0 && c.elevation_deg <= 90.0)) fail(*x, "must lie in [-90, 90]");
+  // Any angle, reduced to (-360, 360): the same direction, and degrees * pi stays finite.
+  if (const auto* x = v.find("azimuth_deg")) c.azimuth_deg = std::fmod(x->number(), 360.0);
+  if (const auto* x = v.find("elevation_deg")) c.elevation_deg = read_number_in(*x, -90.0, 90.0);
+  if (const auto* x = v.find("distance")) {
+    c.distance = read_number_in(*x, render::kMinCameraDistance, render::kMaxCameraDistance);
   }
-  if (const auto* x = v.find("distance")) c.distance = read_positive(*x);
-  if (const auto* x = v.find("target")) c.target = read_vec3(*x);
+  if (const auto* x = v.find("target")) c.target = read_position(*x);
   if (const auto* x = v.find("projection")) {
     c.orthographic = read_choice(*x, {"perspective", "orthographic"}) == 1;
   }
   if (const auto* x = v.find("fov_deg")) {
-    c.fov_deg = x->number();
-    if (!(c.fov_deg > 0.0 && c.fov_deg < 180.0)) fail(*x, "must lie in (0, 180)");
+    c.fov_deg = read_number_in(*x, render::kMinFovDeg, render::kMaxFovDeg);
   }
-  if (const auto* x = v.find("ortho_height")) c.ortho_height = read_positive(*x);
+  if (const auto* x = v.find("ortho_height")) {
+    c.ortho_height = read_number_in(*x, render::kMinOrthoHeight, render::kMaxOrthoHeight);
+  }
   return c;
 }
 

@@ -2,6 +2,9 @@
 
 #include <Eigen/Core>
 
+#include <string>
+#include <vector>
+
 #include "app/scenes/json_fields.hpp"
 
 namespace riemlab::scenes {
@@ -11,53 +14,79 @@ render::Chart chart_from_json(const json::Value& c) {
                     "x_ticks", "y_ticks", "x_tick_labels", "lines", "boxes", "matrix",
                     "font_size", "background"});
   render::Chart out;
-  if (const auto* v = c.find("origin")) out.origin = read_vec2(*v).cast<float>();
-  if (const auto* v = c.find("size")) out.size = read_vec2(*v).cast<float>();
-  out.title = c.string_or("title", "");
-  out.x_label = c.string_or("x_label", "");
-  out.y_label = c.string_or("y_label", "");
-  const auto range = [](const json::Value& v) {
-    const Eigen::Vector2d r = read_vec2(v);
-    if (!(r[1] > r[0])) fail(v, "expected [low, high] with low < high");
-    return Eigen::Vector2f(r.cast<float>());
-  };
+  if (const auto* v = c.find("origin")) out.origin = read_pixel(*v).cast<float>();
+  if (const auto* v = c.find("size")) {
+    out.size = read_pixel(*v).cast<float>();
+    if (!(out.size.x() > 0.0f && out.size.y() > 0.0f)) fail(*v, "expected a positive [width, height]");
+  }
+  if (const auto* v = c.find("title")) out.title = read_text(*v);
+  if (const auto* v = c.find("x_label")) out.x_label = read_text(*v);
+  if (const auto* v = c.find("y_label")) out.y_label = read_text(*v);
+  const auto range = [](const json::Value& v) { return Eigen::Vector2f(read_range(v).cast<float>()); };
   if (const auto* v = c.find("x_range")) out.x_range = range(*v);
   if (const auto* v = c.find("y_range")) out.y_range = range(*v);
-  if (const auto* v = c.find("x_ticks")) out.x_ticks = v->integer();
-  if (const auto* v = c.find("y_ticks")) out.y_ticks = v->integer();
+  if (const auto* v = c.find("x_ticks")) out.x_ticks = read_integer_in(*v, 0, render::kMaxChartTicks);
+  if (const auto* v = c.find("y_ticks")) out.y_ticks = read_integer_in(*v, 0, render::kMaxChartTicks);
   if (const auto* v = c.find("x_tick_labels")) {
-    for (const auto& s : v->as_array()) out.x_tick_labels.push_back(s.string());
+    for (const auto& s : read_array(*v, render::kMaxChartCategories)) {
+      out.x_tick_labels.push_back(read_text(s));
+    }
   }
-  if (const auto* v = c.find("font_size")) out.font_size = static_cast<float>(read_positive(*v));
+  if (const auto* v = c.find("font_size")) {
+    out.font_size = static_cast<float>(read_positive_at_most(*v, render::kMaxFontSize));
+  }
   if (const auto* v = c.find("background")) out.background = read_color(*v);
+  // Data values: anything a float holds well (render::kMaxRangeMagnitude); what lies outside the
+  // axes' ranges is clipped when drawn.
+  const auto value = [](const json::Value& v) {
+    return static_cast<float>(read_number_in(v, -render::kMaxRangeMagnitude, render::kMaxRangeMagnitude));
+  };
   if (const auto* v = c.find("lines")) {
+    long long points = 0;
     for (const auto& l : v->as_array()) {
       check_members(l, {"points", "color", "width"});
       render::ChartLine line;
-      for (const auto& p : l["points"].as_array()) line.points.push_back(read_vec2(p).cast<float>());
+      points += static_cast<long long>(l["points"].as_array().size());
+      if (points > render::kMaxChartPoints) {
+        fail(l["points"], "the chart's lines reach " + std::to_string(points) + " points, at most " +
+                              std::to_string(render::kMaxChartPoints));
+      }
+      line.points.reserve(l["points"].as_array().size());
+      for (const auto& p : l["points"].as_array()) {
+        p.numbers(2);  // two numbers, or an error saying so
+        line.points.emplace_back(value(p.at(0)), value(p.at(1)));
+      }
       if (const auto* x = l.find("color")) line.color = read_color(*x);
-      if (const auto* x = l.find("width")) line.width = static_cast<float>(read_positive(*x));
+      if (const auto* x = l.find("width")) {
+        line.width = static_cast<float>(read_positive_at_most(*x, render::kMaxPixelSize));
+      }
       out.lines.push_back(std::move(line));
     }
   }
   if (const auto* v = c.find("boxes")) {
-    for (const auto& b : v->as_array()) {
+    std::size_t outliers = 0;
+    for (const auto& b : read_array(*v, render::kMaxChartBoxes)) {
       check_members(b, {"x", "half_width", "whisker_low", "q1", "median", "q3", "whisker_high",
                         "outliers", "fill"});
       render::ChartBox box;
-      box.x = static_cast<float>(b["x"].number());
-      box.half_width = static_cast<float>(b.number_or("half_width", 0.3));
-      box.whisker_low = static_cast<float>(b["whisker_low"].number());
-      box.q1 = static_cast<float>(b["q1"].number());
-      box.median = static_cast<float>(b["median"].number());
-      box.q3 = static_cast<float>(b["q3"].number());
-      box.whisker_high = static_cast<float>(b["whisker_high"].number());
+      box.x = value(b["x"]);
+      if (const auto* h = b.find("half_width")) box.half_width = value(*h);
+      box.whisker_low = value(b["whisker_low"]);
+      box.q1 = value(b["q1"]);
+      box.median = value(b["median"]);
+      box.q3 = value(b["q3"]);
+      box.whisker_high = value(b["whisker_high"]);
       if (!(box.whisker_low <= box.q1 && box.q1 <= box.median && box.median <= box.q3 &&
             box.q3 <= box.whisker_high)) {
         fail(b, "expected whisker_low <= q1 <= median <= q3 <= whisker_high");
       }
       if (const auto* o = b.find("outliers")) {
-        for (double x : o->numbers()) box.outliers.push_back(static_cast<float>(x));
+        outliers += o->as_array().size();
+        if (outliers > static_cast<std::size_t>(render::kMaxChartOutliers)) {
+          fail(*o, "the chart's boxes reach " + std::to_string(outliers) + " outliers, at most " +
+                       std::to_string(render::kMaxChartOutliers));
+        }
+        for (const auto& x : o->as_array()) box.outliers.push_back(value(x));
       }
       if (const auto* f = b.find("fill")) box.fill = read_color(*f);
       out.boxes.push_back(std::move(box));
@@ -66,11 +95,13 @@ render::Chart chart_from_json(const json::Value& c) {
   if (const auto* v = c.find("matrix")) {
     check_members(*v, {"values", "colormap", "range", "row_labels", "col_labels", "show_values"});
     render::ChartMatrix m;
-    const auto rows = (*v)["values"].matrix();
+    const json::Value& values = (*v)["values"];
+    for (const auto& row : read_array(values, render::kMaxMatrixSide)) read_array(row, render::kMaxMatrixSide);
+    const auto rows = values.matrix();
     m.rows = static_cast<int>(rows.size());
     m.cols = rows.empty() ? 0 : static_cast<int>(rows[0].size());
-    for (const auto& row : rows)
-      for (double x : row) m.values.push_back(static_cast<float>(x));
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t k = 0; k < rows[r].size(); ++k) m.values.push_back(value(values.at(r).at(k)));
     if (const auto* x = v->find("colormap")) {
       m.colormap = read_choice(*x, {"paper", "viridis"}) == 1 ? render::Colormap::viridis
                                                               : render::Colormap::paper;
@@ -80,8 +111,12 @@ render::Chart chart_from_json(const json::Value& c) {
       m.low = r[0];
       m.high = r[1];
     }
-    if (const auto* x = v->find("row_labels")) for (const auto& s : x->as_array()) m.row_labels.push_back(s.string());
-    if (const auto* x = v->find("col_labels")) for (const auto& s : x->as_array()) m.col_labels.push_back(s.string());
+    if (const auto* x = v->find("row_labels")) {
+      for (const auto& s : read_array(*x, render::kMaxMatrixSide)) m.row_labels.push_back(read_text(s));
+    }
+    if (const auto* x = v->find("col_labels")) {
+      for (const auto& s : read_array(*x, render::kMaxMatrixSide)) m.col_labels.push_back(read_text(s));
+    }
     m.show_values = v->bool_or("show_values", false);
     out.matrix = std::move(m);
   }

@@ -1,7 +1,13 @@
 #include "app/scenes/json_fields.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+
+#include "app/scenes/scene_limits.hpp"
+#include "engine/gaussian/gaussian.hpp"
 
 namespace riemlab::scenes {
 namespace {
@@ -13,6 +19,13 @@ std::string list(std::initializer_list<std::string_view> names) {
   }
   return out;
 }
+// A number for messages: short, and exact enough to recognise what was written.
+std::string shown(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
 }  // namespace
 
 void fail(const json::Value& at, const std::string& message) {
@@ -90,6 +103,100 @@ double read_positive(const json::Value& v) {
   if (!(x > 0.0) || !std::isfinite(x)) fail(v, "expected a positive number, got " + std::to_string(x));
   return x;
 }
+
+double read_number_in(const json::Value& v, double low, double high) {
+  const double x = v.number();
+  if (!(x >= low && x <= high)) {
+    fail(v, "expected a number in [" + shown(low) + ", " + shown(high) + "], got " + shown(x));
+  }
+  return x;
+}
+
+double read_positive_at_most(const json::Value& v, double high) {
+  const double x = v.number();
+  if (!(x > 0.0 && x <= high)) {
+    fail(v, "expected a number in (0, " + shown(high) + "], got " + shown(x));
+  }
+  return x;
+}
+
+int read_integer_in(const json::Value& v, int low, int high) {
+  const double x = v.number();
+  if (!(x >= low && x <= high) || std::floor(x) != x) {
+    fail(v, "expected an integer in [" + std::to_string(low) + ", " + std::to_string(high) +
+                "], got " + shown(x));
+  }
+  return static_cast<int>(x);
+}
+
+Eigen::Vector3d read_position(const json::Value& v) {
+  const Eigen::Vector3d x = read_vec3(v);
+  if (!(x.cwiseAbs().maxCoeff() <= render::kMaxWorldCoordinate)) {
+    fail(v, "expected coordinates within +-" + shown(render::kMaxWorldCoordinate) + ", got " +
+                format(x));
+  }
+  return x;
+}
+
+Eigen::Vector2d read_pixel(const json::Value& v) {
+  const Eigen::Vector2d x = read_vec2(v);
+  if (!(x.cwiseAbs().maxCoeff() <= render::kMaxPixelCoordinate)) {
+    fail(v, "expected pixel coordinates within +-" + shown(render::kMaxPixelCoordinate) +
+                ", got " + format(x));
+  }
+  return x;
+}
+
+Eigen::Vector2d read_range(const json::Value& v) {
+  const Eigen::Vector2d r = read_vec2(v);
+  if (!(r[1] > r[0])) fail(v, "expected [low, high] with low < high");
+  if (!render::drawable_range(r[0], r[1])) {
+    // (appended in steps: GCC 12 warns -Wrestrict on "[" + std::string)
+    std::string message = "[";
+    message += shown(r[0]) + ", " + shown(r[1]) + "] cannot be drawn: it needs |low|, |high| <= " +
+               shown(render::kMaxRangeMagnitude) + " and, in float precision, high - low >= " +
+               shown(render::kMinRangeSpan) + " and >= " + shown(render::kMinRelativeSpan) +
+               " x max(|low|, |high|)";
+    fail(v, message);
+  }
+  return r;
+}
+
+std::string read_text(const json::Value& v) {
+  std::string s = v.string();
+  if (s.size() > static_cast<std::size_t>(render::kMaxTextBytes)) {
+    fail(v, "a text of " + std::to_string(s.size()) + " bytes, at most " +
+                std::to_string(render::kMaxTextBytes));
+  }
+  return s;
+}
+
+const json::Value::Array& read_array(const json::Value& v, long long limit) {
+  const json::Value::Array& items = v.as_array();
+  if (static_cast<long long>(items.size()) > limit) {
+    fail(v, std::to_string(items.size()) + " elements, at most " + std::to_string(limit));
+  }
+  return items;
+}
+
+template <int N>
+Eigen::Matrix<double, N, N> read_covariance(const json::Value& v, std::string_view context) {
+  const Eigen::Matrix<double, N, N> m = read_square<N>(v);
+  Eigen::Matrix<double, N, N> sym;
+  try {
+    sym = checked_covariance(m, context);
+  } catch (const riemlab::Error& e) {
+    fail(v, e.what());
+  }
+  const auto eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(sym).eigenvalues();
+  if (!(eigenvalues.minCoeff() >= kMinVariance && eigenvalues.maxCoeff() <= kMaxVariance)) {
+    fail(v, "covariance " + format(m) + " has eigenvalues " + format(eigenvalues) +
+                ", outside [" + shown(kMinVariance) + ", " + shown(kMaxVariance) + "]");
+  }
+  return sym;
+}
+template Eigen::Matrix<double, 2, 2> read_covariance<2>(const json::Value&, std::string_view);
+template Eigen::Matrix<double, 3, 3> read_covariance<3>(const json::Value&, std::string_view);
 
 int read_choice(const json::Value& v, std::initializer_list<std::string_view> choices) {
   const std::string s = v.string();

@@ -34,6 +34,26 @@ Eigen::Matrix<double, N, N> read_square(const json::Value& v);
 // [r, g, b], [r, g, b, a] with entries in [0, 1], or "#rrggbb" / "#rrggbbaa".
 render::Color read_color(const json::Value& v);
 double read_positive(const json::Value& v);
+// A number in [low, high]; the error names both.
+double read_number_in(const json::Value& v, double low, double high);
+// A number in (0, high].
+double read_positive_at_most(const json::Value& v, double high);
+// An integer in [low, high].
+int read_integer_in(const json::Value& v, int low, int high);
+// [x, y, z] with every coordinate within +-render::kMaxWorldCoordinate.
+Eigen::Vector3d read_position(const json::Value& v);
+// [x, y] in pixels within +-render::kMaxPixelCoordinate.
+Eigen::Vector2d read_pixel(const json::Value& v);
+// [low, high] that can be drawn in float (render::drawable_range).
+Eigen::Vector2d read_range(const json::Value& v);
+// A string of at most render::kMaxTextBytes bytes.
+std::string read_text(const json::Value& v);
+// The elements of an array of at most `limit` of them (checked before any is read).
+const json::Value::Array& read_array(const json::Value& v, long long limit);
+// A symmetric positive definite N x N matrix whose eigenvalues lie in
+// [kMinVariance, kMaxVariance] (app/scenes/scene_limits.hpp).
+template <int N>
+Eigen::Matrix<double, N, N> read_covariance(const json::Value& v, std::string_view context);
 // One of `choices`; returns its index.
 int read_choice(const json::Value& v, std::initializer_list<std::string_view> choices);
 

@@ -8,10 +8,12 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "app/scenes/camera_json.hpp"
 #include "app/scenes/chart_json.hpp"
+#include "app/scenes/scene_limits.hpp"
 #include "app/scenes/sphere_curves.hpp"
 #include "engine/errors.hpp"
 #include "engine/gaussian/product.hpp"
@@ -46,10 +48,25 @@ class Builder {
     check_members(doc, {"description", "size", "camera", "background", "sphere", "gaussians",
                         "geodesics", "points", "polylines", "frames", "ellipsoids", "labels",
                         "charts"});
+    // Counts first: a file beyond a limit is refused before any work.
+    const std::pair<const char*, long long> counted[] = {
+        {"gaussians", kMaxGaussians},     {"geodesics", render::kMaxPolylines},
+        {"points", render::kMaxMarkers},  {"polylines", render::kMaxPolylines},
+        {"frames", render::kMaxFrames},   {"ellipsoids", render::kMaxEllipsoids},
+        {"labels", render::kMaxLabels},   {"charts", render::kMaxCharts}};
+    for (const auto& [name, limit] : counted) {
+      if (const auto* v = doc.find(name)) read_array(*v, limit);
+    }
     if (const auto* v = doc.find("size")) {
       const auto s = v->numbers(2);
-      const auto ok = [](double x) { return x >= 1 && x <= 8192 && std::floor(x) == x; };
-      if (!ok(s[0]) || !ok(s[1])) fail(*v, "expected [width, height], integers in [1, 8192]");
+      const auto ok = [](double x) { return x >= 1 && x <= render::kMaxImageSide && std::floor(x) == x; };
+      if (!ok(s[0]) || !ok(s[1])) {
+        fail(*v, "expected [width, height], integers in [1, " + std::to_string(render::kMaxImageSide) + "]");
+      }
+      if (s[0] * s[1] > static_cast<double>(render::kMaxImagePixels)) {
+        fail(*v, "an image of " + format(s[0] * s[1]) + " pixels, at most " +
+                     std::to_string(render::kMaxImagePixels) + " (e.g. 4096x4096)");
+      }
       out_.size = {static_cast<int>(s[0]), static_cast<int>(s[1])};
     }
     if (const auto* v = doc.find("camera")) scene().camera = camera_from_json(*v);
@@ -66,6 +83,9 @@ class Builder {
     if (const auto* v = doc.find("labels")) for (const auto& l : v->as_array()) label(l);
     if (const auto* v = doc.find("charts"))
       for (const auto& c : v->as_array()) scene().charts.push_back(chart_from_json(c));
+    // What the primitives add up to (line points over all polylines, ...), and anything a reader
+    // above let through.
+    check_drawable(scene());
     return std::move(out_);
   }
 
@@ -88,7 +108,17 @@ class Builder {
   // A point of R^3 given as [x, y, z] or as the name of a Gaussian (its mean).
   Eigen::Vector3d any_point(const json::Value& v) {
     if (v.is_string()) return named(v).mean();
-    return read_vec3(v);
+    return read_position(v);
+  }
+
+  // Points are added to polylines through here, so that a file is refused as soon as its lines
+  // exceed the limit, before they are built.
+  void count_line_points(const json::Value& at, long long n) {
+    line_points_ += n;
+    if (line_points_ > render::kMaxLinePoints) {
+      fail(at, "the scene's lines reach " + std::to_string(line_points_) + " points, at most " +
+                   std::to_string(render::kMaxLinePoints) + " over all polylines, geodesics and contours");
+    }
   }
 
   void gaussian(const json::Value& g, int index) {
@@ -103,14 +133,14 @@ class Builder {
         fail(g, "give either product_of or mean and covariance, not both");
       }
       std::vector<Gaussian<Sphere2>> factors;
-      for (const json::Value& n : p->as_array()) factors.push_back(named(n));
+      for (const json::Value& n : read_array(*p, kMaxGaussians)) factors.push_back(named(n));
       if (factors.empty()) fail(*p, "expected the names of at least one Gaussian");
       ProductOptions<Sphere2> options;
       options.parallel_transport = g.bool_or("parallel_transport", true);
       made = with_path(*p, [&] { return riemlab::product(factors, options).gaussian; });
     } else {
       const Eigen::Vector3d mean = read_unit_vector(g["mean"]);
-      const Eigen::Matrix2d cov = read_square<2>(g["covariance"]);
+      const Eigen::Matrix2d cov = read_covariance<2>(g["covariance"], "Gaussian on S2");
       made = with_path(g["covariance"], [&] { return Gaussian<Sphere2>(mean, cov); });
     }
     out_.gaussians.emplace(name, *made);
@@ -122,12 +152,17 @@ class Builder {
     const render::Color color = g.contains("color")
                                     ? read_color(g["color"])
                                     : kPalette[static_cast<std::size_t>(index) % kPalette.size()];
-    const float width = static_cast<float>(g.contains("width") ? read_positive(g["width"]) : 2.5);
+    const float width = static_cast<float>(
+        g.contains("width") ? read_positive_at_most(g["width"], render::kMaxPixelSize) : 2.5);
     std::vector<double> contours = {1.0, 2.0};
     if (const auto* c = g.find("contours")) {
+      read_array(*c, kMaxContours);
       contours = c->numbers();
       for (double k : contours) {
-        if (!(k > 0.0)) fail(*c, "contour levels (standard deviations) must be positive");
+        if (!(k > 0.0 && k <= kMaxContourSigma)) {
+          fail(*c, "contour levels (standard deviations) must lie in (0, " +
+                       format(kMaxContourSigma) + "], got " + format(k));
+        }
       }
     }
     const Eigen::Vector3d mu = gaussian.mean();
@@ -141,7 +176,9 @@ class Builder {
       } else {
         check_members(*t, {"half_size", "opacity"});
         plane = true;
-        if (const auto* h = t->find("half_size")) half_size = read_positive(*h);
+        if (const auto* h = t->find("half_size")) {
+          half_size = read_positive_at_most(*h, render::kMaxWorldCoordinate);
+        }
         if (const auto* o = t->find("opacity")) {
           plane_alpha = static_cast<float>(o->number());
           if (!(plane_alpha >= 0.0f && plane_alpha <= 1.0f)) fail(*o, "must lie in [0, 1]");
@@ -153,8 +190,15 @@ class Builder {
           std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(gaussian.covariance())
                         .eigenvalues()
                         .maxCoeff());
-      const double k_max = *std::max_element(contours.begin(), contours.end());
+      const double k_max =
+          contours.empty() ? 1.0 : *std::max_element(contours.begin(), contours.end());
       if (half_size == 0.0) half_size = std::clamp(1.15 * k_max * largest_sd, 0.15, 1.0);
+      // The contours on the plane reach k sigma from the mean, in world units.
+      if (!(k_max * largest_sd <= render::kMaxWorldCoordinate)) {
+        fail(g, "its contours on the tangent plane reach " + format(k_max * largest_sd) +
+                    " from the mean, beyond the " + format(render::kMaxWorldCoordinate) +
+                    " world units a scene may span (a smaller covariance, or no tangent_plane)");
+      }
       render::TangentPlane p;
       p.center = mu.cast<float>();
       p.basis = Sphere2::tangent_basis(mu).cast<float>();
@@ -163,8 +207,9 @@ class Builder {
       p.border = rgba(0.35f, 0.35f, 0.4f, std::min(1.0f, plane_alpha + 0.4f));
       scene().tangent_planes.push_back(p);
       for (double k : contours) {
+        count_line_points(g, kContourSamples);
         render::Polyline line;
-        line.points = tangent_contour(gaussian, k);
+        line.points = tangent_contour(gaussian, k, kContourSamples);
         line.closed = true;
         line.color = color;
         line.width = width;
@@ -173,8 +218,9 @@ class Builder {
     }
     if (g.bool_or("on_sphere", true)) {
       for (double k : contours) {
+        count_line_points(g, kContourSamples);
         render::Polyline line;
-        line.points = sphere_contour(gaussian, k);
+        line.points = sphere_contour(gaussian, k, kContourSamples);
         line.closed = true;
         line.color = color;
         line.width = width;
@@ -193,7 +239,7 @@ class Builder {
     }
     if (const auto* l = g.find("label")) {
       render::Label label;
-      label.text = l->string();
+      label.text = read_text(*l);
       label.anchor_world = mu.cast<float>();
       label.color = color;
       scene().labels.push_back(label);
@@ -218,7 +264,9 @@ class Builder {
     SphereFieldModel model;
     model.kind = static_cast<FieldKind>(read_choice(h["field"], {"gaussian", "product", "mixture"}));
     const json::Value& names = h["gaussians"];
-    for (const json::Value& n : names.as_array()) model.gaussians.push_back(named(n));
+    for (const json::Value& n : read_array(names, render::kMaxFieldTerms)) {
+      model.gaussians.push_back(named(n));
+    }
     if (model.gaussians.empty()) fail(names, "expected the names of at least one Gaussian");
     if (model.gaussians.size() > static_cast<std::size_t>(render::kMaxFieldTerms)) {
       fail(names, "at most " + std::to_string(render::kMaxFieldTerms) + " Gaussians");
@@ -228,13 +276,8 @@ class Builder {
     }
     if (model.kind == FieldKind::mixture) {
       const json::Value& w = h["weights"];
-      model.weights = w.numbers(model.gaussians.size());
-      double total = 0.0;
-      for (double x : model.weights) {
-        if (!(x > 0.0)) fail(w, "mixture weights must be positive");
-        total += x;
-      }
-      for (double& x : model.weights) x /= total;
+      std::vector<double> weights = w.numbers(model.gaussians.size());
+      with_path(w, [&] { model.set_weights(std::move(weights)); });
     } else if (h.contains("weights")) {
       fail(h["weights"], "weights belong to a \"mixture\" field only");
     }
@@ -248,17 +291,16 @@ class Builder {
     if (range == nullptr || range->is_string()) {
       // "auto": over the part of the sphere the file's camera sees; "auto_sphere": everywhere.
       const int mode = range == nullptr ? 0 : read_choice(*range, {"auto", "auto_sphere"});
-      const auto [lo, hi] = model.range(mode == 0 ? &scene().camera : nullptr);
+      const auto [lo, hi] = with_path(h, [&] { return model.range(mode == 0 ? &scene().camera : nullptr); });
       out.low = static_cast<float>(lo);
       out.high = static_cast<float>(hi);
     } else {
-      const Eigen::Vector2d r = read_vec2(*range);
-      if (!(r[1] > r[0])) fail(*range, "expected [low, high] with low < high");
+      const Eigen::Vector2d r = read_range(*range);
       out.low = static_cast<float>(r[0]);
       out.high = static_cast<float>(r[1]);
     }
     out.colorbar = h.bool_or("colorbar", true);
-    out.colorbar_label = h.string_or("label", "");
+    if (const auto* l = h.find("label")) out.colorbar_label = read_text(*l);
     scene().sphere.heatmap = std::move(out);
     out_.field = std::move(model);
   }
@@ -267,12 +309,15 @@ class Builder {
     check_members(g, {"from", "to", "color", "width", "dashed", "samples"});
     const Eigen::Vector3d a = sphere_point(g["from"]);
     const Eigen::Vector3d b = sphere_point(g["to"]);
-    const int samples = g.contains("samples") ? g["samples"].integer() : 64;
-    if (samples < 2 || samples > 4096) fail(g["samples"], "must lie in [2, 4096]");
+    const int samples = g.contains("samples")
+                            ? read_integer_in(g["samples"], kMinGeodesicSamples, kMaxGeodesicSamples)
+                            : 64;
+    count_line_points(g, samples);
     render::Polyline line;
     line.points = with_path(g, [&] { return geodesic(a, b, samples); });
     line.color = g.contains("color") ? read_color(g["color"]) : rgba(0.1f, 0.1f, 0.1f);
-    line.width = static_cast<float>(g.contains("width") ? read_positive(g["width"]) : 3.0);
+    line.width = static_cast<float>(
+        g.contains("width") ? read_positive_at_most(g["width"], render::kMaxPixelSize) : 3.0);
     line.dashed = g.bool_or("dashed", false);
     scene().polylines.push_back(std::move(line));
   }
@@ -282,7 +327,9 @@ class Builder {
     render::Marker m;
     m.position = any_point(p["position"]).cast<float>();
     if (const auto* c = p.find("color")) m.color = read_color(*c);
-    if (const auto* s = p.find("size")) m.size = static_cast<float>(read_positive(*s));
+    if (const auto* s = p.find("size")) {
+      m.size = static_cast<float>(read_positive_at_most(*s, render::kMaxPixelSize));
+    }
     if (const auto* s = p.find("shape")) {
       m.shape = static_cast<render::MarkerShape>(
           read_choice(*s, {"disc", "square", "diamond", "cross", "ring"}));
@@ -291,7 +338,7 @@ class Builder {
     scene().markers.push_back(m);
     if (const auto* l = p.find("label")) {
       render::Label label;
-      label.text = l->string();
+      label.text = read_text(*l);
       label.anchor_world = m.position;
       label.color = m.color;
       label.color[3] = 1.0f;
@@ -306,17 +353,20 @@ class Builder {
     const json::Value& pts = p["points"];
     std::vector<Eigen::Vector3d> points;
     const bool on_sphere = p.bool_or("geodesic", false);
+    line.closed = p.bool_or("closed", false);
+    // Each arc between geodesic points is drawn with kArcSamples points.
+    const long long per_point = on_sphere ? kArcSamples - 1 : 1;
+    count_line_points(pts, static_cast<long long>(pts.as_array().size()) * per_point);
     for (const json::Value& x : pts.as_array()) {
-      points.push_back(on_sphere ? read_unit_vector(x) : read_vec3(x));
+      points.push_back(on_sphere ? read_unit_vector(x) : read_position(x));
     }
     if (points.size() < 2) fail(pts, "expected at least two points");
-    line.closed = p.bool_or("closed", false);
     if (on_sphere) {
       // Consecutive points joined by geodesic arcs.
       const std::size_t n = points.size();
       const std::size_t arcs = line.closed ? n : n - 1;
       for (std::size_t i = 0; i < arcs; ++i) {
-        auto arc = with_path(pts, [&] { return geodesic(points[i], points[(i + 1) % n], 24); });
+        auto arc = with_path(pts, [&] { return geodesic(points[i], points[(i + 1) % n], kArcSamples); });
         if (!line.points.empty()) arc.erase(arc.begin());
         line.points.insert(line.points.end(), arc.begin(), arc.end());
       }
@@ -325,15 +375,24 @@ class Builder {
       for (const auto& x : points) line.points.push_back(x.cast<float>());
     }
     if (const auto* c = p.find("color")) line.color = read_color(*c);
-    if (const auto* w = p.find("width")) line.width = static_cast<float>(read_positive(*w));
     if (const auto* u = p.find("width_unit")) {
       line.width_unit = read_choice(*u, {"pixels", "world"}) == 1 ? render::WidthUnit::world
                                                                   : render::WidthUnit::pixels;
     }
+    if (const auto* w = p.find("width")) {
+      line.width = static_cast<float>(read_positive_at_most(
+          *w, line.width_unit == render::WidthUnit::pixels ? render::kMaxPixelSize
+                                                           : render::kMaxWorldCoordinate));
+    }
     line.dashed = p.bool_or("dashed", false);
     if (const auto* d = p.find("dash")) {
       const Eigen::Vector2d dg = read_vec2(*d);
-      if (!(dg[0] > 0.0 && dg[1] > 0.0)) fail(*d, "expected [dash, gap], both positive");
+      const auto ok = [](double x) { return x >= kMinDashLength && x <= render::kMaxWorldCoordinate; };
+      if (!ok(dg[0]) || !ok(dg[1])) {
+        fail(*d, "expected [dash, gap], both in [" + format(kMinDashLength) + ", " +
+                     format(render::kMaxWorldCoordinate) + "] (world arc length), got [" +
+                     format(dg[0]) + ", " + format(dg[1]) + "]");
+      }
       line.dash_length = static_cast<float>(dg[0]);
       line.gap_length = static_cast<float>(dg[1]);
     }
@@ -343,7 +402,7 @@ class Builder {
   void frame(const json::Value& f) {
     check_members(f, {"origin", "rotation", "quaternion", "length", "width"});
     render::Frame out;
-    out.origin = read_vec3(f["origin"]).cast<float>();
+    out.origin = read_position(f["origin"]).cast<float>();
     Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
     if (f.contains("rotation") && f.contains("quaternion")) {
       fail(f, "give either rotation or quaternion, not both");
@@ -360,20 +419,28 @@ class Builder {
       if (!(std::abs(quat.norm() - 1.0) < 1e-6)) fail(*q, "expected a unit quaternion [w, x, y, z]");
       r = quat.normalized().toRotationMatrix();
     }
-    const double length = f.contains("length") ? read_positive(f["length"]) : 0.3;
+    const double length =
+        f.contains("length") ? read_positive_at_most(f["length"], render::kMaxWorldCoordinate) : 0.3;
     out.axes = (r * length).cast<float>();
-    if (const auto* w = f.find("width")) out.width = static_cast<float>(read_positive(*w));
+    if (const auto* w = f.find("width")) {
+      out.width = static_cast<float>(read_positive_at_most(*w, render::kMaxPixelSize));
+    }
     scene().frames.push_back(out);
   }
 
   void ellipsoid(const json::Value& e) {
     check_members(e, {"center", "covariance", "sigma", "color"});
     render::Ellipsoid out;
-    out.center = read_vec3(e["center"]).cast<float>();
-    const Eigen::Matrix3d cov = read_square<3>(e["covariance"]);
-    const Eigen::Matrix3d checked =
-        with_path(e["covariance"], [&] { return checked_covariance(cov, "ellipsoid"); });
-    const double sigma = e.contains("sigma") ? read_positive(e["sigma"]) : 1.0;
+    out.center = read_position(e["center"]).cast<float>();
+    const Eigen::Matrix3d checked = read_covariance<3>(e["covariance"], "ellipsoid");
+    const double sigma =
+        e.contains("sigma") ? read_positive_at_most(e["sigma"], kMaxContourSigma) : 1.0;
+    const double extent =
+        sigma * std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(checked).eigenvalues().maxCoeff());
+    if (!(extent <= render::kMaxWorldCoordinate)) {
+      fail(e["covariance"], "the ellipsoid reaches " + format(extent) + " from its centre, beyond the " +
+                                format(render::kMaxWorldCoordinate) + " world units a scene may span");
+    }
     const Eigen::Matrix3d l = Eigen::LLT<Eigen::Matrix3d>(checked).matrixL();
     out.transform = (sigma * l).cast<float>();  // unit sphere -> {x : x^T Sigma^-1 x = sigma^2}
     if (const auto* c = e.find("color")) out.color = read_color(*c);
@@ -383,18 +450,24 @@ class Builder {
   void label(const json::Value& l) {
     check_members(l, {"text", "at", "pixel", "color", "size", "offset"});
     render::Label out;
-    out.text = l["text"].string();
+    out.text = read_text(l["text"]);
     if (l.contains("at") == l.contains("pixel")) fail(l, "give exactly one of at and pixel");
     if (const auto* a = l.find("at")) out.anchor_world = any_point(*a).cast<float>();
-    if (const auto* p = l.find("pixel")) out.pixel = read_vec2(*p).cast<float>();
+    if (const auto* p = l.find("pixel")) out.pixel = read_pixel(*p).cast<float>();
     if (const auto* c = l.find("color")) out.color = read_color(*c);
-    if (const auto* s = l.find("size")) out.size = static_cast<float>(read_positive(*s));
-    if (const auto* o = l.find("offset")) out.offset = read_vec2(*o).cast<float>();
+    if (const auto* s = l.find("size")) {
+      out.size = static_cast<float>(read_positive_at_most(*s, render::kMaxFontSize));
+    }
+    if (const auto* o = l.find("offset")) out.offset = read_pixel(*o).cast<float>();
     scene().labels.push_back(out);
   }
 
+  static constexpr int kContourSamples = 96;  // points of one contour
+  static constexpr int kArcSamples = 24;      // points of one arc of a geodesic polyline
+
   SceneFile out_;
   int gaussian_index_ = 0;
+  long long line_points_ = 0;
 };
 
 // "<source>: <message>" unless the message already starts with the source (parse errors do).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include "engine/errors.hpp"
 #include "render/sphere_mesh.hpp"
@@ -32,7 +34,11 @@ double SphereFieldModel::value(const Eigen::Vector3d& x) const {
   return top + std::log(sum);
 }
 
-std::pair<double, double> SphereFieldModel::range(const render::Camera* seen_by) const {
+namespace {
+
+// Smallest and largest value of the field at the mesh vertices that `seen_by` sees (all of them
+// without a camera); infinities if it sees none.
+std::pair<double, double> extremes(const SphereFieldModel& model, const render::Camera* seen_by) {
   const render::SphereMesh& mesh = render::cached_sphere_mesh(kRangeMeshLevels);
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   const Eigen::Vector3d eye = seen_by != nullptr ? seen_by->eye() : Eigen::Vector3d::Zero();
@@ -45,15 +51,56 @@ std::pair<double, double> SphereFieldModel::range(const render::Camera* seen_by)
     }
     double v = 0.0;
     try {
-      v = value(x);
+      v = model.value(x);
     } catch (const DomainError&) {
       continue;  // the antipode of a mean (cut locus): Log, hence the field, is undefined there
+    }
+    if (std::isnan(v)) {
+      throw DomainError("the field is NaN at " + format(x) + " on the sphere");
     }
     lo = std::min(lo, v);
     hi = std::max(hi, v);
   }
-  if (!(lo < hi)) return range(nullptr);  // nothing seen (eye inside the sphere), or flat
   return {lo, hi};
+}
+
+}  // namespace
+
+std::pair<double, double> SphereFieldModel::range(const render::Camera* seen_by) const {
+  auto [lo, hi] = extremes(*this, seen_by);
+  if (seen_by != nullptr && !(lo <= hi)) std::tie(lo, hi) = extremes(*this, nullptr);  // none seen
+  if (!(lo <= hi)) throw DomainError("the field is undefined at every vertex of the sphere");
+  if (!std::isfinite(lo) || !std::isfinite(hi) || std::max(-lo, hi) > render::kMaxFieldMagnitude) {
+    throw DomainError("the field ranges over [" + format(lo) + ", " + format(hi) +
+                      "] on the sphere, beyond the +-" + format(render::kMaxFieldMagnitude) +
+                      " a heatmap can draw");
+  }
+  if (render::drawable_range(lo, hi)) return {lo, hi};
+  // A flat field (a very wide Gaussian, equal values everywhere): drawn in the middle colour of
+  // a range centred on its value.
+  const double mid = 0.5 * (lo + hi);
+  const double half = std::max(0.5, 1e-3 * std::abs(mid));
+  return {mid - half, mid + half};
+}
+
+void SphereFieldModel::set_weights(std::vector<double> w) {
+  if (w.size() != gaussians.size()) {
+    throw std::invalid_argument("SphereFieldModel: " + std::to_string(w.size()) + " weights for " +
+                                std::to_string(gaussians.size()) + " Gaussians");
+  }
+  double largest = 0.0;
+  for (double x : w) {
+    if (!(x > 0.0) || !std::isfinite(x)) {
+      throw DomainError("mixture weights must be positive and finite, got " + format(x));
+    }
+    largest = std::max(largest, x);
+  }
+  // Scaled by the largest first, so that weights near the top of the doubles ([1e308, 1e308])
+  // do not overflow their sum.
+  double total = 0.0;
+  for (double& x : w) total += (x /= largest);
+  for (double& x : w) x /= total;
+  weights = std::move(w);
 }
 
 render::SphereField SphereFieldModel::to_render() const {
