@@ -2,7 +2,10 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace riemlab::gui {
@@ -60,8 +63,8 @@ int key_code(std::string_view name) {
     if (c >= 'A' && c <= 'Z') return GLFW_KEY_A + (c - 'A');
     if (c >= '0' && c <= '9') return GLFW_KEY_0 + (c - '0');
   }
-  if (name.size() >= 2 && (name[0] == 'f' || name[0] == 'F')) {
-    int n = 0;
+  if (name.size() >= 2 && name.size() <= 3 && (name[0] == 'f' || name[0] == 'F')) {
+    int n = 0;  // f1 .. f12: at most two digits
     for (std::size_t i = 1; i < name.size(); ++i) {
       if (name[i] < '0' || name[i] > '9') return -1;
       n = 10 * n + (name[i] - '0');
@@ -85,27 +88,95 @@ std::string key_name(int code) {
   return "";
 }
 
+namespace {
+
+// The members an event of each type may have (docs/gui.md); the cursor and the modifiers go
+// with every type.
+std::vector<std::string_view> allowed_members(EventType type) {
+  std::vector<std::string_view> names = {"frame", "type", "x", "y", "shift", "ctrl"};
+  switch (type) {
+    case EventType::mouse_down:
+    case EventType::mouse_up:
+    case EventType::mouse_move: names.push_back("button"); break;  // a move's: ignored
+    case EventType::scroll: names.insert(names.end(), {"dx", "dy"}); break;
+    case EventType::key: names.push_back("key"); break;
+    case EventType::text: names.push_back("text"); break;
+    case EventType::toggle: names.insert(names.end(), {"name", "value"}); break;
+    case EventType::command: names.insert(names.end(), {"name", "path"}); break;
+    case EventType::edit: names.insert(names.end(), {"path", "value"}); break;
+  }
+  return names;
+}
+
+void check_members(const json::Value& e, EventType type) {
+  const std::vector<std::string_view> allowed = allowed_members(type);
+  for (const auto& [key, value] : e.as_object()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw json::TypeError(e.path() + ": unknown member '" + key + "' for a " +
+                          std::string(event_type_name(type)) + " event (allowed: " + list + ")");
+  }
+}
+
+std::string shown(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
+}
+
+double number_within(const json::Value& v, double limit, const char* what) {
+  const double x = v.number();
+  if (!(std::abs(x) <= limit)) {
+    throw json::TypeError(v.path() + ": " + what + " " + shown(x) + " is beyond +-" + shown(limit));
+  }
+  return x;
+}
+
+double number_within_or(const json::Value& e, std::string_view key, double limit, const char* what) {
+  const json::Value* v = e.find(key);
+  return v != nullptr ? number_within(*v, limit, what) : 0.0;
+}
+
+std::string text_of(const json::Value& v, std::size_t limit) {
+  std::string s = v.string();
+  if (s.size() > limit) {
+    throw json::TypeError(v.path() + ": a text of " + std::to_string(s.size()) + " bytes, at most " +
+                          std::to_string(limit));
+  }
+  return s;
+}
+
+}  // namespace
+
 std::vector<InputEvent> parse_events(const json::Value& list) {
+  if (list.size() > static_cast<std::size_t>(kMaxReplayEvents)) {
+    throw json::TypeError(list.path() + ": " + std::to_string(list.size()) + " events, at most " +
+                          std::to_string(kMaxReplayEvents) + " in one replay list");
+  }
   std::vector<InputEvent> events;
   events.reserve(list.size());
   for (std::size_t i = 0; i < list.size(); ++i) {
     const json::Value& e = list.at(i);
+    if (!e.is_object()) throw json::TypeError(e.path() + ": expected an event object");
     InputEvent event;
     event.frame = e["frame"].integer();
-    if (event.frame < 0) {
-      throw json::TypeError(e["frame"].path() + ": a frame number must be >= 0 (got " +
+    if (event.frame < 0 || event.frame > kMaxReplayFrame) {
+      throw json::TypeError(e["frame"].path() + ": a frame number must be >= 0 and at most " +
+                            std::to_string(kMaxReplayFrame) + " (got " +
                             std::to_string(event.frame) + ")");
     }
     event.type = parse_type(e["type"]);
-    event.x = e.number_or("x", 0.0);
-    event.y = e.number_or("y", 0.0);
+    check_members(e, event.type);
+    event.x = number_within_or(e, "x", kMaxEventCoordinate, "a window coordinate");
+    event.y = number_within_or(e, "y", kMaxEventCoordinate, "a window coordinate");
     event.shift = e.bool_or("shift", false);
     event.ctrl = e.bool_or("ctrl", false);
     switch (event.type) {
       case EventType::mouse_down:
       case EventType::mouse_up:
-        event.x = e["x"].number();
-        event.y = e["y"].number();
+        event.x = number_within(e["x"], kMaxEventCoordinate, "a window coordinate");
+        event.y = number_within(e["y"], kMaxEventCoordinate, "a window coordinate");
         event.button = e.contains("button") ? e["button"].integer() : 0;
         if (event.button < 0 || event.button > 2) {
           throw json::TypeError(e["button"].path() + ": button must be 0 (left), 1 (right) or 2 "
@@ -113,33 +184,33 @@ std::vector<InputEvent> parse_events(const json::Value& list) {
         }
         break;
       case EventType::mouse_move:
-        event.x = e["x"].number();
-        event.y = e["y"].number();
+        event.x = number_within(e["x"], kMaxEventCoordinate, "a window coordinate");
+        event.y = number_within(e["y"], kMaxEventCoordinate, "a window coordinate");
         break;
       case EventType::scroll:
-        event.dx = e.number_or("dx", 0.0);
-        event.dy = e.number_or("dy", 0.0);
+        event.dx = number_within_or(e, "dx", kMaxScrollNotches, "a scroll of");
+        event.dy = number_within_or(e, "dy", kMaxScrollNotches, "a scroll of");
         break;
       case EventType::key:
-        event.key = e["key"].string();
+        event.key = text_of(e["key"], kMaxEventText);
         if (key_code(event.key) < 0) {
           throw json::TypeError(e["key"].path() + ": unknown key '" + event.key +
                                 "' (letters, digits, f1-f12, space, escape, enter, tab, ...)");
         }
         break;
       case EventType::text:
-        event.name = e["text"].string();
+        event.name = text_of(e["text"], kMaxEventText);
         break;
       case EventType::toggle:
-        event.name = e["name"].string();
+        event.name = text_of(e["name"], kMaxEventText);
         if (const json::Value* v = e.find("value")) event.value = v->as_bool();
         break;
       case EventType::command:
-        event.name = e["name"].string();
-        event.path = e.string_or("path", "");
+        event.name = text_of(e["name"], kMaxEventText);
+        if (const json::Value* v = e.find("path")) event.path = text_of(*v, kMaxEventText);
         break;
       case EventType::edit:
-        event.path = e["path"].string();
+        event.path = text_of(e["path"], kMaxEventText);
         event.data = e["value"];
         break;
     }
@@ -153,7 +224,14 @@ std::vector<InputEvent> read_event_file(const std::string& path) {
   if (!list.is_array()) {
     throw json::TypeError(path + ": an event list must be a JSON array of event objects");
   }
-  return parse_events(list);
+  try {
+    return parse_events(list);
+  } catch (const json::TypeError& e) {
+    // The entries' paths ("[3].type") start below the file: name it.
+    const std::string what = e.what();
+    if (what.rfind(path, 0) == 0) throw;
+    throw json::TypeError(path + ": " + what);
+  }
 }
 
 json::Value events_to_json(const std::vector<InputEvent>& events) {

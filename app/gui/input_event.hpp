@@ -41,8 +41,17 @@ struct InputEvent {
   json::Value data;         // edit: the new value
 };
 
+// Limits of a replay list (docs/scene-format.md, "Limits"): each event is handled in a frame of
+// the window's loop, so the number of events and the last frame bound a replay's time.
+inline constexpr int kMaxReplayEvents = 1'000;
+inline constexpr int kMaxReplayFrame = 10'000'000;  // as `riemlab gui --frames`
+inline constexpr double kMaxEventCoordinate = 1e5;  // window pixels, either way
+inline constexpr double kMaxScrollNotches = 100.0;  // one scroll event, either way
+inline constexpr std::size_t kMaxEventText = 4'096;  // bytes of a key, text, name or path
+
 // Parses a replay list: a JSON array of event objects. Throws json::TypeError / json::ParseError
-// naming the offending entry (e.g. "events.json[3].type: unknown event type 'drag'").
+// naming the offending entry (e.g. "[3].type: unknown event type 'drag'"; read_event_file puts
+// the file's name first): an unknown type, key, button or member, or a value beyond a limit.
 std::vector<InputEvent> parse_events(const json::Value& list);
 std::vector<InputEvent> read_event_file(const std::string& path);
 
