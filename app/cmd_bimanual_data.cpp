@@ -27,29 +27,47 @@ constexpr const char* kUsage =
     "  --samples N        samples per demonstration (default: 100)\n"
     "  --per-location N   demonstrations per location (default: 3)\n";
 
-}  // namespace
-
-int run_bimanual_data(Args all) {
+struct Arguments {
   std::string out_path = "assets/bimanual/pouring.csv";
   bimanual::PouringGeneratorOptions options;
+  bool help = false;
+};
+
+Arguments parse(Args all) {
+  Arguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
+      o.help = true;
+      return o;
     } else if (a == "--out") {
-      out_path = args.value();
+      o.out_path = args.value();
     } else if (a == "--seed") {
-      options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
-                                          std::numeric_limits<std::uint64_t>::max());
+      o.options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
+                                            std::numeric_limits<std::uint64_t>::max());
     } else if (a == "--samples") {
-      options.samples_per_demonstration = cli::parse_integer(a, args.value(), 2, 100000);
+      o.options.samples_per_demonstration = cli::parse_integer(a, args.value(), 2, 100000);
     } else if (a == "--per-location") {
-      options.demonstrations_per_location = cli::parse_integer(a, args.value(), 1, 1000);
+      o.options.demonstrations_per_location = cli::parse_integer(a, args.value(), 1, 1000);
     } else {
       throw cli::unknown_argument(a);
     }
   }
+  return o;
+}
+
+}  // namespace
+
+void check_bimanual_data_arguments(Args args) { (void)parse(args); }
+
+int run_bimanual_data(Args all) {
+  const Arguments parsed = parse(all);
+  if (parsed.help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const std::string& out_path = parsed.out_path;
+  const bimanual::PouringGeneratorOptions& options = parsed.options;
   const auto demos = bimanual::generate_pouring_demonstrations(options);
   std::ostringstream csv;
   bimanual::write_pouring_csv(

@@ -64,28 +64,48 @@ void write_boxplot(const std::string& path, const bimanual::CrossvalResult& resu
   std::printf("wrote %s\n", path.c_str());
 }
 
-}  // namespace
-
-int run_crossval(Args all) {
+struct Arguments {
   std::string data_path, out_path, boxplot_path;
   bimanual::CrossvalOptions options;
+  bool help = false;
+};
+
+Arguments parse(Args all) {
+  Arguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
+      o.help = true;
+      return o;
     } else if (a == "--data") {
-      data_path = args.value();
+      o.data_path = args.value();
     } else if (a == "--out") {
-      out_path = args.value();
+      o.out_path = args.value();
     } else if (a == "--boxplot") {
-      boxplot_path = args.value();
+      o.boxplot_path = args.value();
     } else if (a == "--threads") {
-      options.threads = cli::parse_integer(a, args.value(), 1, 256);
+      o.options.threads = cli::parse_integer(a, args.value(), 1, 256);
     } else {
       throw cli::unknown_argument(a);
     }
   }
+  return o;
+}
+
+}  // namespace
+
+void check_crossval_arguments(Args args) { (void)parse(args); }
+
+int run_crossval(Args all) {
+  Arguments parsed = parse(all);
+  if (parsed.help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  std::string& data_path = parsed.data_path;
+  const std::string& out_path = parsed.out_path;
+  const std::string& boxplot_path = parsed.boxplot_path;
+  const bimanual::CrossvalOptions& options = parsed.options;
   if (data_path.empty()) data_path = default_data_path();
 
   const std::vector<bimanual::Demonstration> demos = bimanual::read_pouring_csv(data_path);

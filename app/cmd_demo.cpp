@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
 #include "engine/riemlab.hpp"
 
@@ -21,11 +22,14 @@ S2::Point unit(double x, double y, double z) { return S2::Point(x, y, z).normali
 
 }  // namespace
 
-int run_demo(Args args) {
+void check_demo_arguments(Args args) {
   if (!args.empty()) {
-    std::fprintf(stderr, "usage: riemlab demo   (takes no arguments)\n");
-    return 2;
+    throw cli::UsageError("takes no arguments, got '" + std::string(args.front()) + "'");
   }
+}
+
+int run_demo(Args args) {
+  check_demo_arguments(args);
   std::printf("riemlab demo: Gaussian product and conditioning on S^2 (Zeestraten et al. 2017)\n\n");
 
   // Two Gaussians on S^2 whose tangent spaces are far apart, so that transport matters.

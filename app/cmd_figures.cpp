@@ -97,6 +97,11 @@ std::vector<const figures::FigureEntry*> select(const Options& o) {
 
 }  // namespace
 
+void check_figures_arguments(Args args) {
+  const Options o = parse(args);
+  if (!o.help) (void)select(o);
+}
+
 int run_figures(Args args) {
   const Options o = parse(args);
   if (o.help) {

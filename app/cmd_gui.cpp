@@ -8,6 +8,8 @@
 
 namespace riemlab::app {
 
+void check_gui_arguments(Args args) { (void)gui::parse_gui_options(args); }
+
 int run_gui(Args args) {
   const gui::GuiOptions options = gui::parse_gui_options(args);
   if (options.help) {

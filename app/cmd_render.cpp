@@ -98,6 +98,8 @@ void bench(render::Renderer& renderer, const render::GlFunctions& gl, const rend
 
 }  // namespace
 
+void check_render_arguments(Args args) { (void)parse(args); }
+
 int run_render(Args args) {
   const auto start = Clock::now();
   const std::optional<Options> options = parse(args);

@@ -16,4 +16,14 @@ int run_gui(Args args);       // cmd_gui.cpp: the interactive explorer
 int run_crossval(Args args);  // cmd_crossval.cpp: bimanual cross-validation (Fig. 7)
 int run_bimanual_data(Args args);  // cmd_bimanual_data.cpp: (re)write the bimanual pouring CSV
 
+// Each subcommand's command line read as run_X reads it, without running anything: throws
+// cli::UsageError (app/cli/arguments.hpp) where run_X would, before any work, and returns
+// normally otherwise (--help included). For the tests and the command-line fuzzer (tests/fuzz).
+void check_demo_arguments(Args args);
+void check_render_arguments(Args args);
+void check_figures_arguments(Args args);
+void check_gui_arguments(Args args);
+void check_crossval_arguments(Args args);
+void check_bimanual_data_arguments(Args args);
+
 }  // namespace riemlab::app
