@@ -1,0 +1,60 @@
+# Fuzz targets (libFuzzer) and the replay of what they found, one target per input a user hands
+# riemlab: json, scene_file, figure_config, pouring_csv, gui_events, command_line.
+#
+# In the normal build: fuzz_replay_TARGET, the target's entry point with a main() that replays
+# files (replay_main.cpp), and one ctest test per committed regression input,
+# "fuzz_regression: TARGET/FILE", which holds its outcome to FILE.expect, plus one per target
+# replaying its seed corpus, "fuzz_corpus: TARGET".
+#
+# With -DRIEMLAB_FUZZ=ON (clang, `make fuzz`, in build-fuzz/): fuzz_TARGET, linked with
+# -fsanitize=fuzzer; the sanitizers and the coverage instrumentation of every library come from
+# the CMAKE_CXX_FLAGS that `make fuzz` passes.
+option(RIEMLAB_FUZZ "Build the libFuzzer targets (clang; see the Makefile's fuzz target)" OFF)
+
+add_library(riemlab_fuzz_support STATIC fuzz_target.cpp headless_drawing.cpp)
+target_include_directories(riemlab_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(riemlab_fuzz_support PUBLIC riemlab_render PRIVATE riemlab_warnings)
+
+set(riemlab_fuzz_targets json scene_file figure_config pouring_csv gui_events command_line)
+set(fuzz_json_sources fuzz_json.cpp)
+set(fuzz_json_libs riemlab_engine)
+set(fuzz_scene_file_sources fuzz_scene_file.cpp)
+set(fuzz_scene_file_libs riemlab_scenes)
+set(fuzz_figure_config_sources fuzz_figure_config.cpp)
+set(fuzz_figure_config_libs riemlab_figures)
+set(fuzz_pouring_csv_sources fuzz_pouring_csv.cpp)
+set(fuzz_pouring_csv_libs riemlab_engine)
+set(fuzz_gui_events_sources fuzz_gui_events.cpp)
+set(fuzz_gui_events_libs riemlab_gui)
+# The subcommands' parsers live with the commands, compiled here as the riemlab binary has them.
+set(fuzz_command_line_sources fuzz_command_line.cpp
+    ${PROJECT_SOURCE_DIR}/app/cmd_demo.cpp ${PROJECT_SOURCE_DIR}/app/cmd_render.cpp
+    ${PROJECT_SOURCE_DIR}/app/cmd_figures.cpp ${PROJECT_SOURCE_DIR}/app/cmd_gui.cpp
+    ${PROJECT_SOURCE_DIR}/app/cmd_crossval.cpp ${PROJECT_SOURCE_DIR}/app/cmd_bimanual_data.cpp)
+set(fuzz_command_line_libs riemlab_figures riemlab_gui riemlab_scenes)
+
+foreach(target IN LISTS riemlab_fuzz_targets)
+  set(libs riemlab_fuzz_support ${fuzz_${target}_libs})
+  if(RIEMLAB_FUZZ)
+    add_executable(fuzz_${target} ${fuzz_${target}_sources})
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${target} PRIVATE ${libs} riemlab_warnings)
+  endif()
+  add_executable(fuzz_replay_${target} replay_main.cpp ${fuzz_${target}_sources})
+  target_link_libraries(fuzz_replay_${target} PRIVATE ${libs} riemlab_warnings)
+
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(IS_DIRECTORY ${corpus})
+    add_test(NAME "fuzz_corpus: ${target}" COMMAND fuzz_replay_${target} ${corpus})
+    set_tests_properties("fuzz_corpus: ${target}" PROPERTIES LABELS "fuzz")
+  endif()
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
+  foreach(input IN LISTS regressions)
+    get_filename_component(name ${input} NAME)
+    if(name MATCHES "\\.expect$" OR name STREQUAL "README.md")
+      continue()
+    endif()
+    add_test(NAME "fuzz_regression: ${target}/${name}" COMMAND fuzz_replay_${target} ${input})
+    set_tests_properties("fuzz_regression: ${target}/${name}" PROPERTIES LABELS "fuzz")
+  endforeach()
+endforeach()
