@@ -8,3 +8,4 @@ target_compile_definitions(figures_cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FIL
 add_dependencies(figures_cli_test riemlab)
 riemlab_add_test(figures_bimanual_test test_bimanual_figures.cpp LIBS riemlab_figures
                  LABELS figures bimanual)
+riemlab_add_test(figures_config_checks_test test_figure_config_checks.cpp LIBS riemlab_figures LABELS figures)

@@ -32,3 +32,4 @@ riemlab_add_test(test_gui_window test_gui_window.cpp LIBS riemlab_gui
                  ENVIRONMENT "${gui_window_environment}")
 target_compile_definitions(test_gui_window PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(test_gui_window riemlab)
+riemlab_add_test(test_event_limits test_event_limits.cpp LIBS riemlab_gui)

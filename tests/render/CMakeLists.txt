@@ -8,3 +8,4 @@ riemlab_add_test(render_geometry_test test_camera_mesh_png.cpp LIBS riemlab_rend
 # The command itself, compiled in (the `riemlab` binary also links the other commands).
 riemlab_add_test(render_command_test test_render_command.cpp ${PROJECT_SOURCE_DIR}/app/cmd_render.cpp
                  LIBS riemlab_scenes LABELS render)
+riemlab_add_test(render_scene_limits_test test_scene_limits.cpp LIBS riemlab_scenes LABELS render)
