@@ -19,6 +19,7 @@
 #include "app/figures/figure_renderer.hpp"
 #include "app/figures/figure_writer.hpp"
 #include "app/figures/figures.hpp"
+#include "render/scene.hpp"
 
 namespace riemlab::app {
 namespace {
@@ -55,7 +56,12 @@ Options parse(Args all) {
     } else if (a == "--scenes") {
       o.scenes = std::string(args.value());
     } else if (a == "--size") {
-      const cli::Size size = cli::parse_size(a, args.value(), 32, 8192);
+      const cli::Size size = cli::parse_size(a, args.value(), 32, render::kMaxImageSide);
+      if (static_cast<long long>(size.width) * size.height > render::kMaxImagePixels) {
+        throw cli::UsageError("--size: " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                              " is more than " + std::to_string(render::kMaxImagePixels) +
+                              " pixels (4096x4096; docs/scene-format.md, Limits)");
+      }
       o.width = size.width;
       o.height = size.height;
     } else if (a == "--only") {

@@ -15,6 +15,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/renderer.hpp"
+#include "render/scene.hpp"
 
 namespace riemlab::app {
 namespace {
@@ -57,7 +58,12 @@ std::optional<Options> parse(Args all) {
     if (a == "-o" || a == "--output") {
       o.output = args.value();
     } else if (a == "--size") {
-      const cli::Size size = cli::parse_size(a, args.value(), 1, 8192);
+      const cli::Size size = cli::parse_size(a, args.value(), 1, render::kMaxImageSide);
+      if (static_cast<long long>(size.width) * size.height > render::kMaxImagePixels) {
+        throw cli::UsageError("--size: " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                              " is more than " + std::to_string(render::kMaxImagePixels) +
+                              " pixels (4096x4096; docs/scene-format.md, Limits)");
+      }
       o.size = render::Viewport{size.width, size.height};
     } else if (a == "--bench") {
       o.bench_frames = cli::parse_integer(a, args.value(), 0, 100000);
