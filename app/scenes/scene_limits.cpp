@@ -36,6 +36,7 @@ constexpr std::array kLimits = {
     RIEMLAB_LIMIT(kMinVariance),        RIEMLAB_LIMIT(kMaxVariance),
     RIEMLAB_LIMIT(kMinGeodesicSamples), RIEMLAB_LIMIT(kMaxGeodesicSamples),
     RIEMLAB_LIMIT(kMinDashLength),      RIEMLAB_LIMIT(kMaxFigureListLength),
+    RIEMLAB_LIMIT(kMaxFigureSplits),
 };
 #undef RIEMLAB_LIMIT
 

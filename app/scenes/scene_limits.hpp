@@ -30,6 +30,8 @@ inline constexpr double kMinDashLength = 1e-4;
 // Elements of any one array in a figure configuration's parameters (the points of fig2a, the
 // starts of fig3b, ...): the builders' work grows with them.
 inline constexpr int kMaxFigureListLength = 1'000;
+// Splits of fig7's cross-validation, C(n, training_size): each is a fit and an evaluation.
+inline constexpr int kMaxFigureSplits = 5'000;
 
 // One named limit, for the documentation test.
 struct NamedLimit {
