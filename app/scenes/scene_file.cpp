@@ -234,7 +234,7 @@ class Builder {
       render::Marker m;
       m.position = mu.cast<float>();
       m.color = color;
-      m.size = 3.5f * width;
+      m.size = std::min(3.5f * width, static_cast<float>(render::kMaxPixelSize));
       scene().markers.push_back(m);
     }
     if (const auto* l = g.find("label")) {
