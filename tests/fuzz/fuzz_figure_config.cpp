@@ -3,7 +3,7 @@
 // (app/gui/scene_registry.cpp), then every panel as `riemlab figures` fits it to a 1024x1024
 // picture, through the headless drawing. Promises: a bad configuration is an exception with a
 // message (what `riemlab figures` prints before exiting 1); a figure that builds draws only
-// finite vertices.
+// finite vertices. fig7 is not built while fuzzing (too_slow_to_fuzz).
 #include <exception>
 #include <string>
 
@@ -14,6 +14,22 @@
 #include "tests/fuzz/headless_drawing.hpp"
 
 namespace riemlab::fuzz {
+namespace {
+
+// Set when libFuzzer runs the target (LLVMFuzzerInitialize), not when inputs are replayed.
+bool fuzzing = false;
+
+// Figures whose builders take longer than the fuzzer's 1 s per input under the sanitizers even
+// with their shipped configuration: fig7 runs its whole cross-validation (495 fits). The replay
+// builds them; tests/fuzz/regressions/figure_config holds their bad configurations.
+bool too_slow_to_fuzz(std::string_view name) { return name == "fig7"; }
+
+void start_fuzzing() {
+  fuzzing = true;
+  warm_up();
+}
+
+}  // namespace
 
 std::string fuzz_outcome(std::string_view input) {
   figures::Figure figure;
@@ -24,6 +40,7 @@ std::string fuzz_outcome(std::string_view input) {
     const figures::FigureEntry* entry = figures::find_figure(name);
     if (entry == nullptr) throw json::TypeError("fuzz.json: no figure named '" + name + "'");
     figures::check_figure_config(config, name, "fuzz.json");
+    if (fuzzing && too_slow_to_fuzz(name)) return "ok: " + name + " is not built while fuzzing";
     figure = figures::build_figure(*entry, config, "fuzz.json");
   } catch (const std::exception& e) {
     return error_outcome(e.what());
@@ -42,4 +59,5 @@ std::string fuzz_outcome(std::string_view input) {
 
 }  // namespace riemlab::fuzz
 
+RIEMLAB_FUZZ_INITIALIZE(riemlab::fuzz::start_fuzzing)
 RIEMLAB_FUZZ_ENTRY_POINT

@@ -40,4 +40,5 @@ std::string fuzz_outcome(std::string_view input) {
 
 }  // namespace riemlab::fuzz
 
+RIEMLAB_FUZZ_INITIALIZE(riemlab::fuzz::warm_up)
 RIEMLAB_FUZZ_ENTRY_POINT

@@ -25,6 +25,13 @@ std::string error_outcome(const char* message);
 
 }  // namespace riemlab::fuzz
 
+// Defines LLVMFuzzerInitialize, which libFuzzer calls once before the first input, to run `warm`.
+#define RIEMLAB_FUZZ_INITIALIZE(warm)                                   \
+  extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) { \
+    warm();                                                             \
+    return 0;                                                           \
+  }
+
 // Defines LLVMFuzzerTestOneInput for the fuzz_outcome of this translation unit.
 #define RIEMLAB_FUZZ_ENTRY_POINT                                                        \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {   \

@@ -6,10 +6,16 @@
 
 #include "render/flat_batch.hpp"
 #include "render/overlay.hpp"
+#include "render/sphere_mesh.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
 namespace riemlab::fuzz {
 namespace {
+
+render::Overlay& headless_overlay() {
+  static render::Overlay overlay = render::Overlay::headless();
+  return overlay;
+}
 
 void check_flat(const render::FlatBatch& batch, const char* which) {
   for (const render::FlatVertex& v : batch.vertices()) {
@@ -24,6 +30,11 @@ void check_flat(const render::FlatBatch& batch, const char* which) {
 std::string HeadlessDrawing::summary() const {
   return std::to_string(flat_vertices) + " flat vertices, " + std::to_string(overlay_vertices) +
          " overlay vertices";
+}
+
+void warm_up() {
+  (void)headless_overlay();
+  (void)render::cached_sphere_mesh(5);  // scenes::SphereFieldModel::range's mesh
 }
 
 HeadlessDrawing draw_headless(const render::Scene& scene, const render::Viewport& viewport) {
@@ -43,8 +54,7 @@ HeadlessDrawing draw_headless(const render::Scene& scene, const render::Viewport
     out.flat_vertices += fill.vertices().size();
   }
   if (render::Overlay::needed(scene)) {
-    static render::Overlay overlay = render::Overlay::headless();
-    const ImDrawData& data = overlay.draw_lists(scene, camera, viewport);
+    const ImDrawData& data = headless_overlay().draw_lists(scene, camera, viewport);
     for (int l = 0; l < data.CmdListsCount; ++l) {
       const ImDrawList& list = *data.CmdLists[l];
       for (const ImDrawVert& v : list.VtxBuffer) {

@@ -17,6 +17,11 @@ struct HeadlessDrawing {
   std::string summary() const;
 };
 
+// Makes what the first drawing would make once per process (the overlay's fonts, the sphere mesh
+// of the heatmap's automatic range), so that no single input pays for it: the fuzzers call it
+// from LLVMFuzzerInitialize.
+void warm_up();
+
 // Builds both, and breaks a promise (broken_promise) for a vertex that is not finite or an
 // overlay index that points past its vertices.
 HeadlessDrawing draw_headless(const render::Scene& scene, const render::Viewport& viewport);
