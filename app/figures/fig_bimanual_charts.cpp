@@ -21,6 +21,7 @@
 #include "app/scenes/scene_limits.hpp"
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/figure_data.hpp"
+#include "engine/errors.hpp"
 
 namespace riemlab::figures {
 namespace {
@@ -191,17 +192,24 @@ Figure build_fig7(const json::Value& config) {
     options.design.training_size = read_integer_in(*v, 1, 1000);
   if (const json::Value* v = p.find("threads")) options.threads = read_integer_in(*v, 0, 256);
   // Every split is fitted and evaluated (about a millisecond each): bounded before any is.
-  const std::size_t n =
-      bimanual::select_crossval_demonstrations(data.demonstrations,
-                                               options.design.demonstrations_per_location).size();
-  if (options.design.training_size > 0 && static_cast<std::size_t>(options.design.training_size) < n &&
-      bimanual::binomial(static_cast<int>(n), options.design.training_size) >
-          static_cast<std::size_t>(scenes::kMaxFigureSplits)) {
-    throw json::TypeError(p.path() + ": training_size " + std::to_string(options.design.training_size) +
-                          " of " + std::to_string(n) + " demonstrations makes C(" + std::to_string(n) +
-                          ", " + std::to_string(options.design.training_size) + ") = " +
-                          std::to_string(bimanual::binomial(static_cast<int>(n), options.design.training_size)) +
-                          " splits, at most " + std::to_string(scenes::kMaxFigureSplits));
+  const int n = static_cast<int>(bimanual::select_crossval_demonstrations(
+                                     data.demonstrations, options.design.demonstrations_per_location)
+                                     .size());
+  const int k = options.design.training_size;
+  if (k < n) {
+    std::string splits = "more than 2^64";
+    bool too_many = true;
+    try {
+      const std::size_t count = bimanual::binomial(n, k);
+      splits = std::to_string(count);
+      too_many = count > static_cast<std::size_t>(scenes::kMaxFigureSplits);
+    } catch (const DataError&) {  // C(n, k) overflows
+    }
+    if (too_many)
+      throw json::TypeError(p.path() + ": training_size " + std::to_string(k) + " of " +
+                            std::to_string(n) + " demonstrations makes C(" + std::to_string(n) +
+                            ", " + std::to_string(k) + ") = " + splits + " splits, at most " +
+                            std::to_string(scenes::kMaxFigureSplits));
   }
   return boxplot_figure(config, bimanual::run_crossval(data.demonstrations, options), data.path);
 }
