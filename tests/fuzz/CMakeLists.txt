@@ -58,3 +58,16 @@ foreach(target IN LISTS riemlab_fuzz_targets)
     set_tests_properties("fuzz_regression: ${target}/${name}" PROPERTIES LABELS "fuzz")
   endforeach()
 endforeach()
+
+# What `make sanitize-ci` (CI's sanitizer stage) builds: the engine's tests, the readers of every
+# input a user hands riemlab and the replays above. One target, so that its binaries are built in
+# parallel (a list of --target goals is built one goal after another by the Makefile generator).
+add_custom_target(riemlab_sanitize_ci)
+add_dependencies(riemlab_sanitize_ci
+  test_json test_errors test_reference_maps test_reference_statistics test_manifold_properties
+  test_paper_properties test_batch_kernels
+  render_scene_file_test render_scene_limits_test figures_config_checks_test test_event_limits
+  test_bimanual test_gui_parts)
+foreach(target IN LISTS riemlab_fuzz_targets)
+  add_dependencies(riemlab_sanitize_ci fuzz_replay_${target})
+endforeach()
