@@ -43,38 +43,57 @@ bool is_bundled_data(const std::string& path) {
   return assets && std::filesystem::equivalent(path, *assets / "bimanual" / "pouring.csv", error);
 }
 
-}  // namespace
-
-int run_bimanual_data(Args all) {
+struct Arguments {
   std::string out_path = "pouring.csv";
   bool out_given = false;
   bimanual::PouringGeneratorOptions options;
+  bool help = false;
+};
+
+Arguments parse(Args all) {
+  Arguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
+      o.help = true;
+      return o;
     } else if (a == "--out") {
-      out_path = args.value();
-      out_given = true;
+      o.out_path = args.value();
+      o.out_given = true;
     } else if (a == "--seed") {
-      options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
-                                          std::numeric_limits<std::uint64_t>::max());
+      o.options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
+                                            std::numeric_limits<std::uint64_t>::max());
     } else if (a == "--samples") {
-      options.samples_per_demonstration = cli::parse_integer(a, args.value(), 2, 100000);
+      o.options.samples_per_demonstration = cli::parse_integer(a, args.value(), 2, 100000);
     } else if (a == "--per-location") {
-      options.demonstrations_per_location = cli::parse_integer(a, args.value(), 1, 1000);
+      o.options.demonstrations_per_location = cli::parse_integer(a, args.value(), 1, 1000);
     } else {
       throw cli::unknown_argument(a);
     }
   }
-  const long long total = 6LL * options.demonstrations_per_location * options.samples_per_demonstration;
+  const long long total =
+      6LL * o.options.demonstrations_per_location * o.options.samples_per_demonstration;
   if (total > kMaxTotalSamples)
-    throw cli::UsageError("--per-location " + std::to_string(options.demonstrations_per_location) +
-                          " with --samples " + std::to_string(options.samples_per_demonstration) +
+    throw cli::UsageError("--per-location " + std::to_string(o.options.demonstrations_per_location) +
+                          " with --samples " + std::to_string(o.options.samples_per_demonstration) +
                           " makes " + std::to_string(total) + " samples, more than the " +
                           std::to_string(kMaxTotalSamples) + " allowed");
-  if (!out_given && is_bundled_data(out_path))
+  return o;
+}
+
+}  // namespace
+
+void check_bimanual_data_arguments(Args args) { (void)parse(args); }
+
+int run_bimanual_data(Args all) {
+  const Arguments parsed = parse(all);
+  if (parsed.help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const std::string& out_path = parsed.out_path;
+  const bimanual::PouringGeneratorOptions& options = parsed.options;
+  if (!parsed.out_given && is_bundled_data(out_path))
     throw Error("cannot write " + out_path + ": it is the bundled data set; to replace it, give "
                 "--out " + out_path + " explicitly");
   io::check_outputs({{out_path, "--out"}});

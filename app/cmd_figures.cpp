@@ -42,6 +42,7 @@
 #include "app/figures/figures.hpp"
 #include "engine/io/assets.hpp"
 #include "engine/io/output_file.hpp"
+#include "render/scene.hpp"
 
 namespace riemlab::app {
 namespace {
@@ -62,7 +63,7 @@ struct Options {
   bool list = false, help = false, quiet = false;
 };
 
-constexpr int kMaxSide = 8192;
+constexpr int kMaxSide = render::kMaxImageSide;
 
 // --scale's value: a decimal number in [0.25, 8].
 double parse_scale(std::string_view option, std::string_view text) {
@@ -78,10 +79,12 @@ double parse_scale(std::string_view option, std::string_view text) {
 std::pair<int, int> picture_size(const Options& o, const figures::Figure& fig) {
   const double w = o.size_given ? o.width : 1024.0 * fig.aspect, h = o.size_given ? o.height : 1024.0;
   const int width = static_cast<int>(std::lround(w * o.scale)), height = static_cast<int>(std::lround(h * o.scale));
-  if (width > kMaxSide || height > kMaxSide || width < 16 || height < 16)
+  if (width > kMaxSide || height > kMaxSide || width < 16 || height < 16 ||
+      static_cast<long long>(width) * height > render::kMaxImagePixels)
     throw cli::UsageError("--scale " + std::to_string(o.scale) + ": " + fig.name + " would be " +
                           std::to_string(width) + "x" + std::to_string(height) + " pixels; sides must be in [16, " +
-                          std::to_string(kMaxSide) + "]");
+                          std::to_string(kMaxSide) + "] and the picture at most " +
+                          std::to_string(render::kMaxImagePixels) + " pixels (4096x4096)");
   return {width, height};
 }
 
@@ -112,7 +115,12 @@ Options parse(Args all) {
     } else if (a == "--scenes") {
       o.scenes = std::string(args.value());
     } else if (a == "--size") {
-      const cli::Size size = cli::parse_size(a, args.value(), 32, kMaxSide);
+      const cli::Size size = cli::parse_size(a, args.value(), 32, render::kMaxImageSide);
+      if (static_cast<long long>(size.width) * size.height > render::kMaxImagePixels) {
+        throw cli::UsageError("--size: " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                              " is more than " + std::to_string(render::kMaxImagePixels) +
+                              " pixels (4096x4096; docs/scene-format.md, Limits)");
+      }
       o.width = size.width;
       o.height = size.height;
       o.size_given = true;
@@ -215,6 +223,11 @@ class FigureBuilder {
 };
 
 }  // namespace
+
+void check_figures_arguments(Args args) {
+  const Options o = parse(args);
+  if (!o.help) (void)select(o);
+}
 
 int run_figures(Args args) {
   const Options o = parse(args);

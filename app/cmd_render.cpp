@@ -16,6 +16,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/renderer.hpp"
+#include "render/scene.hpp"
 
 namespace riemlab::app {
 namespace {
@@ -59,7 +60,12 @@ std::optional<Options> parse(Args all) {
     if (a == "-o" || a == "--output") {
       o.output = args.value();
     } else if (a == "--size") {
-      const cli::Size size = cli::parse_size(a, args.value(), 1, 8192);
+      const cli::Size size = cli::parse_size(a, args.value(), 1, render::kMaxImageSide);
+      if (static_cast<long long>(size.width) * size.height > render::kMaxImagePixels) {
+        throw cli::UsageError("--size: " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                              " is more than " + std::to_string(render::kMaxImagePixels) +
+                              " pixels (4096x4096; docs/scene-format.md, Limits)");
+      }
       o.size = render::Viewport{size.width, size.height};
     } else if (a == "--bench") {
       o.bench_frames = cli::parse_integer(a, args.value(), 0, 100000);
@@ -99,6 +105,8 @@ void bench(render::Renderer& renderer, const render::GlFunctions& gl, const rend
 }
 
 }  // namespace
+
+void check_render_arguments(Args args) { (void)parse(args); }
 
 int run_render(Args args) {
   const auto start = Clock::now();

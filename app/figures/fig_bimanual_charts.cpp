@@ -19,8 +19,10 @@
 #include "app/figures/panel.hpp"
 #include "engine/gaussian/gauss_newton.hpp"
 #include "app/figures/sphere_drawing.hpp"
+#include "app/scenes/scene_limits.hpp"
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/figure_data.hpp"
+#include "engine/errors.hpp"
 
 namespace riemlab::figures {
 namespace {
@@ -229,6 +231,26 @@ Figure build_fig7(const json::Value& config) {
   if (const json::Value* v = p.find("training_size"))
     options.design.training_size = read_integer_in(*v, 1, 1000);
   if (const json::Value* v = p.find("threads")) options.threads = read_integer_in(*v, 0, 256);
+  // Every split is fitted and evaluated (about a millisecond each): bounded before any is.
+  const int n = static_cast<int>(bimanual::select_crossval_demonstrations(
+                                     data.demonstrations, options.design.demonstrations_per_location)
+                                     .size());
+  const int k = options.design.training_size;
+  if (k < n) {
+    std::string splits = "more than 2^64";
+    bool too_many = true;
+    try {
+      const std::size_t count = bimanual::binomial(n, k);
+      splits = std::to_string(count);
+      too_many = count > static_cast<std::size_t>(scenes::kMaxFigureSplits);
+    } catch (const DataError&) {  // C(n, k) overflows
+    }
+    if (too_many)
+      throw json::TypeError(p.path() + ": training_size " + std::to_string(k) + " of " +
+                            std::to_string(n) + " demonstrations makes C(" + std::to_string(n) +
+                            ", " + std::to_string(k) + ") = " + splits + " splits, at most " +
+                            std::to_string(scenes::kMaxFigureSplits));
+  }
   return boxplot_figure(config, bimanual::run_crossval(data.demonstrations, options), data.path);
 }
 

@@ -10,3 +10,4 @@ riemlab_add_test(render_command_test test_render_command.cpp ${PROJECT_SOURCE_DI
                  LIBS riemlab_scenes LABELS render)
 riemlab_add_test(render_field_grid_test test_field_grid.cpp LIBS riemlab_scenes LABELS render)
 riemlab_add_test(render_png_test test_png_encoder.cpp LIBS riemlab_render LABELS render)
+riemlab_add_test(render_scene_limits_test test_scene_limits.cpp LIBS riemlab_scenes LABELS render)
