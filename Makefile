@@ -39,7 +39,7 @@ bench: build
 	./bench/app_benchmarks.sh $(BUILD)
 
 sanitize: deps
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF -DRIEMLAB_BUILD_PYTHON=OFF
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt \
 	  UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
@@ -59,7 +59,7 @@ SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
 
 sanitize-ci: deps
 	cmake -S . -B $(SANITIZE_CI_BUILD) -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
-	  -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF
+	  -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF -DRIEMLAB_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_CI_BUILD) -j $(JOBS) --target riemlab_sanitize_ci
 	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -R '$(SANITIZE_CI_TESTS)'
 	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ./tests/bimanual/test_bimanual '[csv]' && \
