@@ -1,7 +1,10 @@
 #include "engine/io/assets.hpp"
 
 #include <cstdlib>
+#include <string_view>
 #include <system_error>
+
+#include <dlfcn.h>
 
 #include "engine/io/file_error.hpp"
 
@@ -19,9 +22,19 @@ bool holds_assets(const fs::path& folder) {
          fs::is_directory(folder / "bimanual", ignored);
 }
 
-// The folder of the running program, from /proc/self/exe (Linux), which names the real file
-// even when the program was started through a symbolic link or from another directory.
+// The folder of the binary this code was linked into: the running program, from /proc/self/exe
+// (Linux), which names the real file even when the program was started through a symbolic link
+// or from another directory; or, when the engine is part of a shared library (the Python module,
+// build/python/riemlab.*.so), that library's folder, from dladdr.
 std::optional<fs::path> program_folder() {
+  static const char anchor = 0;  // an address inside this binary
+  Dl_info info{};
+  if (dladdr(&anchor, &info) != 0 && info.dli_fname != nullptr &&
+      std::string_view(info.dli_fname).find(".so") != std::string_view::npos) {
+    std::error_code error;
+    const fs::path library = fs::weakly_canonical(info.dli_fname, error);
+    if (!error) return library.parent_path();
+  }
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   if (error) return std::nullopt;

@@ -4,7 +4,8 @@
 //
 // The places tried, in order; the first folder holding figures/ and bimanual/ wins:
 //   1. $RIEMLAB_ASSETS, if set;
-//   2. assets/ beside the program or up to four folders above it (from build/app/riemlab that is
+//   2. assets/ beside the program (or the shared library holding the engine, such as the Python
+//      module) or up to four folders above it (from build/app/riemlab that is
 //      ../../assets, the checkout's; a test binary in build/tests/app/ finds the same);
 //   3. the installed copy, ../share/riemlab/assets from the program's folder;
 //   4. assets/ in the working directory.
