@@ -96,7 +96,13 @@ std::size_t line_of(const V& v) {
 // "<source>:<line>: " or "<source>: ".
 std::string place(const std::string& source, const json::Value& v) {
   const std::size_t line = line_of(v);
-  return source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+  std::string out = source;  // (appended in steps: GCC 12 warns -Wstringop-overflow on ":" + ...)
+  if (line > 0) {
+    out += ':';
+    out += std::to_string(line);
+  }
+  out += ": ";
+  return out;
 }
 
 // Which members of which objects a builder looked up (found or not), in the order it did.
