@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "app/figures/numbers_json.hpp"
 #include "engine/gaussian/batch.hpp"
 #include "engine/io/json.hpp"
 #include "engine/manifold/batch.hpp"
@@ -20,20 +21,8 @@ using namespace riemlab;
 using R1xS2 = Product<R1, S2>;
 using R3xS3 = Product<R3, S3>;
 
-template <class Derived>
-json::Value to_json(const Eigen::MatrixBase<Derived>& m) {
-  json::Value::Array out;
-  if (m.cols() == 1) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i) out.emplace_back(static_cast<double>(m(i, 0)));
-    return json::Value(std::move(out));
-  }
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json::Value::Array row;
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.emplace_back(static_cast<double>(m(i, j)));
-    out.emplace_back(std::move(row));
-  }
-  return json::Value(std::move(out));
-}
+// Vectors as arrays, matrices as rows, a Gaussian as {"mean", "covariance"}: as the figures write them.
+using figures::to_json;
 
 template <class V>
 json::Value rows(const std::vector<V>& v) {
@@ -48,14 +37,6 @@ json::Value numbers(const std::vector<double>& v) {
   return out;
 }
 
-template <Manifold M>
-json::Value gaussian(const Gaussian<M>& g) {
-  json::Value out;
-  out.set("mean", to_json(g.mean()));
-  out.set("covariance", to_json(g.covariance()));
-  return out;
-}
-
 json::Value report(const ConvergenceReport& r) {
   json::Value out;
   out.set("iterations", r.iterations);
@@ -66,7 +47,7 @@ json::Value report(const ConvergenceReport& r) {
 
 template <Manifold M>
 json::Value estimate(const Estimate<M>& e) {
-  json::Value out = gaussian(e.gaussian);
+  json::Value out = to_json(e.gaussian);
   out.set("report", report(e.report));
   return out;
 }
@@ -76,7 +57,7 @@ json::Value gmm(const Gmm<M>& g) {
   json::Value out;
   out.set("priors", numbers(g.priors()));
   json::Value components = json::Value::Array{};
-  for (const Gaussian<M>& c : g.components()) components.push_back(gaussian(c));
+  for (const Gaussian<M>& c : g.components()) components.push_back(to_json(c));
   out.set("components", std::move(components));
   return out;
 }
@@ -136,7 +117,7 @@ json::Value s2_gaussian(std::mt19937_64& rng) {
   std::vector<double> weights(samples.size());
   for (double& w : weights) w = uniform(rng);
   json::Value out;
-  out.set("gaussian", gaussian(g));
+  out.set("gaussian", to_json(g));
   out.set("x", rows(x));
   out.set("logpdf", numbers(logpdf));
   out.set("pdf", numbers(pdf));
@@ -159,7 +140,7 @@ json::Value s2_products() {
                                        {S2::Point(-0.4, 0.5, 0.7).normalized(), c}};
   json::Value out;
   json::Value list = json::Value::Array{};
-  for (const auto& x : g) list.push_back(gaussian(x));
+  for (const auto& x : g) list.push_back(to_json(x));
   out.set("gaussians", std::move(list));
   out.set("product2", estimate(product<S2>(std::vector<Gaussian<S2>>{g[0], g[1]})));
   out.set("product3", estimate(product<S2>(g)));
@@ -178,7 +159,7 @@ json::Value r1xs2_conditioning() {
   std::vector<double> t;
   for (int i = 0; i < 25; ++i) t.push_back(-1.6 + 3.2 * i / 24.0);
   json::Value out;
-  out.set("joint", gaussian(joint));
+  out.set("joint", to_json(joint));
   out.set("t", numbers(t));
   for (const bool transport : {true, false}) {
     ConditionOptions options;
@@ -197,7 +178,7 @@ json::Value r1xs2_conditioning() {
     }
     out.set(transport ? "with_transport" : "without_transport", std::move(results));
   }
-  out.set("marginal_1", gaussian(marginal<1>(joint)));
+  out.set("marginal_1", to_json(marginal<1>(joint)));
   return out;
 }
 
@@ -227,7 +208,7 @@ json::Value r3xs3_maps(std::mt19937_64& rng) {
   out.set("log_pairs", rows(logs));
   out.set("log_at_first", rows(at_first));
   out.set("transport_0_1", to_json(R3xS3::transport(g[0], g[1])));
-  out.set("gaussian", gaussian(gauss));
+  out.set("gaussian", to_json(gauss));
   out.set("samples_seed_7", rows(samples));
   out.set("mle", estimate(mle<R3xS3>(samples)));
   out.set("condition_on_0", estimate(condition<0>(gauss, R3::Point(x[1].head<3>()))));
@@ -252,7 +233,7 @@ json::Value mixtures() {
   for (int s = 0; s < 50; ++s) t.push_back(R1::Point::Constant(2.0 * s / 49));
   json::Value predictions = json::Value::Array{};
   for (const auto& r : gmr(t)) {
-    json::Value p = gaussian(r.gaussian);
+    json::Value p = to_json(r.gaussian);
     p.set("responsibilities", numbers(r.responsibilities));
     p.set("report", report(r.mean_report));
     predictions.push_back(std::move(p));
