@@ -1,9 +1,10 @@
-# The `riemlab` program: subcommands dispatched from main.cpp.
+# The `riemlab` program: subcommands dispatched from main.cpp. The subcommands themselves are a
+# library, so that the tests and the command-line fuzz target link the same objects the program
+# has instead of compiling them again.
 add_subdirectory(scenes)
 add_subdirectory(figures)
 add_subdirectory(gui)
-add_executable(riemlab
-  main.cpp
+add_library(riemlab_commands STATIC
   cmd_demo.cpp
   cmd_render.cpp
   cmd_figures.cpp
@@ -11,11 +12,12 @@ add_executable(riemlab
   cmd_crossval.cpp
   cmd_bimanual_data.cpp
 )
-target_link_libraries(riemlab PRIVATE riemlab_engine riemlab_warnings)
-riemlab_use_pch(riemlab engine)
-target_link_libraries(riemlab PRIVATE riemlab_figures)
-target_link_libraries(riemlab PRIVATE riemlab_gui)
+target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_gui PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_commands engine)
 if(TARGET riemlab_render)
-  target_link_libraries(riemlab PRIVATE riemlab_render)
-  target_link_libraries(riemlab PRIVATE riemlab_scenes)
+  target_link_libraries(riemlab_commands PUBLIC riemlab_render riemlab_scenes)
 endif()
+
+add_executable(riemlab main.cpp)
+target_link_libraries(riemlab PRIVATE riemlab_commands riemlab_warnings)
+riemlab_use_pch(riemlab engine)

@@ -66,13 +66,32 @@ Eigen::Matrix4d Camera::view_projection(const Viewport& viewport) const {
   return projection(viewport.aspect()) * view();
 }
 
-std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& world,
-                                               const Viewport& viewport) const {
-  const Eigen::Vector4d clip = view_projection(viewport) * world.homogeneous();
+namespace {
+std::optional<Eigen::Vector2d> project_with(const Eigen::Matrix4d& view_projection,
+                                            const Eigen::Vector3d& world, const Viewport& viewport) {
+  const Eigen::Vector4d clip = view_projection * world.homogeneous();
   if (clip.w() <= 1e-12) return std::nullopt;
   const double x_ndc = clip.x() / clip.w(), y_ndc = clip.y() / clip.w();
   return Eigen::Vector2d((x_ndc + 1.0) * 0.5 * viewport.width,
                          (1.0 - y_ndc) * 0.5 * viewport.height);
+}
+}  // namespace
+
+std::optional<Eigen::Vector2d> Camera::project(const Eigen::Vector3d& world,
+                                               const Viewport& viewport) const {
+  return project_with(view_projection(viewport), world, viewport);
+}
+
+CameraView::CameraView(const Camera& camera, const Viewport& viewport_)
+    : viewport(viewport_),
+      view_projection(camera.view_projection(viewport_)),
+      eye(camera.eye()),
+      forward(camera.forward()),
+      up(camera.up()),
+      orthographic(camera.orthographic) {}
+
+std::optional<Eigen::Vector2d> CameraView::project(const Eigen::Vector3d& world) const {
+  return project_with(view_projection, world, viewport);
 }
 
 Ray Camera::unproject(const Eigen::Vector2d& pixel, const Viewport& viewport) const {

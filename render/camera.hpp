@@ -51,6 +51,21 @@ struct Camera {
   Ray unproject(const Eigen::Vector2d& pixel, const Viewport& viewport) const;
 };
 
+// A camera's frame and transform for one viewport, computed once: for projecting many points
+// (label layout walks every line of a scene), where Camera::project would redo the orbit's
+// trigonometry and the view and projection matrices for each. The same numbers as the Camera's.
+struct CameraView {
+  CameraView(const Camera& camera, const Viewport& viewport);
+
+  // Camera::project.
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& world) const;
+
+  Viewport viewport;
+  Eigen::Matrix4d view_projection;
+  Eigen::Vector3d eye, forward, up;
+  bool orthographic;
+};
+
 // Where a ray first meets the sphere |x - center| = radius, if it does (in front of its origin).
 std::optional<Eigen::Vector3d> intersect_sphere(const Ray& ray,
                                                 const Eigen::Vector3d& center = Eigen::Vector3d::Zero(),

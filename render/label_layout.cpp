@@ -128,23 +128,28 @@ float distance_box_to_segment(const Box& box, const Vec2& a, const Vec2& b) {
   return best;
 }
 
-bool point_visible(const Scene& scene, const Camera& camera, const Eigen::Vector3d& p) {
-  const Eigen::Vector3d eye = camera.eye();
-  if (!camera.orthographic && (p - eye).dot(camera.forward()) <= 0.0) return false;
+bool point_visible(const Scene& scene, const CameraView& view, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d& eye = view.eye;
+  if (!view.orthographic && (p - eye).dot(view.forward) <= 0.0) return false;
   const bool opaque_sphere = scene.sphere.visible && scene.sphere.color.w() >= 0.99f;
   if (!opaque_sphere) return true;
-  const Ray ray = camera.orthographic ? Ray{p - 100.0 * camera.forward(), camera.forward()}
-                                      : Ray{eye, (p - eye).normalized()};
+  const Ray ray = view.orthographic ? Ray{p - 100.0 * view.forward, view.forward}
+                                    : Ray{eye, (p - eye).normalized()};
   const auto hit = intersect_sphere(ray);
   return !(hit && (*hit - ray.origin).norm() < (p - ray.origin).norm() - 1e-3);
 }
 
+bool point_visible(const Scene& scene, const Camera& camera, const Eigen::Vector3d& p) {
+  return point_visible(scene, CameraView(camera, Viewport{}), p);
+}
+
 std::vector<MarkerDisc> visible_markers(const Scene& scene, const Camera& camera, const Viewport& viewport) {
   std::vector<MarkerDisc> out;
+  const CameraView view(camera, viewport);
   for (const Marker& m : scene.markers) {
     const Eigen::Vector3d p = m.position.cast<double>();
-    if (!point_visible(scene, camera, p)) continue;
-    const auto pixel = camera.project(p, viewport);
+    if (!point_visible(scene, view, p)) continue;
+    const auto pixel = view.project(p);
     if (pixel) out.push_back({to_vec2(*pixel), 0.5f * m.size});
   }
   return out;
@@ -153,22 +158,23 @@ std::vector<MarkerDisc> visible_markers(const Scene& scene, const Camera& camera
 std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camera, const Viewport& viewport,
                                          float max_length) {
   std::vector<InkSegment> out;
+  const CameraView view(camera, viewport);
   const auto piece = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, float width, bool world_width) {
-    const auto pa = camera.project(a, viewport), pb = camera.project(b, viewport);
+    const auto pa = view.project(a), pb = view.project(b);
     if (!pa || !pb) return;
     float w = width;
     if (world_width) {
-      const auto pw = camera.project(a + static_cast<double>(width) * camera.up(), viewport);
+      const auto pw = view.project(a + static_cast<double>(width) * view.up);
       w = pw ? static_cast<float>((*pw - *pa).norm()) : width;
     }
     const double length = (*pb - *pa).norm();
     const int n = std::clamp(static_cast<int>(std::ceil(length / max_length)), 1, 4096);
-    bool prev_visible = point_visible(scene, camera, a);
+    bool prev_visible = point_visible(scene, view, a);
     Vec2 prev_pixel = to_vec2(*pa);
     for (int i = 1; i <= n; ++i) {
       const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(i) / n);
-      const bool visible = point_visible(scene, camera, x);
-      const auto px = camera.project(x, viewport);
+      const bool visible = point_visible(scene, view, x);
+      const auto px = view.project(x);
       if (!px) return;
       if (visible && prev_visible) out.push_back({prev_pixel, to_vec2(*px), w});
       prev_visible = visible;

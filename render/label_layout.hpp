@@ -39,6 +39,7 @@ std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
 
 // Whether a world point is seen: not behind the eye, and not hidden by the scene's opaque sphere.
 bool point_visible(const Scene& scene, const Camera& camera, const Eigen::Vector3d& point);
+bool point_visible(const Scene& scene, const CameraView& view, const Eigen::Vector3d& point);
 
 struct MarkerDisc {
   Eigen::Vector2f centre;

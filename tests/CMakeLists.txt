@@ -13,7 +13,7 @@ set(RIEMLAB_REFERENCE_DIR "${riemlab_default_reference}" CACHE PATH
     "Folder holding the independent reference numbers (manifold_maps.json, statistics.json)")
 message(STATUS "riemlab tests: reference numbers from ${RIEMLAB_REFERENCE_DIR}")
 
-add_library(riemlab_test_support STATIC support/reference.cpp)
+add_library(riemlab_test_support STATIC support/reference.cpp support/random.cpp)
 target_link_libraries(riemlab_test_support PUBLIC riemlab_engine Catch2::Catch2 PRIVATE riemlab_warnings)
 target_compile_definitions(riemlab_test_support PUBLIC
   RIEMLAB_REFERENCE_DIR="${RIEMLAB_REFERENCE_DIR}"

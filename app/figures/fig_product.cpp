@@ -26,6 +26,7 @@
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_contours.hpp"
 #include "app/figures/sphere_drawing.hpp"
+#include "engine/gaussian/batch.hpp"
 #include "engine/gaussian/product.hpp"
 
 namespace riemlab::figures {
@@ -123,6 +124,42 @@ double true_log_likelihood(const std::vector<Gaussian<S2>>& gs, const Vec3& x) {
   }
 }
 
+// The true log-likelihood on a 240 x 480 grid, evaluated once for all its contours, by the
+// engine's batch kernel (bit for bit the point-by-point values). A grid point at the antipode of
+// a mean, where Log_mu and so eq. (12) are undefined, gets true_log_likelihood's -1e30: that
+// Gaussian is then evaluated point by point.
+SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
+  constexpr int rows = 240;
+  std::vector<Vec3> points;
+  for (const Eigen::Vector3f& x : SphereGrid::points(rows)) points.push_back(x.cast<double>().normalized());
+  constexpr double kUndefined = -std::numeric_limits<double>::infinity();
+  std::vector<double> sum(points.size(), 0.0), term(points.size());
+  for (const Gaussian<S2>& g : gs) {
+    try {
+      log_density_many<S2>(g, points, term);
+    } catch (const DomainError&) {
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        try {
+          term[i] = g.log_density(points[i]);
+        } catch (const DomainError&) {
+          term[i] = kUndefined;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) sum[i] += term[i];
+  }
+  std::vector<float> values;
+  values.reserve(sum.size());
+  for (double v : sum) values.push_back(static_cast<float>(std::max(v, -1e30)));
+  return SphereGrid(rows, std::move(values));
+}
+
+using Contours = std::vector<std::vector<Eigen::Vector3f>>;
+
+Contours true_contours(const SphereGrid& grid, const std::vector<double>& levels) {
+  return grid.contours(std::vector<float>(levels.begin(), levels.end()));
+}
+
 struct ProductFigure {
   std::vector<Gaussian<S2>> gaussians;
   Estimate<S2> product;
@@ -131,6 +168,8 @@ struct ProductFigure {
   SphereSamples samples;
   Eigen::Vector2d range;         // the heatmaps' colour range
   std::vector<double> sigma_levels;  // k of the contour levels L(mu~) - k^2 / 2
+  SphereGrid truth;                  // the true log-likelihood (eq. 12) on a grid
+  std::vector<Contours> sigma_contours;  // its contours at each of the sigma levels
 };
 
 // The colour range: the lowest true log-likelihood on the Gaussians' 1-sigma ellipses, less 8% of
@@ -175,7 +214,11 @@ ProductFigure compute(const json::Value& p) {
   std::vector<double> ks;
   for (int k = 1; k <= count; ++k)
     if (at_mode - 0.5 * k * k > range[0] && k * widest < 2.0) ks.push_back(k);
-  return {std::move(gs), std::move(est), initial, at_mode, samples, range, std::move(ks)};
+  SphereGrid truth = true_grid(gs);
+  std::vector<Contours> sigma_contours;
+  for (double k : ks) sigma_contours.push_back(true_contours(truth, {at_mode - 0.5 * k * k}));
+  return {std::move(gs), std::move(est), initial, at_mode, samples, range, std::move(ks),
+          std::move(truth), std::move(sigma_contours)};
 }
 
 // The Gaussians as black ellipses on their tangent planes; a note for those on the far side of
@@ -207,22 +250,10 @@ render::Heatmap heatmap(render::SphereField field, const Eigen::Vector2d& range)
   return h;
 }
 
-// The contour lines of the true log-likelihood at `levels`, on the sphere.
-std::vector<std::vector<Eigen::Vector3f>> true_contours(const std::vector<Gaussian<S2>>& gs,
-                                                        const std::vector<double>& levels) {
-  std::vector<float> at(levels.begin(), levels.end());
-  return sphere_contours(
-      [&](const Eigen::Vector3f& x) {
-        return static_cast<float>(std::max(true_log_likelihood(gs, x.cast<double>().normalized()), -1e30));
-      },
-      at, 240);
-}
-
 void draw_contours(render::Scene& scene, const ProductFigure& f) {
-  std::vector<double> levels;
-  for (double k : f.sigma_levels) levels.push_back(f.log_likelihood_at_product - 0.5 * k * k);
-  for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, levels))
-    scene.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
+  for (const Contours& lines : f.sigma_contours)
+    for (const std::vector<Eigen::Vector3f>& line : lines)
+      scene.polylines.push_back(polyline(line, kTrueContour, 2.0f));
   for (double k : f.sigma_levels) {
     render::Polyline l = polyline(sphere_ellipse(f.product.gaussian, k), kApproximationContour, 2.5f, true, true);
     l.dash_length = 0.035f;
@@ -232,20 +263,28 @@ void draw_contours(render::Scene& scene, const ProductFigure& f) {
 }
 
 // How far the true contour at each level is from the approximation's ellipse there: for every
-// point of the true contour within 2 rad of mu~, the angle to the nearest point of the ellipse.
+// point of the true contour within 2 rad of mu~, the angle to the nearest point of the ellipse
+// (the one of largest dot product with it).
 json::Value contour_departures(const ProductFigure& f) {
   json::Value out;
-  for (double k : f.sigma_levels) {
+  for (std::size_t i = 0; i < f.sigma_levels.size(); ++i) {
+    const double k = f.sigma_levels[i];
     const double level = f.log_likelihood_at_product - 0.5 * k * k;
-    const std::vector<Eigen::Vector3f> ellipse = sphere_ellipse(f.product.gaussian, k, 720);
+    const std::vector<Eigen::Vector3f> samples = sphere_ellipse(f.product.gaussian, k, 720);
+    Eigen::Matrix3Xd ellipse(3, static_cast<Eigen::Index>(samples.size()));
+    for (Eigen::Index j = 0; j < ellipse.cols(); ++j)
+      ellipse.col(j) = samples[static_cast<std::size_t>(j)].cast<double>().normalized();
     double largest = 0.0;
-    for (const std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {level}))
+    Eigen::Index nearest = 0;  // for the previous point of the contour
+    for (const std::vector<Eigen::Vector3f>& line : f.sigma_contours[i])
       for (const Eigen::Vector3f& x : line) {
         const Vec3 p = x.cast<double>().normalized();
         if (S2::distance(p, f.product.gaussian.mean()) > 2.0) continue;
-        double nearest = 10.0;
-        for (const Eigen::Vector3f& y : ellipse) nearest = std::min(nearest, S2::distance(p, y.cast<double>().normalized()));
-        largest = std::max(largest, nearest);
+        // A point as close to the ellipse point nearest to its neighbour as the largest so far
+        // cannot raise it: most of the contour is skipped without searching the whole ellipse.
+        if (S2::distance(p, ellipse.col(nearest)) <= largest) continue;
+        (p.transpose() * ellipse).maxCoeff(&nearest);
+        largest = std::max(largest, S2::distance(p, ellipse.col(nearest)));
       }
     json::Value e;
     e.set("k", k);
@@ -392,7 +431,7 @@ Figure build_fig3b(const json::Value& config) {
   // The contour through the saddle: the level set of the saddle's value, which crosses itself there.
   if (!saddles.empty()) {
     for (render::Scene& panel : fig.panels)
-      for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {saddle_value}))
+      for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {saddle_value}))
         panel.polylines.push_back(polyline(std::move(line), palette::purple, 3.0f));
     fig.numbers.set("saddle_contour_level", saddle_value);
     // And half way up from the saddle to the modes: a closed contour around each mode.
@@ -401,7 +440,7 @@ Figure build_fig3b(const json::Value& config) {
     if (!modes.empty() && mode_value > saddle_value) {
       const double between = 0.5 * (saddle_value + mode_value);
       for (render::Scene& panel : fig.panels)
-        for (std::vector<Eigen::Vector3f>& line : true_contours(f.gaussians, {between}))
+        for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {between}))
           panel.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
       fig.numbers.set("contour_between_saddle_and_modes", between);
     }

@@ -39,6 +39,7 @@ std::size_t skip_digits(std::string_view s, std::size_t i) {
 // that is valid up to there: structural characters, strings, numbers (the JSON grammar, so "01"
 // is "0" then "1"), the literals, and any other word or byte as one token.
 std::size_t token_end(std::string_view s, std::size_t i) {
+  if (i >= s.size()) return s.size();  // the end of the input
   const char c = s[i];
   if (std::string_view("[]{}:,").find(c) != std::string_view::npos) return i + 1;
   if (c == '"') {
@@ -144,14 +145,21 @@ Expected expected_from(std::string_view what) {
   return Expected::unknown;  // a lexer error where a value was expected has no "expected" part
 }
 
-// The lexer's own message ("invalid number; expected digit after '-'"), or empty for a token
-// the lexer read but the parser did not expect ("unexpected ']'").
-std::string_view lexer_message(std::string_view what) {
+// The parser's or the lexer's own words after " - ", before the "; last read: '...'" that quotes
+// the input: "unexpected end of input", "invalid number; expected digit after '-'". Only these are
+// searched, never the quote, which can hold any text (a string reading "number overflow").
+std::string_view own_message(std::string_view what) {
   const std::size_t dash = what.find(" - ");
   if (dash == std::string_view::npos) return {};
   const std::string_view rest = what.substr(dash + 3);
-  if (rest.starts_with("unexpected ")) return {};
   return rest.substr(0, rest.find("; last read: "));
+}
+
+// The lexer's own message ("invalid number; expected digit after '-'"), or empty for a token
+// the lexer read but the parser did not expect ("unexpected ']'").
+std::string_view lexer_message(std::string_view what) {
+  const std::string_view own = own_message(what);
+  return own.starts_with("unexpected ") ? std::string_view{} : own;
 }
 
 // The start of the sequence a UTF-8 error at s[stop] belongs to, in the string opening at s[open].
@@ -237,7 +245,7 @@ std::optional<ParseFault> lexer_fault(std::string_view s, std::string_view lexer
 // itself: its start is the last one at or before `stop` of a token of its kind.
 Token offending_token(std::string_view s, std::size_t position, std::size_t stop,
                       std::string_view what, std::string_view lexer) {
-  if (what.find("unexpected end of input") != std::string_view::npos) return locate_token(s, s.size() + 1);
+  if (own_message(what).starts_with("unexpected end of input")) return locate_token(s, s.size() + 1);
   if (lexer.empty()) return locate_token(s, std::min(position, s.size()));
   if (lexer.starts_with("invalid number"))
     return locate_token(s, stop + 1, [](char c) { return c == '-' || is_digit(c); });
@@ -258,7 +266,8 @@ ParseFault explain_nlohmann_error(std::string_view s, std::size_t position, std:
   const Expected expected = expected_from(what);
   const std::string_view lexer = lexer_message(what);
   const Token token = offending_token(s, position, stop, what, lexer);
-  if (what.find("number overflow") != std::string_view::npos) {  // out of a double's range
+  // A number out of a double's range (nlohmann's out_of_range.406, "number overflow parsing '...'").
+  if (what.starts_with("[json.exception.out_of_range.406]")) {
     const std::size_t end = token_end(s, token.start);
     return {token.start, "number out of the range of a double: " +
                              std::string(s.substr(token.start, std::min<std::size_t>(end - token.start, 40)))};

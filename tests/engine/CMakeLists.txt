@@ -6,6 +6,12 @@ riemlab_add_test(test_reference_maps test_reference_maps.cpp)
 riemlab_add_test(test_reference_statistics test_reference_statistics.cpp)
 riemlab_add_test(test_manifold_properties test_manifold_properties.cpp)
 riemlab_add_test(test_paper_properties test_paper_properties.cpp)
+# The reference's conditioning and the closed Euclidean forms apart from the rest of their topics:
+# each product manifold a file uses instantiates the engine again (one file of them all took the
+# compiler 2 min and 2.5 GB).
+riemlab_add_test(test_reference_conditioning test_reference_conditioning.cpp)
+riemlab_add_test(test_euclidean_forms test_euclidean_forms.cpp)
+riemlab_add_test(test_euclidean_conditioning test_euclidean_conditioning.cpp)
 riemlab_add_test(test_errors test_errors.cpp)
 # The vectorised S^2 batch kernels and the fast trigonometry against the per-point functions.
 riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)

@@ -1,12 +1,6 @@
-// The gaussian_logpdf, mle, product and conditioning entries of ../shared/reference/statistics.json,
-// read at test time. Tolerances (from the issue):
-//   Log_mu(x) 1e-12 (a closed-form map), log-density 1e-10 (a sum of a few rounded terms),
-//   "tight" results 1e-8: the reference ran Gauss-Newton to |Delta| < 1e-12 and so do we here; two
-//     such fixed points agree far better than 1e-8, the margin absorbs the conditioning of the
-//     estimate (a covariance from 30 points amplifies the rounding of each Log by ~10),
-//   "oracle" results 1e-3: they come from the reference library's own loop, stopped early at a
-//     loose threshold (NOTES.md); they differ from "tight" by up to ~1e-4.
-// S^3 means are compared up to sign (q and -q are the same rotation); maps are not.
+// The gaussian_logpdf, mle and product entries of ../shared/reference/statistics.json, read at
+// test time, at the tolerances of reference_statistics.hpp. The conditioning entries:
+// test_reference_conditioning.cpp.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -14,8 +8,7 @@
 #include <vector>
 
 #include "engine/riemlab.hpp"
-#include "tests/engine/near.hpp"
-#include "tests/support/reference.hpp"
+#include "tests/engine/reference_statistics.hpp"
 
 namespace riemlab {
 namespace {
@@ -25,51 +18,7 @@ using test::IsNear;
 using test::IsNearUpToSign;
 using test::mat;
 using test::vec;
-
-constexpr double kMapTolerance = 1e-12;
-constexpr double kLogDensityTolerance = 1e-10;
-constexpr double kTightTolerance = 1e-8;
-constexpr double kOracleTolerance = 1e-3;
-constexpr double kTightGaussNewtonTolerance = 1e-12;  // statistics.json: tight_tolerance_norm_delta
-
-// A mean on M compared with the reference: up to sign when M is S^3.
-template <Manifold M>
-test::NearMatcher IsNearMean(const typename M::Point& expected, double tolerance) {
-  if constexpr (std::is_same_v<M, S3>) return IsNearUpToSign(expected, tolerance);
-  return IsNear(expected, tolerance);
-}
-
-template <Manifold M>
-std::vector<typename M::Point> points_of(const json::Value& rows) {
-  const Eigen::MatrixXd m = test::to_matrix(rows);
-  REQUIRE(m.cols() == M::kAmbientDim);
-  std::vector<typename M::Point> out;
-  for (Eigen::Index i = 0; i < m.rows(); ++i) out.push_back(m.row(i).transpose());
-  return out;
-}
-
-template <Manifold M>
-std::vector<Gaussian<M>> gaussians_of(const json::Value& c) {
-  const std::vector<typename M::Point> mus = points_of<M>(c["mus"]);
-  REQUIRE(mus.size() == c["sigmas"].size());
-  std::vector<Gaussian<M>> out;
-  for (std::size_t p = 0; p < mus.size(); ++p)
-    out.emplace_back(mus[p], mat<M::kDim>(c["sigmas"].at(p)));
-  return out;
-}
-
-const json::Value& cases_of(const json::Value& entry) {
-  const json::Value& cases = entry["cases"];
-  REQUIRE(cases.size() > 0);  // an empty list would make the test pass vacuously
-  return cases;
-}
-
-GaussNewtonOptions tight_options() {
-  GaussNewtonOptions o;
-  o.tolerance = kTightGaussNewtonTolerance;
-  o.max_iterations = 1000;
-  return o;
-}
+using namespace test::stats;
 
 // ---- Log-density (eq. 6) ------------------------------------------------------------------
 
@@ -250,67 +199,6 @@ TEST_CASE("Product of three Gaussians: joint, not pairwise (g1 * g2) * g3",
     CHECK(apart_from_ours > 5e-4);
     CHECK(apart_from_oracle > 5e-4);
   }
-}
-
-// ---- Conditioning (eqs. 16-18) ------------------------------------------------------------
-
-template <class P>
-void check_conditioning(const char* key) {
-  using C = Conditioner<P, 0>;
-  using In = typename C::Input;
-  using Out = typename C::Output;
-  const json::Value& entry = test::statistics()["conditioning"][key];
-  REQUIRE(entry["manifold"].string() == P::name());
-  REQUIRE(entry["input_index"].integer() == 0);  // the only split used below: factor 0 given
-  REQUIRE(entry["output_index"].integer() == 1);
-  for (const json::Value& c : cases_of(entry).as_array()) {
-    const Gaussian<P> joint(vec<P::kAmbientDim>(c["mu"]), mat<P::kDim>(c["sigma"]));
-    REQUIRE(c["queries"].size() > 0);
-    for (const json::Value& q : c["queries"].as_array()) {
-      INFO(q.path());
-      const typename In::Point x_in = vec<In::kAmbientDim>(q["x_in"]);
-
-      for (const bool transport : {true, false}) {
-        const json::Value* ref = q.find(transport ? "tight" : "tight_without_parallel_transport");
-        if (ref == nullptr) continue;  // S2 x R1 -> R1: transport is the identity on R1
-        INFO(ref->path());
-        ConditionOptions options;
-        options.gauss_newton = tight_options();
-        options.parallel_transport = transport;
-        if ((*ref)["converged"].as_bool()) {
-          const Estimate<Out> t = C(joint, options)(x_in);
-          CHECK(t.report.converged);
-          CHECK_THAT(dense(t.gaussian.mean()),
-                     IsNearMean<Out>(vec<Out::kAmbientDim>((*ref)["mu"]), kTightTolerance));
-          CHECK_THAT(dense(t.gaussian.covariance()),
-                     IsNear(mat<Out::kDim>((*ref)["sigma"]), kTightTolerance));
-        } else {
-          // The reference capped the loop and reported no convergence; its last iterate is the
-          // state of a chaotic map and is not compared. We must report the same failure.
-          options.gauss_newton.max_iterations = (*ref)["iterations"].integer();
-          options.gauss_newton.throw_if_not_converged = false;
-          const Estimate<Out> t = C(joint, options)(x_in);
-          CHECK_FALSE(t.report.converged);
-          CHECK(t.report.iterations == options.gauss_newton.max_iterations);
-        }
-      }
-
-      const json::Value& oracle = q["oracle"];
-      const Estimate<Out> o = condition<0>(joint, x_in);
-      CHECK_THAT(dense(o.gaussian.mean()),
-                 IsNearMean<Out>(vec<Out::kAmbientDim>(oracle["mu"]), kOracleTolerance));
-      CHECK_THAT(dense(o.gaussian.covariance()),
-                 IsNear(mat<Out::kDim>(oracle["sigma"]), kOracleTolerance));
-    }
-  }
-}
-
-TEST_CASE("Conditioning matches the reference, with and without transport",
-          "[reference][statistics][conditioning]") {
-  SECTION("R1 x S2: time to S2") { check_conditioning<Product<R1, S2>>("R1xS2_time_to_S2"); }
-  SECTION("S2 x R1: S2 to R1") { check_conditioning<Product<S2, R1>>("S2xR1_S2_to_R1"); }
-  SECTION("S2 x S2: S2 to S2") { check_conditioning<Product<S2, S2>>("S2xS2_S2_to_S2"); }
-  SECTION("R1 x S3: time to S3") { check_conditioning<Product<R1, S3>>("R1xS3_time_to_S3"); }
 }
 
 }  // namespace

@@ -26,12 +26,9 @@ set(fuzz_pouring_csv_sources fuzz_pouring_csv.cpp)
 set(fuzz_pouring_csv_libs riemlab_engine)
 set(fuzz_gui_events_sources fuzz_gui_events.cpp)
 set(fuzz_gui_events_libs riemlab_gui)
-# The subcommands' parsers live with the commands, compiled here as the riemlab binary has them.
-set(fuzz_command_line_sources fuzz_command_line.cpp
-    ${PROJECT_SOURCE_DIR}/app/cmd_demo.cpp ${PROJECT_SOURCE_DIR}/app/cmd_render.cpp
-    ${PROJECT_SOURCE_DIR}/app/cmd_figures.cpp ${PROJECT_SOURCE_DIR}/app/cmd_gui.cpp
-    ${PROJECT_SOURCE_DIR}/app/cmd_crossval.cpp ${PROJECT_SOURCE_DIR}/app/cmd_bimanual_data.cpp)
-set(fuzz_command_line_libs riemlab_figures riemlab_gui riemlab_scenes)
+# The subcommands' parsers live with the commands (riemlab_commands, as the riemlab binary has them).
+set(fuzz_command_line_sources fuzz_command_line.cpp)
+set(fuzz_command_line_libs riemlab_commands)
 
 foreach(target IN LISTS riemlab_fuzz_targets)
   set(libs riemlab_fuzz_support ${fuzz_${target}_libs})
@@ -64,8 +61,9 @@ endforeach()
 # parallel (a list of --target goals is built one goal after another by the Makefile generator).
 add_custom_target(riemlab_sanitize_ci)
 add_dependencies(riemlab_sanitize_ci
-  test_json test_errors test_reference_maps test_reference_statistics test_manifold_properties
-  test_paper_properties test_batch_kernels
+  test_json test_errors test_reference_maps test_reference_statistics test_reference_conditioning
+  test_manifold_properties
+  test_paper_properties test_euclidean_forms test_euclidean_conditioning test_batch_kernels
   render_scene_file_test render_scene_limits_test figures_config_checks_test test_event_limits
   test_bimanual test_gui_parts)
 foreach(target IN LISTS riemlab_fuzz_targets)

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -134,28 +133,23 @@ typename M::Tangent random_tangent_inside(Rng& rng, double fraction, double eucl
 
 // ---- Covariances and Gaussians ------------------------------------------------------------
 
-// A random orthogonal N x N matrix (the Q factor of a Gaussian matrix, column signs fixed).
-template <int N, class Rng>
-Eigen::Matrix<double, N, N> random_orthogonal(Rng& rng) {
-  Eigen::Matrix<double, N, N> a;
-  for (int j = 0; j < N; ++j) a.col(j) = random_normal_vector<N>(rng);
-  const Eigen::HouseholderQR<Eigen::Matrix<double, N, N>> qr(a);
-  Eigen::Matrix<double, N, N> q = qr.householderQ();
-  for (int j = 0; j < N; ++j)
-    if (qr.matrixQR()(j, j) < 0.0) q.col(j) = -q.col(j);
-  return q;
+// A random orthogonal n x n matrix (the Q factor of a Gaussian matrix, column signs fixed), and a
+// symmetric positive definite n x n matrix Q diag(lambda) Q^T, every eigenvalue lambda uniform in
+// [min_eig, max_eig] and Q a random rotation (so that it has no preferred axes). Compiled once
+// (random.cpp) at dynamic size: Eigen's QR for each fixed size cost every test file using it
+// about 6 s of compile time per dimension. The draws are those of random_normal_vector<n>, column
+// by column, after the n eigenvalues.
+Eigen::MatrixXd random_orthogonal(std::mt19937_64& rng, int n);
+Eigen::MatrixXd random_spd(std::mt19937_64& rng, int n, double min_eig, double max_eig);
+
+template <int N>
+Eigen::Matrix<double, N, N> random_orthogonal(std::mt19937_64& rng) {
+  return random_orthogonal(rng, N);
 }
 
-// A symmetric positive definite N x N matrix Q diag(lambda) Q^T, every eigenvalue lambda uniform
-// in [min_eig, max_eig] and Q a random rotation (so that it has no preferred axes).
-template <int N, class Rng>
-Eigen::Matrix<double, N, N> random_spd(Rng& rng, double min_eig, double max_eig) {
-  std::uniform_real_distribution<double> uniform(min_eig, max_eig);
-  Eigen::Matrix<double, N, 1> lambda;
-  for (int i = 0; i < N; ++i) lambda[i] = uniform(rng);
-  const Eigen::Matrix<double, N, N> q = random_orthogonal<N>(rng);
-  const Eigen::Matrix<double, N, N> s = q * lambda.asDiagonal() * q.transpose();
-  return 0.5 * (s + s.transpose());
+template <int N>
+Eigen::Matrix<double, N, N> random_spd(std::mt19937_64& rng, double min_eig, double max_eig) {
+  return random_spd(rng, N, min_eig, max_eig);
 }
 
 // A Gaussian with a random mean and a random covariance with eigenvalues in [min_eig, max_eig].
