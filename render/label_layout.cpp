@@ -155,11 +155,53 @@ std::vector<MarkerDisc> visible_markers(const Scene& scene, const Camera& camera
   return out;
 }
 
+namespace {
+
+// At most this many pieces of ink for one picture: a camera inside the sphere or at the lines
+// makes every segment thousands of pixels long (a fuzzer's Fig. 3b at distance 0.8 made millions
+// of pieces, 10 s). Beyond it the pieces are longer, in proportion.
+constexpr double kMaxInkPieces = 200000;
+
+// The length of the part of the pixel segment [a, b] within `margin` of the viewport (0 when it
+// misses it): Liang-Barsky clipping. A segment wholly inside has its own length.
+double clipped_length(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Viewport& viewport,
+                      double margin) {
+  const Eigen::Vector2d lo(-margin, -margin), hi(viewport.width + margin, viewport.height + margin);
+  if ((a.array() >= lo.array()).all() && (a.array() <= hi.array()).all() &&
+      (b.array() >= lo.array()).all() && (b.array() <= hi.array()).all())
+    return (b - a).norm();
+  const Eigen::Vector2d d = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    for (const auto& [p, q] : {std::pair{-d[k], a[k] - lo[k]}, std::pair{d[k], hi[k] - a[k]}}) {
+      if (p == 0.0) {
+        if (q < 0.0) return 0.0;  // parallel to this side and outside it
+      } else if (p < 0.0) {
+        t0 = std::max(t0, q / p);
+      } else {
+        t1 = std::min(t1, q / p);
+      }
+    }
+  }
+  return t1 > t0 ? (t1 - t0) * d.norm() : 0.0;
+}
+
+}  // namespace
+
 std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camera, const Viewport& viewport,
                                          float max_length) {
-  std::vector<InkSegment> out;
   const CameraView view(camera, viewport);
-  const auto piece = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, float width, bool world_width) {
+  // Every straight piece of the scene's lines, with its width in pixels and the part of its
+  // length in pixels that can touch a label.
+  struct Span {
+    Eigen::Vector3d a, b;
+    Eigen::Vector2d pa;
+    float width;
+    double length;
+  };
+  std::vector<Span> spans;
+  double pieces = 0.0;
+  const auto span = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, float width, bool world_width) {
     const auto pa = view.project(a), pb = view.project(b);
     if (!pa || !pb) return;
     float w = width;
@@ -167,31 +209,41 @@ std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camer
       const auto pw = view.project(a + static_cast<double>(width) * view.up);
       w = pw ? static_cast<float>((*pw - *pa).norm()) : width;
     }
-    const double length = (*pb - *pa).norm();
-    const int n = std::clamp(static_cast<int>(std::ceil(length / max_length)), 1, 4096);
-    bool prev_visible = point_visible(scene, view, a);
-    Vec2 prev_pixel = to_vec2(*pa);
-    for (int i = 1; i <= n; ++i) {
-      const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(i) / n);
-      const bool visible = point_visible(scene, view, x);
-      const auto px = view.project(x);
-      if (!px) return;
-      if (visible && prev_visible) out.push_back({prev_pixel, to_vec2(*px), w});
-      prev_visible = visible;
-      prev_pixel = to_vec2(*px);
-    }
+    // Labels stay inside the picture and count ink within their padding (at most kPadding x the
+    // largest font size, 77 px) and half its width: ink beyond that margin cannot touch one.
+    const double length = clipped_length(*pa, *pb, viewport, 80.0 + w);
+    if (!(length > 0.0) && (*pb - *pa).norm() > 0.0) return;  // wholly outside the picture
+    spans.push_back({a, b, *pa, w, length});
+    pieces += std::clamp(std::ceil(length / max_length), 1.0, 4096.0);
   };
   for (const Polyline& l : scene.polylines) {
     const std::size_t n = l.points.size();
     if (n < 2) continue;
     const bool world = l.width_unit == WidthUnit::world;
     for (std::size_t i = 0; i + 1 < n; ++i)
-      piece(l.points[i].cast<double>(), l.points[i + 1].cast<double>(), l.width, world);
-    if (l.closed && n > 2) piece(l.points[n - 1].cast<double>(), l.points[0].cast<double>(), l.width, world);
+      span(l.points[i].cast<double>(), l.points[i + 1].cast<double>(), l.width, world);
+    if (l.closed && n > 2) span(l.points[n - 1].cast<double>(), l.points[0].cast<double>(), l.width, world);
   }
   for (const Frame& f : scene.frames)
     for (int k = 0; k < 3; ++k)
-      piece(f.origin.cast<double>(), (f.origin + f.axes.col(k)).cast<double>(), f.width, false);
+      span(f.origin.cast<double>(), (f.origin + f.axes.col(k)).cast<double>(), f.width, false);
+
+  const double step = pieces > kMaxInkPieces ? max_length * pieces / kMaxInkPieces : max_length;
+  std::vector<InkSegment> out;
+  for (const Span& s : spans) {
+    const int n = std::clamp(static_cast<int>(std::ceil(s.length / step)), 1, 4096);
+    bool prev_visible = point_visible(scene, view, s.a);
+    Vec2 prev_pixel = to_vec2(s.pa);
+    for (int i = 1; i <= n; ++i) {
+      const Eigen::Vector3d x = s.a + (s.b - s.a) * (static_cast<double>(i) / n);
+      const bool visible = point_visible(scene, view, x);
+      const auto px = view.project(x);
+      if (!px) break;
+      if (visible && prev_visible) out.push_back({prev_pixel, to_vec2(*px), s.width});
+      prev_visible = visible;
+      prev_pixel = to_vec2(*px);
+    }
+  }
   return out;
 }
 

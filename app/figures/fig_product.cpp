@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -134,15 +135,21 @@ SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
   for (const Eigen::Vector3f& x : SphereGrid::points(rows)) points.push_back(x.cast<double>().normalized());
   constexpr double kUndefined = -std::numeric_limits<double>::infinity();
   std::vector<double> sum(points.size(), 0.0), term(points.size());
+  constexpr std::size_t kChunk = 4096;  // the points redone one by one around a cut locus
   for (const Gaussian<S2>& g : gs) {
-    try {
-      log_density_many<S2>(g, points, term);
-    } catch (const DomainError&) {
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        try {
-          term[i] = g.log_density(points[i]);
-        } catch (const DomainError&) {
-          term[i] = kUndefined;
+    for (std::size_t begin = 0; begin < points.size(); begin += kChunk) {
+      const std::size_t n = std::min(kChunk, points.size() - begin);
+      const std::span<const Vec3> chunk(points.data() + begin, n);
+      const std::span<double> out(term.data() + begin, n);
+      try {
+        log_density_many<S2>(g, chunk, out);
+      } catch (const DomainError&) {
+        for (std::size_t i = 0; i < n; ++i) {
+          try {
+            out[i] = g.log_density(chunk[i]);
+          } catch (const DomainError&) {
+            out[i] = kUndefined;
+          }
         }
       }
     }
