@@ -89,18 +89,20 @@ std::vector<Vec3> gauss_newton_path(const std::vector<Gaussian<S2>>& gs, const V
   return path;
 }
 
-// A local maximum of the true log-likelihood (eq. 12) from `start`, by gradient ascent on the
-// sphere (central differences in T_x, a step halved until L increases): what the modes of the true
-// heatmap are, found without the product's Gauss-Newton.
 Vec3 vec3_of(const json::Value& v) {
   const std::vector<double> x = v.numbers(3);
   return Vec3(x[0], x[1], x[2]);
 }
 
+// A local maximum of the true log-likelihood (eq. 12) from `start`, by gradient ascent on the
+// sphere (central differences in T_x, a step halved until L increases): what the modes of the true
+// heatmap are, found without the product's Gauss-Newton.
 Vec3 ascend_true_log_likelihood(const std::vector<Gaussian<S2>>& gs, Vec3 x) {
   const auto f = [&](const Vec3& y) { return product_log_likelihood<S2>(gs, y); };
   double step = 0.05;
-  for (int i = 0; i < 20000 && step > 1e-14; ++i) {
+  // At most 2000 steps: the shipped Fig. 3b's ascents end (|gradient| < 1e-8) within 300; an
+  // ill-conditioned configuration (a covariance of 5.5 beside one of 0.04) zigzagged for 20,000.
+  for (int i = 0; i < 2000 && step > 1e-14; ++i) {
     const double h = 1e-6;
     const Eigen::Vector2d g((f(S2::exp(x, Eigen::Vector2d(h, 0))) - f(S2::exp(x, Eigen::Vector2d(-h, 0)))) / (2 * h),
                             (f(S2::exp(x, Eigen::Vector2d(0, h))) - f(S2::exp(x, Eigen::Vector2d(0, -h)))) / (2 * h));
