@@ -6,6 +6,8 @@
 #
 #   FUZZ_TARGETS="scene_file json" FUZZ_SECONDS=600 make fuzz
 #   FUZZ_MERGE=1 make fuzz      # then minimise each seed corpus in tests/fuzz/corpus/ (-merge=1)
+#   FUZZ_ARGS="-fork=2 -ignore_timeouts=1" make fuzz   # more libFuzzer options, e.g. on a busy
+#                               # machine: keep going past (load-induced) timeouts, record them
 #
 # Each target starts from its committed seeds (tests/fuzz/corpus/TARGET) and keeps what it grows
 # in $BUILD/fuzz-corpus/TARGET. An input that crashes, leaks, hangs or exceeds the memory limit
@@ -47,10 +49,15 @@ for t in $TARGETS; do
   case $t in json|scene_file|figure_config|gui_events) dict=(-dict=tests/fuzz/json.dict) ;; esac
   echo "== fuzz_$t for ${SECONDS_EACH} s (log: $log)"
   status=0
+  # shellcheck disable=SC2086
   "$BUILD/tests/fuzz/fuzz_$t" "${dict[@]}" -max_total_time="$SECONDS_EACH" -rss_limit_mb=1024 \
-    -timeout=1 -print_final_stats=1 -artifact_prefix="$artifacts/" "$work" "tests/fuzz/corpus/$t" \
-    > "$log" 2>&1 || status=$?
+    -timeout=1 -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_ARGS:-} "$work" \
+    "tests/fuzz/corpus/$t" > "$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  # With -fork, the final stats are the last job's; the parent's progress lines ("#N: cov: ...")
+  # count every job's executions.
+  forked=$(grep -ao '^#[0-9]*:' "$log" | tail -n 1 | tr -d '#:' || true)
+  [ -n "$forked" ] && runs=$forked
   files=$(find "$work" -type f | wc -l)
   crashes=$(find "$artifacts" -type f | wc -l)
   line="fuzz_$t: $runs executions in ${SECONDS_EACH} s, corpus $files files, $crashes findings"
