@@ -20,6 +20,14 @@
 
 namespace riemlab::test::stats {
 
+// What the tests use of tests/engine/near.hpp and tests/support/reference.hpp, so that
+// `using namespace test::stats;` is all a test file needs.
+using test::dense;
+using test::IsNear;
+using test::IsNearUpToSign;
+using test::mat;
+using test::vec;
+
 constexpr double kMapTolerance = 1e-12;
 constexpr double kLogDensityTolerance = 1e-10;
 constexpr double kTightTolerance = 1e-8;

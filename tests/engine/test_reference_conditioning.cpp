@@ -12,11 +12,6 @@
 namespace riemlab {
 namespace {
 
-using test::dense;
-using test::IsNear;
-using test::IsNearUpToSign;
-using test::mat;
-using test::vec;
 using namespace test::stats;
 
 // ---- Conditioning (eqs. 16-18) ------------------------------------------------------------

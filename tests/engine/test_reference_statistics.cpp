@@ -13,11 +13,6 @@
 namespace riemlab {
 namespace {
 
-using test::dense;
-using test::IsNear;
-using test::IsNearUpToSign;
-using test::mat;
-using test::vec;
 using namespace test::stats;
 
 // ---- Log-density (eq. 6) ------------------------------------------------------------------
