@@ -19,8 +19,9 @@ option(RIEMLAB_BUILD_PYTHON "Build the Python module riemlab (pybind11) and its 
 option(RIEMLAB_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache, when installed and no other launcher is given. With precompiled headers it needs the
-# sloppiness pch_defines,time_macros (else every translation unit using a PCH misses the cache)
-# and -fpch-preprocess; both are set here, also for -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
+# sloppiness pch_defines,time_macros (else every translation unit using a PCH misses the cache),
+# -fpch-preprocess, and the stale .gch removed before a PCH is rebuilt (cmake/ccache-launcher.sh
+# says why); all are set here, also for -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
 if(RIEMLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(RIEMLAB_CCACHE_PROGRAM ccache)
   if(RIEMLAB_CCACHE_PROGRAM)
@@ -29,7 +30,7 @@ if(RIEMLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "(^|/)ccache$")
   set(CMAKE_CXX_COMPILER_LAUNCHER
-      ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${CMAKE_CXX_COMPILER_LAUNCHER})
+      ${PROJECT_SOURCE_DIR}/cmake/ccache-launcher.sh ${CMAKE_CXX_COMPILER_LAUNCHER})
   add_compile_options(-fpch-preprocess)
   message(STATUS "riemlab: compiling through ccache")
 endif()

@@ -17,7 +17,7 @@ set(riemlab_pch_std
   <functional> <limits> <map> <memory> <numbers> <optional> <random> <set> <span> <sstream>
   <stdexcept> <string> <string_view> <tuple> <type_traits> <utility> <vector>)
 set(riemlab_pch_eigen_headers
-  <Eigen/Core> <Eigen/Cholesky> <Eigen/Eigenvalues> <Eigen/Geometry> <Eigen/LU>)
+  <Eigen/Core> <Eigen/Cholesky> <Eigen/Geometry> <Eigen/LU>)
 set(riemlab_pch_engine_headers
   [["engine/riemlab.hpp"]] [["engine/bimanual/bimanual.hpp"]] [["engine/io/json.hpp"]])
 

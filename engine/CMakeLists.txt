@@ -12,6 +12,8 @@ target_include_directories(riemlab_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_files PUBLIC Eigen3::Eigen PRIVATE riemlab_warnings)
 
 add_library(riemlab_engine STATIC
+  gaussian/covariance_error.cpp
+  linalg/symmetric_eigen.cpp
   io/assets.cpp
   io/csv.cpp
   io/json_files.cpp

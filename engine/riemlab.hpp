@@ -7,6 +7,7 @@
 #include "engine/gaussian/gaussian.hpp"
 #include "engine/gaussian/mle.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/manifold.hpp"
 #include "engine/manifold/product.hpp"

@@ -25,6 +25,7 @@ set(riemlab_pch_tests_list ${riemlab_pch_engine_list} <catch2/catch.hpp>)
 if(RIEMLAB_PCH)
   riemlab_add_pch(tests Eigen3::Eigen Threads::Threads Catch2::Catch2)
 endif()
+riemlab_use_pch(riemlab_test_support tests)
 
 # riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]): a
 # Catch2 binary whose test cases each become a ctest test, run with ENVIRONMENT if given.

@@ -4,12 +4,11 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-
 #include "app/scenes/camera_json.hpp"
 #include "app/scenes/scene_limits.hpp"
 #include "engine/errors.hpp"
 #include "engine/gaussian/gaussian.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::figures {
 
@@ -44,7 +43,7 @@ Eigen::MatrixXd read_matrix(const json::Value& v, int rows, int cols) {
 Eigen::MatrixXd read_covariance(const json::Value& v, int d) {
   const Eigen::MatrixXd sigma = checked_covariance(Eigen::MatrixXd(read_matrix(v, d, d)), v.path());
   // Drawn (heatmaps, ellipses) in float: see scenes::kMinVariance.
-  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sigma).eigenvalues();
+  const Eigen::VectorXd eigenvalues = symmetric_eigen<Eigen::Dynamic>(sigma).values;
   if (!(eigenvalues.minCoeff() >= scenes::kMinVariance && eigenvalues.maxCoeff() <= scenes::kMaxVariance))
     throw CovarianceError(v.path() + ": covariance " + format(sigma) + " has eigenvalues " +
                           format(eigenvalues) + ", outside [" + format(scenes::kMinVariance) + ", " +

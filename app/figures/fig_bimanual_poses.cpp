@@ -13,7 +13,6 @@
 //            the pose of the left hand"). Right column: a reproduction at a location outside the
 //            demonstrated area ("This behavior generalizes outside the demonstration area"), the
 //            inputs and the reference q_R drawn by the data's generator there, with its error.
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -35,6 +34,7 @@
 #include "engine/bimanual/pose_model.hpp"
 #include "engine/bimanual/pouring_generator.hpp"
 #include "engine/errors.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::figures {
 namespace {
@@ -53,9 +53,9 @@ double number_or(const json::Value& p, const char* key, double fallback, double 
 // The points tip + sqrt(l1) cos(a) v1 + sqrt(l2) sin(a) v2 of the two largest principal axes of
 // a (rank-2) 3x3 covariance: its one-standard-deviation ellipse.
 std::vector<Eigen::Vector3f> covariance_ellipse(const Vec3& centre, const Mat3& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(covariance);
-  const Vec3 a = std::sqrt(std::max(eig.eigenvalues()[2], 0.0)) * eig.eigenvectors().col(2);
-  const Vec3 b = std::sqrt(std::max(eig.eigenvalues()[1], 0.0)) * eig.eigenvectors().col(1);
+  const SymmetricEigen<3> eig = symmetric_eigen<3>(covariance);
+  const Vec3 a = std::sqrt(std::max(eig.values[2], 0.0)) * eig.vectors.col(2);
+  const Vec3 b = std::sqrt(std::max(eig.values[1], 0.0)) * eig.vectors.col(1);
   std::vector<Eigen::Vector3f> points;
   constexpr int kSegments = 48;
   for (int i = 0; i < kSegments; ++i) {
@@ -67,9 +67,8 @@ std::vector<Eigen::Vector3f> covariance_ellipse(const Vec3& centre, const Mat3& 
 
 // The symmetric square root V sqrt(D) V^T of a covariance (the ellipsoid's transform).
 Mat3 covariance_root(const Mat3& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(covariance);
-  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
-         eig.eigenvectors().transpose();
+  const SymmetricEigen<3> eig = symmetric_eigen<3>(covariance);
+  return eig.vectors * eig.values.cwiseMax(0.0).cwiseSqrt().asDiagonal() * eig.vectors.transpose();
 }
 
 render::Frame frame_at(const Vec3& origin, const Mat3& axes, double length, float width) {
@@ -124,7 +123,7 @@ json::Value hand_numbers(const HandSummary& h, double length, double sigma) {
     t.set("tip_m", to_json(Vec3(h.mean_position + length * h.axes.col(k))));
     const Mat3 c = length * length * h.axis_tip_covariances[static_cast<std::size_t>(k)];
     t.set("tip_covariance_m2", to_json(c));
-    t.set("tip_standard_deviations_m", to_json(Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(c).eigenvalues().cwiseMax(0.0).cwiseSqrt())));
+    t.set("tip_standard_deviations_m", to_json(Vec3(symmetric_eigen<3>(c).values.cwiseMax(0.0).cwiseSqrt())));
     tips.push_back(std::move(t));
   }
   v.set("axis_tips", std::move(tips));

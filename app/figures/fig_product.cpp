@@ -12,8 +12,6 @@
 // the same colour range, which spends its colours where the Gaussians are: from a little below the
 // lowest true log-likelihood on the Gaussians' 1-sigma ellipses (blue) to the largest (red), or
 // parameters.heatmap_range.
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,6 +27,7 @@
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/gaussian/batch.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::figures {
 namespace {
@@ -63,7 +62,7 @@ Eigen::Vector2d hessian_eigenvalues(const std::vector<Gaussian<S2>>& gs, const V
   hess(0, 0) = (f(h, 0) - 2 * f0 + f(-h, 0)) / (h * h);
   hess(1, 1) = (f(0, h) - 2 * f0 + f(0, -h)) / (h * h);
   hess(0, 1) = hess(1, 0) = (f(h, h) - f(h, -h) - f(-h, h) + f(-h, -h)) / (4 * h * h);
-  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(hess).eigenvalues();
+  return symmetric_eigen<2>(hess).values;
 }
 
 std::string stationary_kind(const Eigen::Vector2d& eigenvalues) {
@@ -217,9 +216,7 @@ ProductFigure compute(const json::Value& p) {
   // Contour levels L(mu~) - k^2 / 2 inside the colour range, whose ellipses stay well inside a
   // hemisphere (k sigma~ < 2 rad).
   const int count = p.contains("contours") ? read_integer_in(p["contours"], 0, 12) : 6;
-  const double widest = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(est.gaussian.covariance())
-                                      .eigenvalues()
-                                      .maxCoeff());
+  const double widest = std::sqrt(symmetric_eigen<2>(est.gaussian.covariance()).values.maxCoeff());
   std::vector<double> ks;
   for (int k = 1; k <= count; ++k)
     if (at_mode - 0.5 * k * k > range[0] && k * widest < 2.0) ks.push_back(k);

@@ -1,17 +1,17 @@
 #include "app/gui/covariance_2d.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "engine/linalg/symmetric_eigen.hpp"
+
 namespace riemlab::gui {
 
 EllipseParameters ellipse_of(const Eigen::Matrix2d& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (covariance + covariance.transpose()));
-  const Eigen::Vector2d values = eig.eigenvalues();  // ascending
-  const Eigen::Vector2d axis = eig.eigenvectors().col(1);
+  const SymmetricEigen<2> eig = symmetric_eigen<2>(0.5 * (covariance + covariance.transpose()));
+  const Eigen::Vector2d values = eig.values;  // ascending
+  const Eigen::Vector2d axis = eig.vectors.col(1);
   EllipseParameters e;
   e.sigma1 = std::sqrt(std::max(values[1], 0.0));
   e.sigma2 = std::sqrt(std::max(values[0], 0.0));

@@ -1,13 +1,12 @@
 #include "app/scenes/json_fields.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "app/scenes/scene_limits.hpp"
 #include "engine/gaussian/gaussian.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::scenes {
 namespace {
@@ -188,7 +187,7 @@ Eigen::Matrix<double, N, N> read_covariance(const json::Value& v, std::string_vi
   } catch (const riemlab::Error& e) {
     fail(v, e.what());
   }
-  const auto eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>>(sym).eigenvalues();
+  const Eigen::Matrix<double, N, 1> eigenvalues = symmetric_eigen<N>(sym).values;
   if (!(eigenvalues.minCoeff() >= kMinVariance && eigenvalues.maxCoeff() <= kMaxVariance)) {
     fail(v, "covariance " + format(m) + " has eigenvalues " + format(eigenvalues) +
                 ", outside [" + shown(kMinVariance) + ", " + shown(kMaxVariance) + "]");

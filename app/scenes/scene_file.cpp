@@ -1,7 +1,6 @@
 #include "app/scenes/scene_file.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "app/scenes/sphere_curves.hpp"
 #include "engine/errors.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 
 namespace riemlab::scenes {
@@ -187,9 +187,7 @@ class Builder {
     }
     if (plane) {
       const double largest_sd =
-          std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(gaussian.covariance())
-                        .eigenvalues()
-                        .maxCoeff());
+          std::sqrt(symmetric_eigen<2>(gaussian.covariance()).values.maxCoeff());
       const double k_max =
           contours.empty() ? 1.0 : *std::max_element(contours.begin(), contours.end());
       if (half_size == 0.0) half_size = std::clamp(1.15 * k_max * largest_sd, 0.15, 1.0);
@@ -436,7 +434,7 @@ class Builder {
     const double sigma =
         e.contains("sigma") ? read_positive_at_most(e["sigma"], kMaxContourSigma) : 1.0;
     const double extent =
-        sigma * std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(checked).eigenvalues().maxCoeff());
+        sigma * std::sqrt(symmetric_eigen<3>(checked).values.maxCoeff());
     if (!(extent <= render::kMaxWorldCoordinate)) {
       fail(e["covariance"], "the ellipsoid reaches " + format(extent) + " from its centre, beyond the " +
                                 format(render::kMaxWorldCoordinate) + " world units a scene may span");

@@ -5,7 +5,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -22,24 +21,28 @@ namespace riemlab {
 // entrywise; it is then symmetrised. It must be positive definite (a Cholesky factor exists).
 inline constexpr double kSymmetryTolerance = 1e-9;
 
+// What is wrong with a covariance that checked_covariance refuses.
+enum class CovarianceDefect { kNonFinite, kAsymmetric, kNotPositiveDefinite };
+
+// Throws the CovarianceError of a refused covariance, naming the matrix and what is wrong with it
+// (the largest asymmetry, or the smallest eigenvalue). The cold path of checked_covariance,
+// compiled once at dynamic size (covariance_error.cpp): an eigensolver instantiated for every
+// matrix size only to word an error cost 8 s of compiler time per size.
+[[noreturn]] void throw_covariance_error(CovarianceDefect defect, const Eigen::MatrixXd& sigma,
+                                         std::string_view context);
+
 // Validates a covariance and returns its symmetric part; throws CovarianceError naming the matrix.
 template <class Mat>
 Mat checked_covariance(const Mat& sigma, std::string_view context) {
-  if (!sigma.allFinite())
-    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
-                          " has non-finite entries");
+  if (!sigma.allFinite()) throw_covariance_error(CovarianceDefect::kNonFinite, sigma, context);
   const double scale = std::max(1.0, sigma.cwiseAbs().maxCoeff());
   const double asym = (sigma - sigma.transpose()).cwiseAbs().maxCoeff();
   if (asym > kSymmetryTolerance * scale)
-    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
-                          " is not symmetric (largest |S - S^T| entry " + format(asym) + ")");
+    throw_covariance_error(CovarianceDefect::kAsymmetric, sigma, context);
   const Mat sym = 0.5 * (sigma + sigma.transpose());
   Eigen::LLT<Mat> llt(sym);
-  if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0)) {
-    const double lowest = Eigen::SelfAdjointEigenSolver<Mat>(sym).eigenvalues().minCoeff();
-    throw CovarianceError(std::string(context) + ": covariance " + format(sigma) +
-                          " is not positive definite (smallest eigenvalue " + format(lowest) + ")");
-  }
+  if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0))
+    throw_covariance_error(CovarianceDefect::kNotPositiveDefinite, sigma, context);
   return sym;
 }
 

@@ -2,9 +2,6 @@
 # *_extern.hpp headers, which the engine's headers include at their end). A few instantiations
 # per file, so that no compiler process needs much memory and two cores share the work.
 target_sources(riemlab_engine PRIVATE
-  covariance_small.cpp
-  covariance_poses.cpp
-  covariance_dynamic.cpp
   gaussian_spheres.cpp
   gaussian_poses.cpp
   mle.cpp

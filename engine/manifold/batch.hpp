@@ -240,7 +240,12 @@ void exp_many(const typename M::Point& g, std::span<const typename M::Tangent> t
               std::span<typename M::Point> out, const BatchOptions& options = {}) {
   constexpr std::string_view op = "exp_many";
   detail::check_batch_sizes(tangents.size(), out.size(), op);
-  const MapsAt<M> at(g, M::name() + " Exp_g: base point g");
+  static const std::string context = [] {
+    std::string c = M::name();  // (not M::name() + "...": GCC 12 warns -Warray-bounds falsely)
+    c += " Exp_g: base point g";
+    return c;
+  }();
+  const MapsAt<M> at(g, context);
   detail::for_chunks(tangents.size(), options, [&](std::size_t begin, std::size_t end) {
     if constexpr (std::is_same_v<M, Sphere2>) {
       detail::s2_exp_range(at, tangents, out, begin, end, op);

@@ -31,19 +31,6 @@
 #include "python/src/manifold_api.hpp"
 #include "python/src/manifold_types.hpp"
 
-namespace riemlab {
-
-// checked_covariance (engine/gaussian/gaussian.hpp) is the costliest template here to compile
-// (its eigensolver, for the error message); every matrix size the module's manifolds have is
-// compiled once, in its own generated unit (python/CMakeLists.txt).
-#define RIEMLAB_PYTHON_EXTERN_COVARIANCE(d)                                                    \
-  extern template Eigen::Matrix<double, d, d> checked_covariance(const Eigen::Matrix<double, d, d>&, \
-                                                                 std::string_view);
-RIEMLAB_PYTHON_DIMENSIONS(RIEMLAB_PYTHON_EXTERN_COVARIANCE)
-#undef RIEMLAB_PYTHON_EXTERN_COVARIANCE
-
-}  // namespace riemlab
-
 namespace riemlab::python::erased {
 
 // ---- Rows of doubles as the engine's fixed-size vectors, read and written in place ----------

@@ -3,8 +3,7 @@
 // There is no general definition of manifold_api: each supported M has an explicit
 // specialization, declared here (python/generated/manifold_declarations.hpp, generated from the
 // list in python/CMakeLists.txt) and defined in the unit that instantiates M's core part, so a
-// type that is not supported fails to link. The generated header also defines
-// RIEMLAB_PYTHON_DIMENSIONS(X): X(d) for every dimension d of a supported manifold.
+// type that is not supported fails to link.
 #pragma once
 
 #include "python/src/erased.hpp"

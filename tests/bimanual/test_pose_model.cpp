@@ -1,7 +1,7 @@
 // The model of Sec. IV on B = R3 x S3 x R3 x S3: MLE and P(q_R | x_R, q_L, x_L) recover a known
 // answer on data drawn from a known Gaussian.
-#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
+
 #include <random>
 
 #include "engine/bimanual/pose_model.hpp"

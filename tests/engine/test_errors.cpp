@@ -92,6 +92,13 @@ TEST_CASE("A covariance that is not symmetric positive definite is refused", "[e
 
   CHECK_RAISES((Gaussian<R3>(R3::Point::Zero(), Eigen::Matrix3d::Zero())), CovarianceError,
                Contains("is not positive definite") && Contains("smallest eigenvalue 0"));
+  // The bimanual poses' 12 x 12 covariance, worded at dynamic size (covariance_error.cpp).
+  using Poses = Product<R3, S3, R3, S3>;
+  Poses::Matrix flipped = Poses::Matrix::Identity();
+  flipped(11, 11) = -0.25;
+  CHECK_RAISES((Gaussian<Poses>(Poses::origin(), flipped)), CovarianceError,
+               Contains("Gaussian on R3 x S3 x R3 x S3: covariance [[1, 0") &&
+                   Contains("is not positive definite (smallest eigenvalue -0.25)"));
 
   // Symmetric within kSymmetryTolerance: accepted and symmetrised.
   Eigen::Matrix2d nearly = Eigen::Matrix2d::Identity();

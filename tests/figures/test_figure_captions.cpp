@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/figures/sphere_drawing.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"
 #include "engine/gaussian/product.hpp"
@@ -194,7 +195,7 @@ TEST_CASE("fig4: task parameters keep the Gaussian's shape and its place relativ
   CHECK(b["distance_b_to_moved_mean"].number() == Approx(d).epsilon(1e-12));
   // Rotation and transport keep the covariance's eigenvalues (eq. 27).
   auto eig = [](const json::Value& c) {
-    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Eigen::Matrix2d(to_matrix(c))).eigenvalues();
+    return symmetric_eigen<2>(Eigen::Matrix2d(to_matrix(c))).values;
   };
   const Eigen::Vector2d e0 = eig(a["local_gaussian"]["covariance"]);
   CHECK((eig(b["moved_gaussian"]["covariance"]) - e0).norm() < 1e-12);

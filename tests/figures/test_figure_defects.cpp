@@ -11,6 +11,7 @@
 #include "app/figures/convergence.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "render/label_layout.hpp"
 #include "tests/figures/figure_fixture.hpp"
 #include "tests/figures/image_checks.hpp"
@@ -189,13 +190,12 @@ TEST_CASE("fig4b: the transport from b to mu_A,b turns the covariance by tens of
   CHECK((to_matrix(n["untransported_covariance_at_moved_mean"]) - to_matrix(n["rotated_gaussian"]["covariance"])).norm() < 1e-12);
   // Its major axis and the transported one's differ by the transport angle (anisotropic enough to see).
   const auto major = [](const Eigen::Matrix2d& c) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e(c);
-    return Eigen::Vector2d(e.eigenvectors().col(1));
+    return Eigen::Vector2d(symmetric_eigen<2>(c).vectors.col(1));
   };
   const Eigen::Matrix2d moved = to_matrix(n["moved_gaussian"]["covariance"]);
   const double between = std::acos(std::abs(major(moved).dot(major(to_matrix(n["rotated_gaussian"]["covariance"]))))) * 180.0 / M_PI;
   CHECK(between == Approx(std::min(angle, 180.0 - angle)).margin(1e-6));
-  const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(moved).eigenvalues();
+  const Eigen::Vector2d eig = symmetric_eigen<2>(moved).values;
   CHECK(eig[1] > 3.0 * eig[0]);
   // Drawn: a dark dashed ellipse around mu_A,b besides the red one.
   int ghost = 0;

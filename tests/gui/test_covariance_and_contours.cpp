@@ -7,6 +7,7 @@
 #include "app/gui/covariance_2d.hpp"
 #include "app/gui/teaching.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 using namespace riemlab;
 using namespace riemlab::gui;
@@ -32,7 +33,7 @@ TEST_CASE("a zero standard deviation is clamped, never a singular covariance", "
   CHECK_FALSE(needs_clamping({0.3, 0.01, 10.0}));
   CHECK(needs_clamping({std::nan(""), 0.1, 0.0}));
   const Eigen::Matrix2d c = covariance_of(flat);
-  const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues();
+  const Eigen::Vector2d eig = symmetric_eigen<2>(c).values;
   CHECK(eig.minCoeff() == Approx(kMinStdDev * kMinStdDev));
   CHECK(eig.maxCoeff() == Approx(0.09));
 }

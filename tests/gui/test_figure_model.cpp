@@ -9,6 +9,7 @@
 #include "app/gui/display_settings.hpp"
 #include "app/gui/figure_model.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "tests/gui/conditioned_curve.hpp"
 #include "tests/support/reference.hpp"
 
@@ -74,7 +75,7 @@ TEST_CASE("a covariance edit to zero variance is clamped and says so", "[gui][mo
                                       json::parse(R"({"sigma1": 0.0, "sigma2": 0.2, "angle": 30})"));
   CHECK_THAT(note, Catch::Contains("clamped"));
   const Eigen::Matrix2d c = test::mat<2>(model.to_json()["parameters"]["gaussians"].at(1)["covariance"]);
-  const Eigen::Vector2d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues();
+  const Eigen::Vector2d eig = symmetric_eigen<2>(c).values;
   CHECK(eig.minCoeff() > 0.0);
   CHECK(std::sqrt(eig.minCoeff()) == Approx(kMinStdDev).epsilon(1e-3));
   CHECK_NOTHROW(model.build());

@@ -2,9 +2,9 @@
 // the new start point to the new end point.
 #include <catch2/catch.hpp>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/riemlab.hpp"
 #include "tests/engine/near.hpp"
 
@@ -21,7 +21,7 @@ const toy::ToyExample& example() {
 
 // The largest standard deviation of a Gaussian on S2, in radians.
 double largest_sd(const Gaussian<S2>& g) {
-  return std::sqrt(Eigen::SelfAdjointEigenSolver<S2::Matrix>(g.covariance()).eigenvalues().maxCoeff());
+  return std::sqrt(symmetric_eigen<2>(g.covariance()).values.maxCoeff());
 }
 
 TEST_CASE("toy example: sizes, EM convergence, and determinism") {

@@ -1,0 +1,21 @@
+#!/bin/sh
+# The compiler launcher when ccache is used (CMakeLists.txt): `ccache-launcher.sh CCACHE COMPILER
+# ARGS...` runs ccache with the sloppiness precompiled headers need, after removing the .gch that
+# the command is about to write, if any.
+#
+# Why: ccache takes a .gch lying beside a header given to -include for an input of the compile,
+# and hashes it. When a precompiled header is rebuilt (any header in it touched, a branch
+# switched), the stale .gch of the last build is hashed into the new compile's key, which then
+# never matches the cached one; GCC's .gch files are not reproducible, so every translation unit
+# reading the new one misses too, and a touched header recompiled all of them. Without the stale
+# file the key is the cold build's, and the cached .gch (and everything after it) is a hit.
+ccache=$1
+shift
+previous=
+for argument; do
+  if [ "$previous" = "-o" ]; then
+    case $argument in *.gch) rm -f "$argument" ;; esac
+  fi
+  previous=$argument
+done
+CCACHE_SLOPPINESS=pch_defines,time_macros exec "$ccache" "$@"
