@@ -44,5 +44,8 @@ set_source_files_properties(io/assets.cpp io/csv.cpp io/json_files.cpp io/json_p
 set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
   SKIP_PRECOMPILE_HEADERS ON)
+# The eigensolvers need only Eigen: without the engine's precompiled header their compiler needs
+# 250 MB less.
+set_source_files_properties(linalg/symmetric_eigen.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
 add_subdirectory(instantiations)

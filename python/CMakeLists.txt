@@ -191,12 +191,15 @@ target_link_libraries(riemlab_python PRIVATE riemlab_figures riemlab_scenes riem
 # -O2 (not Release's -O3): the module's templates compile faster and use less memory, and no
 # optimisation level changes a value (no fast-math). The static libraries' symbols stay inside.
 target_compile_options(riemlab_python PRIVATE $<$<CONFIG:Release>:-O2>)
-# Its own precompiled header (its flags are not the engine PCH's: -O2, hidden visibility):
-# pybind11 (first, as Python.h wants), the standard library, Eigen and the engine's headers, parsed
-# once instead of in each of its 40-odd translation units (about 4 s each).
+# The binding files' own precompiled header (their flags are not the engine PCH's: -O2, hidden
+# visibility): pybind11 (first, as Python.h wants), the standard library, Eigen and the engine's
+# headers; it saves each of them 2-3 s of parsing pybind11. Not for the generated units, which
+# do not include pybind11: with it, each took 3 s and 200 MB more (R6: 21.9 s and 1010 MB
+# against 18.8 s and 802 MB).
 if(RIEMLAB_PCH)
   target_precompile_headers(riemlab_python PRIVATE
     <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> ${riemlab_pch_engine_list})
+  set_source_files_properties(${riemlab_unit_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_link_options(riemlab_python PRIVATE -Wl,--exclude-libs,ALL)
 

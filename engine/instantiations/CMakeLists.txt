@@ -3,10 +3,12 @@
 # per file, so that no compiler process needs much memory and two cores share the work.
 target_sources(riemlab_engine PRIVATE
   gaussian_spheres.cpp
+  gaussian_euclidean.cpp
   gaussian_poses.cpp
   mle.cpp
   product.cpp
-  condition.cpp
+  condition_toy.cpp
+  condition_poses.cpp
   em.cpp
   time_based_init.cpp
   gmr.cpp

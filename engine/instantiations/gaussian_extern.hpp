@@ -13,9 +13,11 @@ extern template class Gaussian<S2>;
 extern template class Gaussian<S3>;
 extern template class Gaussian<instantiated::R1xS2>;
 
-// gaussian_poses.cpp: the Gaussian on R^1, R^3 and the bimanual poses
+// gaussian_euclidean.cpp: the Gaussian on R^1 and R^3
 extern template class Gaussian<R1>;
 extern template class Gaussian<R3>;
+
+// gaussian_poses.cpp: the Gaussian on the bimanual poses and their input part
 extern template class Gaussian<instantiated::Bimanual>;
 extern template class Gaussian<instantiated::BimanualInput>;
 

@@ -6,6 +6,7 @@
 // the means, where the field is not smooth, are left out.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
 #include <numbers>
