@@ -45,7 +45,7 @@ set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
   SKIP_PRECOMPILE_HEADERS ON)
 # The eigensolvers need only Eigen: without the engine's precompiled header their compiler needs
-# 250 MB less.
+# 200 MB and 3 s less (674 MB against 874 MB).
 set_source_files_properties(linalg/symmetric_eigen.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
 add_subdirectory(instantiations)
