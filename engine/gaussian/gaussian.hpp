@@ -27,7 +27,7 @@ enum class CovarianceDefect { kNonFinite, kAsymmetric, kNotPositiveDefinite };
 // Throws the CovarianceError of a refused covariance, naming the matrix and what is wrong with it
 // (the largest asymmetry, or the smallest eigenvalue). The cold path of checked_covariance,
 // compiled once at dynamic size (covariance_error.cpp): an eigensolver instantiated for every
-// matrix size only to word an error cost 8 s of compiler time per size.
+// matrix size only to word an error cost about 5 s of compiler time per file and size.
 [[noreturn]] void throw_covariance_error(CovarianceDefect defect, const Eigen::MatrixXd& sigma,
                                          std::string_view context);
 
