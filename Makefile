@@ -53,7 +53,7 @@ fuzz: deps
 # of every input a user hands riemlab, the fuzz regressions: the target riemlab_sanitize_ci of
 # tests/fuzz/CMakeLists.txt), at -O1 with line tables.
 SANITIZE_CI_BUILD ?= build-sanitize-ci
-SANITIZE_CI_TESTS := ^(test_json|test_errors|test_symmetric_eigen|test_reference_maps|test_reference_statistics|test_reference_conditioning|test_manifold_properties|test_paper_properties|test_euclidean_forms|test_euclidean_conditioning|test_batch_kernels|render_scene_file_test|render_scene_limits_test|figures_config_checks_test|test_event_limits|fuzz_regression|fuzz_corpus):
+SANITIZE_CI_TESTS := ^(test_json|test_errors|test_linalg|test_reference_maps|test_reference_statistics|test_reference_conditioning|test_manifold_properties|test_paper_properties|test_euclidean_forms|test_euclidean_conditioning|test_batch_kernels|render_scene_file_test|render_scene_limits_test|figures_config_checks_test|test_event_limits|fuzz_regression|fuzz_corpus):
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt UBSAN_OPTIONS=print_stacktrace=1
 

@@ -1,8 +1,9 @@
 #include "engine/bimanual/pose_model.hpp"
 
-#include <Eigen/Cholesky>
 #include <string>
 #include <string_view>
+
+#include "engine/linalg/cholesky.hpp"
 
 namespace riemlab::bimanual {
 
@@ -41,9 +42,9 @@ RightOrientationModel::RightOrientationModel(const Gaussian<Bimanual>& joint,
   constexpr int o = Bimanual::kTangentOffset[kRightOrientation];  // 9: omega_R, the last block
   const Eigen::Matrix3d lambda_oo = joint.precision().block<3, 3>(o, o);
   const Eigen::Matrix<double, 3, 9> lambda_oi = joint.precision().block<3, 9>(o, 0);
-  const Eigen::LLT<Eigen::Matrix3d> llt(lambda_oo);
-  gain_ = llt.solve(lambda_oi);
-  output_covariance_ = llt.solve(Eigen::Matrix3d::Identity());
+  const Cholesky<3> cholesky(lambda_oo);
+  gain_ = cholesky.solve(lambda_oi);
+  output_covariance_ = cholesky.inverse();
   output_covariance_ = 0.5 * (output_covariance_ + output_covariance_.transpose()).eval();
 }
 

@@ -9,11 +9,11 @@
 // the conditioned means leave the geodesic, and the loop may not converge.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <optional>
 #include <string>
 
 #include "engine/gaussian/gauss_newton.hpp"
+#include "engine/linalg/cholesky.hpp"
 #include "engine/manifold/product.hpp"
 
 namespace riemlab {
@@ -145,7 +145,7 @@ auto Conditioner<P, In...>::operator()(const typename Input::Point& x_in,
     const auto lambda_oi = detail::take_block<P, Outputs, Inputs>(lambda);
     const OutTangent delta =
         Outputs::take_tangent(eps) +
-        lambda_oo.llt().solve(lambda_oi * Inputs::take_tangent(eps));
+        Cholesky<Output::kDim>(lambda_oo).solve(lambda_oi * Inputs::take_tangent(eps));
     typename P::Tangent step = P::Tangent::Zero();
     for (std::size_t k = 0; k < Outputs::tangent.size(); ++k) step[Outputs::tangent[k]] = delta[k];
     x = P::exp(x, step);  // moves the output factors only: Exp_g(0) = g on every factor
@@ -153,7 +153,7 @@ auto Conditioner<P, In...>::operator()(const typename Input::Point& x_in,
   }
   detail::finish(report, options_.gauss_newton, op);
   const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(precision_at(x));
-  const OutMatrix sigma = lambda_oo.llt().solve(OutMatrix::Identity());
+  const OutMatrix sigma = Cholesky<Output::kDim>(lambda_oo).inverse();
   return {Gaussian<Output>(Outputs::take_point(x), 0.5 * (sigma + sigma.transpose())),
           std::move(report)};
 }

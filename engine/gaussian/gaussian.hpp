@@ -3,7 +3,6 @@
 // with mu a point of the manifold and Sigma a covariance in the tangent space at mu.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
@@ -12,6 +11,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
+#include "engine/linalg/cholesky.hpp"
 #include "engine/manifold/batch.hpp"
 #include "engine/manifold/manifold.hpp"
 
@@ -40,8 +40,7 @@ Mat checked_covariance(const Mat& sigma, std::string_view context) {
   if (asym > kSymmetryTolerance * scale)
     throw_covariance_error(CovarianceDefect::kAsymmetric, sigma, context);
   const Mat sym = 0.5 * (sigma + sigma.transpose());
-  Eigen::LLT<Mat> llt(sym);
-  if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0))
+  if (!Cholesky<Mat::RowsAtCompileTime>(sym).positive_definite())
     throw_covariance_error(CovarianceDefect::kNotPositiveDefinite, sigma, context);
   return sym;
 }
@@ -83,7 +82,7 @@ class Gaussian {
     std::normal_distribution<double> normal;
     Tangent z;
     for (int i = 0; i < kDim; ++i) z[i] = normal(rng);
-    return at_mean_.exp(Tangent(cholesky_.matrixL() * z));
+    return at_mean_.exp(Tangent(cholesky_.lower() * z));
   }
 
   // The same covariance moved by parallel transport to the new mean: R Sigma R^T (eqs. 15, 27).
@@ -107,7 +106,7 @@ class Gaussian {
   Point mean_;
   MapsAt<M> at_mean_;  // Log and Exp at the mean
   Matrix covariance_;
-  Eigen::LLT<Matrix> cholesky_;
+  Cholesky<kDim> cholesky_;
   Matrix precision_;
   double log_normalizer_ = 0.0;
 };
@@ -121,9 +120,8 @@ Gaussian<M>::Gaussian(const Point& mean, const Matrix& covariance)
       at_mean_(mean_),
       covariance_(checked_covariance(covariance, context())),
       cholesky_(covariance_) {
-  precision_ = cholesky_.solve(Matrix::Identity());
-  const double log_det = 2.0 * cholesky_.matrixL().toDenseMatrix().diagonal().array().log().sum();
-  log_normalizer_ = -0.5 * (kDim * std::log(2.0 * std::numbers::pi) + log_det);
+  precision_ = cholesky_.inverse();
+  log_normalizer_ = -0.5 * (kDim * std::log(2.0 * std::numbers::pi) + cholesky_.log_determinant());
 }
 
 }  // namespace riemlab

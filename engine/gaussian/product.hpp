@@ -10,13 +10,13 @@
 // comparison only; it can fail to converge.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "engine/gaussian/gauss_newton.hpp"
+#include "engine/linalg/cholesky.hpp"
 
 namespace riemlab {
 
@@ -71,13 +71,13 @@ Estimate<M> product(std::span<const Gaussian<M>> factors, const ProductOptions<M
   Tangent weighted;
   for (;;) {
     accumulate(mu, lambda_sum, weighted);
-    const Tangent delta = lambda_sum.llt().solve(weighted);
+    const Tangent delta = Cholesky<M::kDim>(lambda_sum).solve(weighted);
     mu = M::exp(mu, delta);
     if (detail::record_step(report, delta.norm(), options.gauss_newton, op)) break;
   }
   detail::finish(report, options.gauss_newton, op);
   accumulate(mu, lambda_sum, weighted);
-  const Matrix sigma = lambda_sum.llt().solve(Matrix::Identity());
+  const Matrix sigma = Cholesky<M::kDim>(lambda_sum).inverse();
   return {Gaussian<M>(mu, 0.5 * (sigma + sigma.transpose())), std::move(report)};
 }
 

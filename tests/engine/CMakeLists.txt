@@ -13,6 +13,7 @@ riemlab_add_test(test_reference_conditioning test_reference_conditioning.cpp)
 riemlab_add_test(test_euclidean_forms test_euclidean_forms.cpp)
 riemlab_add_test(test_euclidean_conditioning test_euclidean_conditioning.cpp)
 riemlab_add_test(test_errors test_errors.cpp)
-riemlab_add_test(test_symmetric_eigen test_symmetric_eigen.cpp)
+# The small linear algebra the engine compiles once or writes out: eigensolver and Cholesky.
+riemlab_add_test(test_linalg test_symmetric_eigen.cpp test_cholesky.cpp)
 # The vectorised S^2 batch kernels and the fast trigonometry against the per-point functions.
 riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)

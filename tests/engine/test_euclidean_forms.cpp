@@ -82,7 +82,7 @@ TEMPLATE_TEST_CASE("On R^d the product is the information-form closed form", "[p
       information += factors.back().precision();
       weighted += factors.back().precision() * factors.back().mean();
     }
-    const typename M::Matrix sigma = information.inverse();
+    const typename M::Matrix sigma = Eigen::MatrixXd(information).inverse();  // one LU to compile
     for (const bool transport : {true, false}) {
       ProductOptions<M> options;
       options.parallel_transport = transport;  // the identity on R^d: no difference

@@ -11,6 +11,7 @@
 // 1e6 times, so identities that go through that direction are checked at 1e-8 there.
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -69,7 +70,8 @@ void check_transport(const typename M::Point& g, const typename M::Point& h, dou
   INFO("g = " << format(g) << ", h = " << format(h));
   const Mat r = M::transport(g, h);
   CHECK_THAT(dense(Mat(r.transpose() * r)), IsNear(Mat::Identity(), tolerance));
-  CHECK(r.determinant() == Approx(1.0).margin(tolerance));
+  // (At dynamic size: one LU for every manifold, rather than one per matrix size to compile.)
+  CHECK(Eigen::MatrixXd(r).determinant() == Approx(1.0).margin(tolerance));
   CHECK_THAT(dense(Mat(M::transport(h, g) * r)), IsNear(Mat::Identity(), direction_tolerance));
   CHECK_THAT(dense(r * M::log(g, h)), IsNear(-M::log(h, g), direction_tolerance));
 }

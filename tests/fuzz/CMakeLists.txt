@@ -62,7 +62,7 @@ endforeach()
 add_custom_target(riemlab_sanitize_ci)
 add_dependencies(riemlab_sanitize_ci
   test_json test_errors test_reference_maps test_reference_statistics test_reference_conditioning
-  test_manifold_properties test_symmetric_eigen
+  test_manifold_properties test_linalg
   test_paper_properties test_euclidean_forms test_euclidean_conditioning test_batch_kernels
   render_scene_file_test render_scene_limits_test figures_config_checks_test test_event_limits
   test_bimanual test_gui_parts)
