@@ -13,6 +13,7 @@ target_link_libraries(riemlab_files PUBLIC Eigen3::Eigen PRIVATE riemlab_warning
 
 add_library(riemlab_engine STATIC
   gaussian/covariance_error.cpp
+  linalg/inverse.cpp
   linalg/symmetric_eigen.cpp
   io/assets.cpp
   io/csv.cpp
@@ -44,8 +45,9 @@ set_source_files_properties(io/assets.cpp io/csv.cpp io/json_files.cpp io/json_p
 set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
   SKIP_PRECOMPILE_HEADERS ON)
-# The eigensolvers need only Eigen: without the engine's precompiled header their compiler needs
+# The eigensolvers and the LU need only Eigen: without the engine's precompiled header their compiler needs
 # 200 MB and 3 s less (674 MB against 874 MB).
-set_source_files_properties(linalg/symmetric_eigen.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(linalg/symmetric_eigen.cpp linalg/inverse.cpp PROPERTIES
+  SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
 add_subdirectory(instantiations)

@@ -7,6 +7,8 @@
 #include "engine/gaussian/gaussian.hpp"
 #include "engine/gaussian/mle.hpp"
 #include "engine/gaussian/product.hpp"
+#include "engine/linalg/cholesky.hpp"
+#include "engine/linalg/inverse.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/manifold.hpp"

@@ -9,12 +9,13 @@
 // On a product manifold A acts on the whole tangent vector (for R1 x S2: 3 x 3, time included).
 #pragma once
 
-#include <Eigen/LU>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/errors.hpp"
 #include "engine/gaussian/gaussian.hpp"
+#include "engine/linalg/inverse.hpp"
 #include "engine/mixture/gmm.hpp"
 
 namespace riemlab {
@@ -80,11 +81,11 @@ template <Manifold M>
 TaskParameters<M>::TaskParameters(const Matrix& a, const Point& b) : a_(a), b_(checked_origin(b)) {
   if (!a.allFinite())
     throw DataError("TaskParameters on " + M::name() + ": A " + format(a) + " is not finite");
-  Eigen::FullPivLU<Matrix> lu(a);
-  if (!lu.isInvertible())
+  const std::optional<Eigen::MatrixXd> inverse = inverse_if_invertible(a);
+  if (!inverse)
     throw DataError("TaskParameters on " + M::name() + ": A " + format(a) +
                     " is not invertible");
-  a_inverse_ = lu.solve(Matrix::Identity());
+  a_inverse_ = *inverse;
 }
 
 }  // namespace riemlab

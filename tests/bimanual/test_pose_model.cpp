@@ -5,6 +5,7 @@
 #include <random>
 
 #include "engine/bimanual/pose_model.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
 
 using namespace riemlab;
 using namespace riemlab::bimanual;
@@ -40,7 +41,12 @@ S3::Point closed_form_right_orientation(const Gaussian<Bimanual>& g, const Pose&
   const Eigen::Matrix<double, 9, 9> s_ii = s.topLeftCorner<9, 9>();
   const Eigen::Matrix<double, 3, 9> s_oi = s.bottomLeftCorner<3, 9>();
   const Bimanual::Tangent log = Bimanual::log(g.mean(), pose);
-  const Eigen::Matrix<double, 3, 1> w = s_oi * s_ii.ldlt().solve(log.head<9>());
+  // Sigma_II^-1 from its eigen decomposition (compiled once, in the engine; an Eigen factorisation
+  // of a 9x9 matrix would be compiled here).
+  const SymmetricEigen<Eigen::Dynamic> e = symmetric_eigen<Eigen::Dynamic>(Eigen::MatrixXd(s_ii));
+  const Eigen::VectorXd y =
+      e.vectors * e.values.cwiseInverse().asDiagonal() * e.vectors.transpose() * log.head<9>();
+  const Eigen::Matrix<double, 3, 1> w = s_oi * y;
   return S3::exp(right_orientation(g.mean()), w);
 }
 

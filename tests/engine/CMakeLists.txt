@@ -4,14 +4,15 @@ riemlab_add_test(test_files test_files.cpp)
 # The engine's math, one binary per topic (each well under 10 s in Release).
 riemlab_add_test(test_reference_maps test_reference_maps.cpp)
 riemlab_add_test(test_reference_statistics test_reference_statistics.cpp)
-riemlab_add_test(test_manifold_properties test_manifold_properties.cpp)
+riemlab_add_test(test_manifold_properties test_manifold_properties.cpp test_product_properties.cpp)
 riemlab_add_test(test_paper_properties test_paper_properties.cpp)
 # The reference's conditioning and the closed Euclidean forms apart from the rest of their topics:
 # each product manifold a file uses instantiates the engine again (one file of them all took the
 # compiler 2 min and 2.5 GB).
 riemlab_add_test(test_reference_conditioning test_reference_conditioning.cpp)
-riemlab_add_test(test_euclidean_forms test_euclidean_forms.cpp)
-riemlab_add_test(test_euclidean_conditioning test_euclidean_conditioning.cpp)
+riemlab_add_test(test_euclidean_forms test_euclidean_forms.cpp test_euclidean_forms_6d.cpp)
+riemlab_add_test(test_euclidean_conditioning test_euclidean_conditioning.cpp
+                 test_euclidean_conditioning_inputs.cpp)
 riemlab_add_test(test_errors test_errors.cpp)
 # The small linear algebra the engine compiles once or writes out: eigensolver and Cholesky.
 riemlab_add_test(test_linalg test_symmetric_eigen.cpp test_cholesky.cpp)
