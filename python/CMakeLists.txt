@@ -192,13 +192,16 @@ target_link_libraries(riemlab_python PRIVATE riemlab_figures riemlab_scenes riem
 # optimisation level changes a value (no fast-math). The static libraries' symbols stay inside.
 target_compile_options(riemlab_python PRIVATE $<$<CONFIG:Release>:-O2>)
 # The binding files' own precompiled header (their flags are not the engine PCH's: -O2, hidden
-# visibility): pybind11 (first, as Python.h wants), the standard library, Eigen and the engine's
-# headers; it saves each of them 2-3 s of parsing pybind11. Not for the generated units, which
+# visibility): pybind11 (first, as Python.h wants), the standard library, Eigen and the engine
+# (engine/riemlab.hpp; not the JSON and bimanual headers of the engine's PCH, which two files
+# use: without them this PCH's compiler needs 771 MB, not 820); it saves each of them 2-3 s of
+# parsing pybind11. Not for the generated units, which
 # do not include pybind11: with it, each took 3 s and 200 MB more (R6: 21.9 s and 1010 MB
 # against 18.8 s and 802 MB).
 if(RIEMLAB_PCH)
   target_precompile_headers(riemlab_python PRIVATE
-    <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> ${riemlab_pch_engine_list})
+    <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> ${riemlab_pch_eigen_list}
+    [["engine/riemlab.hpp"]])
   set_source_files_properties(${riemlab_unit_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_link_options(riemlab_python PRIVATE -Wl,--exclude-libs,ALL)
