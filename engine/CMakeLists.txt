@@ -45,8 +45,8 @@ set_source_files_properties(io/assets.cpp io/csv.cpp io/json_files.cpp io/json_p
 set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
   SKIP_PRECOMPILE_HEADERS ON)
-# The eigensolvers and the LU need only Eigen: without the engine's precompiled header their compiler needs
-# 200 MB and 3 s less (674 MB against 874 MB).
+# The eigensolvers and the LU need only Eigen, not the engine's precompiled header (measured for
+# the eigensolvers: without it their compiler needs 200 MB and 3 s less, 674 MB against 874 MB).
 set_source_files_properties(linalg/symmetric_eigen.cpp linalg/inverse.cpp PROPERTIES
   SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
