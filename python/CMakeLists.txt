@@ -164,6 +164,24 @@ foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
   endforeach()
 endforeach()
 
+# The generated units: an object library of their own, compiled as the module's files are
+# (position independent, hidden visibility, -O2), so that they can have their own precompiled
+# header: the standard library, Eigen, the engine and erased_impl.hpp, the classes the units
+# instantiate, without pybind11, which they do not include, and without the part headers, whose
+# member definitions must come only where a unit includes them (erased_impl.hpp says why). It
+# saves each unit 1-2.5 s of parsing (S2 8.9 s -> 6.6 s).
+add_library(riemlab_python_units OBJECT ${riemlab_unit_sources})
+target_include_directories(riemlab_python_units PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+target_link_libraries(riemlab_python_units PRIVATE riemlab_engine riemlab_warnings)
+set_target_properties(riemlab_python_units PROPERTIES
+  CXX_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+target_compile_options(riemlab_python_units PRIVATE $<$<CONFIG:Release>:-O2>)
+if(RIEMLAB_PCH)
+  target_precompile_headers(riemlab_python_units PRIVATE
+    ${riemlab_pch_eigen_list} [["engine/riemlab.hpp"]] [["engine/gaussian/batch.hpp"]]
+    [["engine/manifold/batch.hpp"]] [["python/src/erased_impl.hpp"]])
+endif()
+
 # The project's static libraries go into a shared object: the top-level CMakeLists.txt compiles
 # them position independent when this module is built.
 
@@ -180,14 +198,13 @@ pybind11_add_module(riemlab_python MODULE NO_EXTRAS
   src/bind_toy.cpp
   src/bind_figures.cpp
   src/render_worker.cpp
-  ${riemlab_unit_sources}
 )
 set_target_properties(riemlab_python PROPERTIES
   OUTPUT_NAME riemlab
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 target_include_directories(riemlab_python PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-target_link_libraries(riemlab_python PRIVATE riemlab_figures riemlab_scenes riemlab_render
-                                             riemlab_engine riemlab_warnings)
+target_link_libraries(riemlab_python PRIVATE riemlab_python_units riemlab_figures riemlab_scenes
+                                             riemlab_render riemlab_engine riemlab_warnings)
 # -O2 (not Release's -O3): the module's templates compile faster and use less memory, and no
 # optimisation level changes a value (no fast-math). The static libraries' symbols stay inside.
 target_compile_options(riemlab_python PRIVATE $<$<CONFIG:Release>:-O2>)
@@ -195,14 +212,13 @@ target_compile_options(riemlab_python PRIVATE $<$<CONFIG:Release>:-O2>)
 # visibility): pybind11 (first, as Python.h wants), the standard library, Eigen and the engine
 # (engine/riemlab.hpp; not the JSON and bimanual headers of the engine's PCH, which two files
 # use: without them this PCH's compiler needs 771 MB, not 820); it saves each of them 2-3 s of
-# parsing pybind11. Not for the generated units, which
-# do not include pybind11: with it, each took 3 s and 200 MB more (R6: 21.9 s and 1010 MB
-# against 18.8 s and 802 MB).
+# parsing pybind11. Not for the generated units (riemlab_python_units above), which do not
+# include pybind11: with it, each took 3 s and 200 MB more (R6: 21.9 s and 1010 MB against
+# 18.8 s and 802 MB).
 if(RIEMLAB_PCH)
   target_precompile_headers(riemlab_python PRIVATE
     <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> ${riemlab_pch_eigen_list}
     [["engine/riemlab.hpp"]])
-  set_source_files_properties(${riemlab_unit_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_link_options(riemlab_python PRIVATE -Wl,--exclude-libs,ALL)
 

@@ -19,12 +19,22 @@ target_compile_definitions(riemlab_test_support PUBLIC
   RIEMLAB_REFERENCE_DIR="${RIEMLAB_REFERENCE_DIR}"
   RIEMLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The tests' own translation units at -O1, not Release's -O3: they compile in about a third less
+# time (test_mixture_reference.cpp 14.5 s -> 9.1 s) and the suite still runs in seconds. No
+# optimisation level changes a value here (SSE2 arithmetic, no -ffast-math, no FMA), so the
+# tests see the numbers of the Release libraries they link, which stay at -O3. The precompiled
+# header gets the same flag: GCC keeps the optimisation level a header was parsed with for every
+# function defined in it, so a -O3 PCH would compile the tests' Eigen and engine code at -O3.
+set(riemlab_test_optimization $<$<CONFIG:Release>:-O1>)
+
 # One precompiled header for every test binary: the engine's (cmake/precompiled_headers.cmake)
 # and Catch2.
 set(riemlab_pch_tests_list ${riemlab_pch_engine_list} <catch2/catch.hpp>)
 if(RIEMLAB_PCH)
   riemlab_add_pch(tests Eigen3::Eigen Threads::Threads Catch2::Catch2)
+  target_compile_options(riemlab_pch_tests PRIVATE ${riemlab_test_optimization})
 endif()
+target_compile_options(riemlab_test_support PRIVATE ${riemlab_test_optimization})
 riemlab_use_pch(riemlab_test_support tests)
 
 # riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]): a
@@ -33,6 +43,7 @@ function(riemlab_add_test name)
   cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE riemlab_test_support Catch2::Catch2WithMain riemlab_warnings ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${riemlab_test_optimization})
   riemlab_use_pch(${name} tests)
   set(properties "")
   if(ARG_LABELS)
