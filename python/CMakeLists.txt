@@ -41,32 +41,36 @@ set(RIEMLAB_PYTHON_MANIFOLDS
   R2xR1xR3 R3xS3xR3 R3xS3xR3xS3 R3xS3xS2xR1)
 
 # The translation units that instantiate them: each string is one unit holding some parts of some
-# manifolds (KEY.core, KEY.mixtures, KEY.splits; erased_impl.hpp), packed so that the build
-# parallelises and no compiler process needs much more than 800 MB. Every part of every manifold
-# appears once.
+# manifolds (erased_impl.hpp), packed so that the build parallelises and no compiler process needs
+# more than 800 MB (python/tools/compile_costs.py measures them). The parts of a manifold KEY:
+#   KEY.core        Table I, the Gaussian, MLE, product, task parameters (erased_core.hpp)
+#   KEY.mixtures    EM and its initialisations (erased_mixtures.hpp)
+#   KEY.splits      marginals and conditioning (erased_splits.hpp)
+#   KEY.regressions GMR, for a product only (erased_regressions.hpp); or KEY.regressions1of2 and
+#                   KEY.regressions2of2 (any N: KEY.regressionsIofN for I = 1 .. N), its splits
+#                   dealt to N units
+#   KEY             all of them, GMR in one part
+# Every part of every manifold appears once.
 set(RIEMLAB_PYTHON_UNITS
-  "R1.core R1.mixtures R1.splits R2.core R2.mixtures R2.splits"
-  "R3.core R3.mixtures R3.splits"
-  "R4.core R4.mixtures R4.splits"
-  "R5.core R5.mixtures R5.splits"
-  "R6.core R6.mixtures R6.splits"
-  "S2.core S2.mixtures S2.splits"
-  "S3.core S3.mixtures S3.splits"
-  "R1xS2.core R1xS2.mixtures" "R1xS2.splits"
-  "S2xR1.core S2xR1.mixtures" "S2xR1.splits"
-  "R1xS3.core R1xS3.mixtures" "R1xS3.splits"
-  "S2xS2.core S2xS2.mixtures" "S2xS2.splits"
-  "R1xR2.core R1xR2.mixtures" "R1xR2.splits"
-  "R3xS3.core R3xS3.mixtures" "R3xS3.splits"
-  "R2xR3.core R2xR3.mixtures" "R2xR3.splits"
-  "R2xR1xR3.core R2xR1xR3.mixtures" "R2xR1xR3.splits"
-  "R3xS3xR3.core R3xS3xR3.mixtures" "R3xS3xR3.splits"
+  "R1 R2"
+  R3 R4 R5 R6 S2 S3
+  "R1xS2.core R1xS2.mixtures" "R1xS2.splits R1xS2.regressions"
+  "S2xR1.core S2xR1.mixtures" "S2xR1.splits S2xR1.regressions"
+  "R1xS3.core R1xS3.mixtures" "R1xS3.splits R1xS3.regressions"
+  "S2xS2.core S2xS2.mixtures" "S2xS2.splits S2xS2.regressions"
+  "R1xR2.core R1xR2.mixtures" "R1xR2.splits R1xR2.regressions"
+  "R3xS3.core R3xS3.mixtures" "R3xS3.splits R3xS3.regressions"
+  "R2xR3.core R2xR3.mixtures" "R2xR3.splits R2xR3.regressions"
+  "R2xR1xR3.core R2xR1xR3.mixtures" "R2xR1xR3.splits R2xR1xR3.regressions"
+  "R3xS3xR3.core R3xS3xR3.mixtures" "R3xS3xR3.splits R3xS3xR3.regressions"
   "R3xS3xR3xS3.core" "R3xS3xR3xS3.mixtures" "R3xS3xR3xS3.splits"
+  "R3xS3xR3xS3.regressions1of3" "R3xS3xR3xS3.regressions2of3" "R3xS3xR3xS3.regressions3of3"
   "R3xS3xS2xR1.core" "R3xS3xS2xR1.mixtures" "R3xS3xS2xR1.splits"
+  "R3xS3xS2xR1.regressions1of2" "R3xS3xS2xR1.regressions2of2"
 )
 
-# Generated into python/generated/: manifold_declarations.hpp (manifold_api<M>() and kSupported<M>
-# of every manifold), manifold_table.inc (the table), units/*.cpp.
+# Generated into python/generated/: manifold_declarations.hpp (manifold_api<M>(), kSupported<M> and
+# kRegressionParts<M> of every manifold), manifold_table.inc (the table), units/*.cpp.
 set(riemlab_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
 function(riemlab_python_type key out_type)
   string(REPLACE "x" ";" factors "${key}")
@@ -86,12 +90,87 @@ function(riemlab_python_type key out_type)
   set(${out_type} "${type}" PARENT_SCOPE)
 endfunction()
 
+# The units, read: every part once, each manifold's regression parts numbered 1 .. N.
+set(riemlab_units_parts "")  # one entry per unit: its parts, separated by '|'
+set(riemlab_parts_seen "")
+foreach(unit IN LISTS RIEMLAB_PYTHON_UNITS)
+  string(REPLACE " " ";" items "${unit}")
+  set(parts "")
+  foreach(item IN LISTS items)
+    if(item MATCHES "^[A-Za-z0-9]+$")
+      set(key "${item}")
+      set(expanded "${key}.core" "${key}.mixtures" "${key}.splits")
+      if(key MATCHES "x")
+        list(APPEND expanded "${key}.regressions")
+      endif()
+    elseif(item MATCHES "^([A-Za-z0-9]+)\\.(core|mixtures|splits|regressions([1-9]of[1-9])?)$")
+      set(key "${CMAKE_MATCH_1}")
+      set(expanded "${item}")
+    else()
+      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: '${item}' is not KEY, KEY.core, KEY.mixtures, "
+                          "KEY.splits, KEY.regressions or KEY.regressionsIofN")
+    endif()
+    if(NOT key IN_LIST RIEMLAB_PYTHON_MANIFOLDS)
+      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key} is not in RIEMLAB_PYTHON_MANIFOLDS")
+    endif()
+    foreach(part IN LISTS expanded)
+      if(part MATCHES "\\.regressions" AND NOT key MATCHES "x")
+        message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${part}: ${key} is not a product, it has no GMR")
+      endif()
+      if(part IN_LIST riemlab_parts_seen)
+        message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${part} appears twice")
+      endif()
+      list(APPEND riemlab_parts_seen "${part}")
+    endforeach()
+    list(APPEND parts ${expanded})
+  endforeach()
+  string(REPLACE ";" "|" parts "${parts}")
+  list(APPEND riemlab_units_parts "${parts}")
+endforeach()
+
 set(riemlab_declarations "")
 set(riemlab_table "")
 foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
   riemlab_python_type("${key}" type)
+  foreach(part core mixtures splits)
+    if(NOT "${key}.${part}" IN_LIST riemlab_parts_seen)
+      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}.${part} is missing")
+    endif()
+  endforeach()
   string(APPEND riemlab_declarations "template <>\nconst ManifoldApi& manifold_api<${type}>();\n"
                                      "template <>\ninline constexpr bool kSupported<${type}> = true;\n")
+  if(key MATCHES "x")
+    set(regression_parts 0)
+    foreach(part IN LISTS riemlab_parts_seen)
+      if(part MATCHES "^${key}\\.regressions(([1-9])of([1-9]))?$")
+        set(n 1)
+        if(CMAKE_MATCH_1)
+          set(n "${CMAKE_MATCH_3}")
+          if(CMAKE_MATCH_2 GREATER n)
+            message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${part}: no part ${CMAKE_MATCH_2} of ${n}")
+          endif()
+        endif()
+        if(regression_parts AND NOT regression_parts EQUAL n)
+          message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}'s regressions are in parts of ${n} "
+                              "and in parts of ${regression_parts}")
+        endif()
+        set(regression_parts ${n})
+      endif()
+    endforeach()
+    if(NOT regression_parts)
+      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}.regressions is missing")
+    endif()
+    if(regression_parts GREATER 1)
+      foreach(i RANGE 1 ${regression_parts})
+        if(NOT "${key}.regressions${i}of${regression_parts}" IN_LIST riemlab_parts_seen)
+          message(FATAL_ERROR
+                  "RIEMLAB_PYTHON_UNITS: ${key}.regressions${i}of${regression_parts} is missing")
+        endif()
+      endforeach()
+      string(APPEND riemlab_declarations "template <>\ninline constexpr unsigned "
+                                         "kRegressionParts<${type}> = ${regression_parts};\n")
+    endif()
+  endif()
   string(APPEND riemlab_table "    &manifold_api<${type}>(),  // ${key}\n")
 endforeach()
 file(CONFIGURE OUTPUT "${riemlab_generated}/manifold_declarations.hpp" CONTENT
@@ -108,44 +187,42 @@ file(CONFIGURE OUTPUT "${riemlab_generated}/manifold_table.inc" CONTENT
 ${riemlab_table}" @ONLY)
 
 set(riemlab_unit_sources "")
-set(riemlab_parts_seen "")
-foreach(unit IN LISTS RIEMLAB_PYTHON_UNITS)
-  string(REPLACE " " ";" parts "${unit}")
-  set(body_core "")
-  set(body_mixtures "")
-  set(body_splits "")
-  foreach(item IN LISTS parts)
-    if(NOT item MATCHES "^([A-Za-z0-9]+)\\.(core|mixtures|splits)$")
-      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: '${item}' is not KEY.core, KEY.mixtures or KEY.splits")
-    endif()
+foreach(unit parts IN ZIP_LISTS RIEMLAB_PYTHON_UNITS riemlab_units_parts)
+  string(REPLACE "|" ";" parts "${parts}")
+  foreach(kind core mixtures splits regressions)
+    set(body_${kind} "")
+  endforeach()
+  set(keys "")
+  foreach(part IN LISTS parts)
+    string(REGEX MATCH "^([A-Za-z0-9]+)\\.([a-z]+)([1-9]?)" unused "${part}")
     set(key "${CMAKE_MATCH_1}")
-    set(part "${CMAKE_MATCH_2}")
-    if(NOT key IN_LIST RIEMLAB_PYTHON_MANIFOLDS)
-      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key} is not in RIEMLAB_PYTHON_MANIFOLDS")
-    endif()
-    if(item IN_LIST riemlab_parts_seen)
-      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${item} appears twice")
-    endif()
-    list(APPEND riemlab_parts_seen "${item}")
+    set(kind "${CMAKE_MATCH_2}")
+    list(APPEND keys "${key}")
     riemlab_python_type("${key}" type)
-    string(TOUPPER "${part}" macro)
-    string(APPEND body_${part} "RIEMLAB_PYTHON_${macro}(${type})\n")
+    if(kind STREQUAL "regressions")
+      set(index 0)
+      if(CMAKE_MATCH_3)
+        math(EXPR index "${CMAKE_MATCH_3} - 1")
+      endif()
+      string(APPEND body_regressions "RIEMLAB_PYTHON_REGRESSIONS(${index}, ${type})\n")
+    else()
+      string(TOUPPER "${kind}" macro)
+      string(APPEND body_${kind} "RIEMLAB_PYTHON_${macro}(${type})\n")
+    endif()
   endforeach()
   # Each part's header just before its instantiations: a class instantiated by a core part then
   # instantiates only the core members, and the other parts add theirs one by one.
   set(content "")
-  foreach(part core mixtures splits)
-    if(body_${part})
-      string(APPEND content "\n#include \"python/src/erased_${part}.hpp\"\n${body_${part}}")
+  foreach(kind core mixtures splits regressions)
+    if(body_${kind})
+      string(APPEND content "\n#include \"python/src/erased_${kind}.hpp\"\n${body_${kind}}")
     endif()
   endforeach()
   # Named after its manifolds (and its parts, when it holds only some of one manifold's).
-  string(REGEX REPLACE "\\.(core|mixtures|splits)" "" keys "${parts}")
   list(REMOVE_DUPLICATES keys)
   string(REPLACE ";" "_" name "${keys}")
   list(LENGTH keys key_count)
-  list(LENGTH parts part_count)
-  if(key_count EQUAL 1 AND NOT part_count EQUAL 3)
+  if(key_count EQUAL 1 AND NOT unit MATCHES "^[A-Za-z0-9]+$")
     string(REGEX REPLACE "[A-Za-z0-9]+\\." "" part_names "${parts}")
     string(REPLACE ";" "-" part_names "${part_names}")
     string(APPEND name "-${part_names}")
@@ -155,13 +232,6 @@ foreach(unit IN LISTS RIEMLAB_PYTHON_UNITS)
 "// Generated by python/CMakeLists.txt from RIEMLAB_PYTHON_UNITS: ${unit}. Do not edit.
 ${content}" @ONLY)
   list(APPEND riemlab_unit_sources "${source}")
-endforeach()
-foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
-  foreach(part core mixtures splits)
-    if(NOT "${key}.${part}" IN_LIST riemlab_parts_seen)
-      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}.${part} is missing")
-    endif()
-  endforeach()
 endforeach()
 
 # The generated units: an object library of their own, compiled as the module's files are

@@ -37,11 +37,19 @@ endif()
 target_compile_options(riemlab_test_support PRIVATE ${riemlab_test_optimization})
 riemlab_use_pch(riemlab_test_support tests)
 
-# riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]): a
-# Catch2 binary whose test cases each become a ctest test, run with ENVIRONMENT if given.
+# riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]
+#                  [UNITY sources...]): a Catch2 binary whose test cases each become a ctest test,
+# run with ENVIRONMENT if given. The UNITY sources, light files each of which costs little more
+# than parsing its headers, are compiled as one translation unit (a CMake unity build: they must
+# not define the same names in their anonymous namespaces).
 function(riemlab_add_test name)
-  cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS;UNITY" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${ARG_UNITY})
+  if(ARG_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    set_source_files_properties(${ARG_UNPARSED_ARGUMENTS} TARGET_DIRECTORY ${name}
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
   target_link_libraries(${name} PRIVATE riemlab_test_support Catch2::Catch2WithMain riemlab_warnings ${ARG_LIBS})
   target_compile_options(${name} PRIVATE ${riemlab_test_optimization})
   riemlab_use_pch(${name} tests)

@@ -2,14 +2,15 @@
 // GmmImpl<M>, TaskParametersImpl<M>. Each virtual function calls the engine's own function for M
 // on M's fixed-size Eigen types, so results are the engine's bit for bit.
 //
-// This header declares the classes; their members are defined in three parts, each its own
+// This header declares the classes; their members are defined in four parts, each its own
 // header, so that one manifold's instantiation can be spread over several translation units
 // (the generated python/generated/units/*.cpp, one or more parts each; python/CMakeLists.txt):
-//   erased_core.hpp      Table I maps, the Gaussian (6) and its MLE (7) and product (12-15), GMM
-//                        densities, task parameters (26-27); defines manifold_api<M>()
-//   erased_mixtures.hpp  EM, k-means and the time-based initialisation (Sec. III-C)
-//   erased_splits.hpp    marginals, conditioning (16-18) and GMR (19-25) for every split of a
-//                        product into input and output factors that the module supports
+//   erased_core.hpp         Table I maps, the Gaussian (6) and its MLE (7) and product (12-15),
+//                           GMM densities, task parameters (26-27); defines manifold_api<M>()
+//   erased_mixtures.hpp     EM, k-means and the time-based initialisation (Sec. III-C)
+//   erased_splits.hpp       marginals, conditioning (16-18) and the choice of GMR for every split
+//                           of a product into input and output factors that the module supports
+//   erased_regressions.hpp  GMR (19-25) for those splits, in one or more parts
 // An explicit instantiation of a class in a unit instantiates the members defined there only.
 #pragma once
 

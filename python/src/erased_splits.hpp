@@ -1,11 +1,15 @@
 // The splits part of GaussianImpl<M> and GmmImpl<M> (erased_impl.hpp): marginals, conditioning
-// (16-18) and GMR (19-25) for the splits of a product into input and output factors.
+// (16-18) and the choice of GMR (19-25) for the splits of a product into input and output factors.
 //
 // A split is a set of input factors, some but not all, given as a bit mask. It is supported when
 // its input and its output sub-products are supported manifolds themselves (kSupported, from the
 // list in python/CMakeLists.txt), since the module returns Gaussians on them; a marginal is
 // supported when its sub-product is. The tables below hold one function per mask, nullptr for
 // those that are not supported. RIEMLAB_PYTHON_SPLITS(M) instantiates the part.
+//
+// GMR for each split is the regressions part (erased_regressions.hpp): the heaviest code of the
+// module (one Gmr<P, In...> per split), so a product's supported splits, in mask order, can be
+// dealt in kRegressionParts<P> runs to as many translation units (python/CMakeLists.txt).
 #pragma once
 
 #include <array>
@@ -37,37 +41,7 @@ struct ToSequence<Array, std::index_sequence<J...>> {
 template <class P, unsigned Mask>
 using FactorsOf = typename ToSequence<bits_of<Mask, P::kFactors>()>::type;
 
-// GMR prepared once from a GMM on P with the factors In... as input.
-template <class P, std::size_t... In>
-class GmrImpl final : public GmrBase {
-  using Regression = Gmr<P, In...>;
-  using Input = typename Regression::Input;
-  using Output = typename Regression::Output;
-
- public:
-  GmrImpl(const Gmm<P>& gmm, const GmrOptions& options) : gmr_(gmm, options) {}
-  const ManifoldApi& input() const override { return manifold_api<Input>(); }
-  const ManifoldApi& output() const override { return manifold_api<Output>(); }
-
-  // The engine's batch call is a loop of single calls (gmr.hpp); this one names the failing row.
-  std::vector<GmrAnswer> predict(Rows inputs) const override {
-    const auto x = rows_as<typename Input::Point>(inputs);
-    const ManifoldApi& output_api = manifold_api<Output>();
-    std::vector<GmrAnswer> out;
-    out.reserve(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      GmrResult<Output> r = indexed("GMR", "input", i, [&] { return gmr_(x[i]); });
-      out.push_back({output_api.adopt(&r.gaussian), std::move(r.responsibilities),
-                     std::move(r.mean_report)});
-    }
-    return out;
-  }
-
- private:
-  Regression gmr_;
-};
-
-// Conditioning and GMR with the factors In... of P as input.
+// Conditioning with the factors In... of P as input (GMR: make_gmr, erased_regressions.hpp).
 template <class P, std::size_t... In>
 struct SplitOps {
   using Conditional = Conditioner<P, In...>;
@@ -87,9 +61,6 @@ struct SplitOps {
       out.push_back({output_api.adopt(&e.gaussian), std::move(e.report)});
     }
     return out;
-  }
-  static GmrPtr gmr(const Gmm<P>& gmm, const GmrOptions& options) {
-    return std::make_shared<const GmrImpl<P, In...>>(gmm, options);
   }
 };
 
@@ -116,6 +87,11 @@ struct MarginalOpsOf<P, std::index_sequence<Fs...>> {
   using type = MarginalOps<P, Fs...>;
 };
 
+// GMR on the supported splits of the regressions part `Part` of P, for one of them (mask); defined
+// in erased_regressions.hpp and instantiated by RIEMLAB_PYTHON_REGRESSIONS(Part, P).
+template <class P, unsigned Part>
+GmrPtr regression_part(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options);
+
 // Tables indexed by mask - 1: splits for masks 1 .. 2^K - 2 (some but not all factors),
 // marginals for 1 .. 2^K - 1; nullptr where not supported.
 template <class P>
@@ -123,16 +99,12 @@ struct Splits {
   static constexpr unsigned kAll = (1u << P::kFactors) - 1;
   using ConditionFn = std::vector<Estimated> (*)(const Gaussian<P>&, Rows, const ConditionOptions&);
   using GmrFn = GmrPtr (*)(const Gmm<P>&, const GmrOptions&);
+  using RegressionFn = GmrPtr (*)(const Gmm<P>&, unsigned, const GmrOptions&);
   using MarginalFn = GaussianPtr (*)(const Gaussian<P>&);
 
   template <class Ops>
   static constexpr ConditionFn condition_of() {
     if constexpr (Ops::kSupported) return &Ops::condition;
-    else return nullptr;
-  }
-  template <class Ops>
-  static constexpr GmrFn gmr_of() {
-    if constexpr (Ops::kSupported) return &Ops::gmr;
     else return nullptr;
   }
   template <class Ops>
@@ -145,8 +117,14 @@ struct Splits {
     return {condition_of<typename SplitOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
   }
   template <unsigned... M>
-  static constexpr std::array<GmrFn, sizeof...(M)> gmrs(std::integer_sequence<unsigned, M...>) {
-    return {gmr_of<typename SplitOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
+  static constexpr std::array<bool, sizeof...(M)> splits_supported(
+      std::integer_sequence<unsigned, M...>) {
+    return {SplitOpsOf<P, FactorsOf<P, M + 1>>::type::kSupported...};
+  }
+  template <unsigned... Part>
+  static constexpr std::array<RegressionFn, sizeof...(Part)> regression_parts(
+      std::integer_sequence<unsigned, Part...>) {
+    return {&regression_part<P, Part>...};
   }
   template <unsigned... M>
   static constexpr std::array<MarginalFn, sizeof...(M)> marginals(std::integer_sequence<unsigned, M...>) {
@@ -163,10 +141,28 @@ struct Splits {
     if (mask == 0 || mask >= kAll || !table[mask - 1]) unsupported(mask, "condition", "split");
     return table[mask - 1](g, inputs, options);
   }
+
+  // Whether the split `mask` (1 .. kAll - 1) is supported, and the regressions part that holds
+  // its GMR: the supported splits, in mask order, are dealt in kRegressionParts<P> runs of
+  // (nearly) equal length.
+  static constexpr bool split_supported(unsigned mask) {
+    constexpr auto table = splits_supported(std::make_integer_sequence<unsigned, kAll - 1>{});
+    return mask >= 1 && mask < kAll && table[mask - 1];
+  }
+  static constexpr unsigned regression_part_of(unsigned mask) {
+    unsigned before = 0, count = 0;
+    for (unsigned m = 1; m < kAll; ++m) {
+      if (!split_supported(m)) continue;
+      before += m < mask;
+      ++count;
+    }
+    return before * kRegressionParts<P> / count;
+  }
   static GmrPtr gmr(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options) {
-    static constexpr auto table = gmrs(std::make_integer_sequence<unsigned, kAll - 1>{});
-    if (mask == 0 || mask >= kAll || !table[mask - 1]) unsupported(mask, "GMR", "split");
-    return table[mask - 1](gmm, options);
+    static constexpr auto parts =
+        regression_parts(std::make_integer_sequence<unsigned, kRegressionParts<P>>{});
+    if (!split_supported(mask)) unsupported(mask, "GMR", "split");
+    return parts[regression_part_of(mask)](gmm, mask, options);
   }
   static GaussianPtr marginal(const Gaussian<P>& g, unsigned mask) {
     static constexpr auto table = marginals(std::make_integer_sequence<unsigned, kAll>{});

@@ -12,7 +12,12 @@ namespace {
 using riemlab::test::ProcessRun;
 
 ProcessRun run_riemlab(const std::string& arguments) {
-  return riemlab::test::run_process(std::string(RIEMLAB_BINARY) + " " + arguments);
+  // Appended, not `std::string(RIEMLAB_BINARY) + " " + arguments`: GCC 12 at -O1 warns on that
+  // temporary's inlined copy (a false -Warray-bounds).
+  std::string command = RIEMLAB_BINARY;
+  command += ' ';
+  command += arguments;
+  return riemlab::test::run_process(command);
 }
 
 void check_usage_error(const std::string& arguments, const std::string& message) {

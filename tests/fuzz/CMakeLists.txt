@@ -30,6 +30,11 @@ set(fuzz_gui_events_libs riemlab_gui)
 set(fuzz_command_line_sources fuzz_command_line.cpp)
 set(fuzz_command_line_libs riemlab_commands)
 
+# The replay driver, compiled once for all the replay binaries.
+add_library(riemlab_fuzz_replay_main OBJECT replay_main.cpp)
+target_include_directories(riemlab_fuzz_replay_main PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(riemlab_fuzz_replay_main PRIVATE riemlab_warnings)
+
 foreach(target IN LISTS riemlab_fuzz_targets)
   set(libs riemlab_fuzz_support ${fuzz_${target}_libs})
   if(RIEMLAB_FUZZ)
@@ -37,8 +42,8 @@ foreach(target IN LISTS riemlab_fuzz_targets)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${target} PRIVATE ${libs} riemlab_warnings)
   endif()
-  add_executable(fuzz_replay_${target} replay_main.cpp ${fuzz_${target}_sources})
-  target_link_libraries(fuzz_replay_${target} PRIVATE ${libs} riemlab_warnings)
+  add_executable(fuzz_replay_${target} ${fuzz_${target}_sources})
+  target_link_libraries(fuzz_replay_${target} PRIVATE riemlab_fuzz_replay_main ${libs} riemlab_warnings)
 
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(IS_DIRECTORY ${corpus})

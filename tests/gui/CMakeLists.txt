@@ -5,10 +5,8 @@
 #                    against the headless render, replayed drags, the transport switch, bad input.
 #                    These fail (never skip) if xvfb-run is missing: `make test` installs xvfb.
 riemlab_add_test(test_gui_parts
-  test_input_events.cpp
-  test_camera_and_picking.cpp
-  test_covariance_and_contours.cpp
-  test_figure_model.cpp
+  UNITY test_input_events.cpp test_camera_and_picking.cpp test_covariance_and_contours.cpp
+        test_figure_model.cpp
   LIBS riemlab_gui)
 
 # Under the sanitizers: Mesa's GLX driver (swrast_dri.so, from libgl1-mesa-dri) is dlclose'd when
