@@ -43,34 +43,34 @@ set(RIEMLAB_PYTHON_MANIFOLDS
 # The translation units that instantiate them: each string is one unit holding some parts of some
 # manifolds (erased_impl.hpp), packed so that the build parallelises and no compiler process needs
 # more than 800 MB (python/tools/compile_costs.py measures them). The parts of a manifold KEY:
-#   KEY.core        Table I, the Gaussian, MLE, product, task parameters (erased_core.hpp)
-#   KEY.mixtures    EM and its initialisations (erased_mixtures.hpp)
-#   KEY.splits      marginals and conditioning (erased_splits.hpp)
-#   KEY.regressions GMR, for a product only (erased_regressions.hpp); or KEY.regressions1of2 and
-#                   KEY.regressions2of2 (any N: KEY.regressionsIofN for I = 1 .. N), its splits
-#                   dealt to N units
-#   KEY             all of them, GMR in one part
+#   KEY.core          Table I, the Gaussian, MLE, product, task parameters (erased_core.hpp)
+#   KEY.mixtures      EM and its initialisations (erased_mixtures.hpp)
+#   KEY.splits        marginals, and which code conditions on a split (erased_splits.hpp)
+#   KEY.conditionals  conditioning and GMR on every split, for a product only
+#                     (erased_conditionals.hpp); or KEY.conditionals1of2 and KEY.conditionals2of2
+#                     (any N: KEY.conditionalsIofN for I = 1 .. N), the splits dealt to N units
+#   KEY               all of them, the conditionals in one part
 # Every part of every manifold appears once.
 set(RIEMLAB_PYTHON_UNITS
   "R1 R2"
   R3 R4 R5 R6 S2 S3
-  "R1xS2.core R1xS2.mixtures" "R1xS2.splits R1xS2.regressions"
-  "S2xR1.core S2xR1.mixtures" "S2xR1.splits S2xR1.regressions"
-  "R1xS3.core R1xS3.mixtures" "R1xS3.splits R1xS3.regressions"
-  "S2xS2.core S2xS2.mixtures" "S2xS2.splits S2xS2.regressions"
-  "R1xR2.core R1xR2.mixtures" "R1xR2.splits R1xR2.regressions"
-  "R3xS3.core R3xS3.mixtures" "R3xS3.splits R3xS3.regressions"
-  "R2xR3.core R2xR3.mixtures" "R2xR3.splits R2xR3.regressions"
-  "R2xR1xR3.core R2xR1xR3.mixtures" "R2xR1xR3.splits R2xR1xR3.regressions"
-  "R3xS3xR3.core R3xS3xR3.mixtures" "R3xS3xR3.splits R3xS3xR3.regressions"
-  "R3xS3xR3xS3.core" "R3xS3xR3xS3.mixtures" "R3xS3xR3xS3.splits"
-  "R3xS3xR3xS3.regressions1of3" "R3xS3xR3xS3.regressions2of3" "R3xS3xR3xS3.regressions3of3"
-  "R3xS3xS2xR1.core" "R3xS3xS2xR1.mixtures" "R3xS3xS2xR1.splits"
-  "R3xS3xS2xR1.regressions1of2" "R3xS3xS2xR1.regressions2of2"
+  "R1xS2.core R1xS2.mixtures" "R1xS2.splits R1xS2.conditionals"
+  "S2xR1.core S2xR1.mixtures" "S2xR1.splits S2xR1.conditionals"
+  "R1xS3.core R1xS3.mixtures" "R1xS3.splits R1xS3.conditionals"
+  "S2xS2.core S2xS2.mixtures" "S2xS2.splits S2xS2.conditionals"
+  "R1xR2.core R1xR2.mixtures" "R1xR2.splits R1xR2.conditionals"
+  "R3xS3.core R3xS3.mixtures" "R3xS3.splits R3xS3.conditionals"
+  "R2xR3.core R2xR3.mixtures" "R2xR3.splits R2xR3.conditionals"
+  "R2xR1xR3.core R2xR1xR3.mixtures" "R2xR1xR3.splits R2xR1xR3.conditionals"
+  "R3xS3xR3.core R3xS3xR3.mixtures" "R3xS3xR3.splits R3xS3xR3.conditionals"
+  "R3xS3xR3xS3.core" "R3xS3xR3xS3.mixtures R3xS3xR3xS3.splits"
+  "R3xS3xR3xS3.conditionals1of3" "R3xS3xR3xS3.conditionals2of3" "R3xS3xR3xS3.conditionals3of3"
+  "R3xS3xS2xR1.core" "R3xS3xS2xR1.mixtures R3xS3xS2xR1.splits"
+  "R3xS3xS2xR1.conditionals1of2" "R3xS3xS2xR1.conditionals2of2"
 )
 
 # Generated into python/generated/: manifold_declarations.hpp (manifold_api<M>(), kSupported<M> and
-# kRegressionParts<M> of every manifold), manifold_table.inc (the table), units/*.cpp.
+# kConditionalParts<M> of every manifold), manifold_table.inc (the table), units/*.cpp.
 set(riemlab_generated "${CMAKE_CURRENT_BINARY_DIR}/generated")
 function(riemlab_python_type key out_type)
   string(REPLACE "x" ";" factors "${key}")
@@ -101,20 +101,20 @@ foreach(unit IN LISTS RIEMLAB_PYTHON_UNITS)
       set(key "${item}")
       set(expanded "${key}.core" "${key}.mixtures" "${key}.splits")
       if(key MATCHES "x")
-        list(APPEND expanded "${key}.regressions")
+        list(APPEND expanded "${key}.conditionals")
       endif()
-    elseif(item MATCHES "^([A-Za-z0-9]+)\\.(core|mixtures|splits|regressions([1-9]of[1-9])?)$")
+    elseif(item MATCHES "^([A-Za-z0-9]+)\\.(core|mixtures|splits|conditionals([1-9]of[1-9])?)$")
       set(key "${CMAKE_MATCH_1}")
       set(expanded "${item}")
     else()
       message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: '${item}' is not KEY, KEY.core, KEY.mixtures, "
-                          "KEY.splits, KEY.regressions or KEY.regressionsIofN")
+                          "KEY.splits, KEY.conditionals or KEY.conditionalsIofN")
     endif()
     if(NOT key IN_LIST RIEMLAB_PYTHON_MANIFOLDS)
       message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key} is not in RIEMLAB_PYTHON_MANIFOLDS")
     endif()
     foreach(part IN LISTS expanded)
-      if(part MATCHES "\\.regressions" AND NOT key MATCHES "x")
+      if(part MATCHES "\\.conditionals" AND NOT key MATCHES "x")
         message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${part}: ${key} is not a product, it has no GMR")
       endif()
       if(part IN_LIST riemlab_parts_seen)
@@ -140,9 +140,9 @@ foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
   string(APPEND riemlab_declarations "template <>\nconst ManifoldApi& manifold_api<${type}>();\n"
                                      "template <>\ninline constexpr bool kSupported<${type}> = true;\n")
   if(key MATCHES "x")
-    set(regression_parts 0)
+    set(conditional_parts 0)
     foreach(part IN LISTS riemlab_parts_seen)
-      if(part MATCHES "^${key}\\.regressions(([1-9])of([1-9]))?$")
+      if(part MATCHES "^${key}\\.conditionals(([1-9])of([1-9]))?$")
         set(n 1)
         if(CMAKE_MATCH_1)
           set(n "${CMAKE_MATCH_3}")
@@ -150,25 +150,25 @@ foreach(key IN LISTS RIEMLAB_PYTHON_MANIFOLDS)
             message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${part}: no part ${CMAKE_MATCH_2} of ${n}")
           endif()
         endif()
-        if(regression_parts AND NOT regression_parts EQUAL n)
-          message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}'s regressions are in parts of ${n} "
-                              "and in parts of ${regression_parts}")
+        if(conditional_parts AND NOT conditional_parts EQUAL n)
+          message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}'s conditionals are in parts of ${n} "
+                              "and in parts of ${conditional_parts}")
         endif()
-        set(regression_parts ${n})
+        set(conditional_parts ${n})
       endif()
     endforeach()
-    if(NOT regression_parts)
-      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}.regressions is missing")
+    if(NOT conditional_parts)
+      message(FATAL_ERROR "RIEMLAB_PYTHON_UNITS: ${key}.conditionals is missing")
     endif()
-    if(regression_parts GREATER 1)
-      foreach(i RANGE 1 ${regression_parts})
-        if(NOT "${key}.regressions${i}of${regression_parts}" IN_LIST riemlab_parts_seen)
+    if(conditional_parts GREATER 1)
+      foreach(i RANGE 1 ${conditional_parts})
+        if(NOT "${key}.conditionals${i}of${conditional_parts}" IN_LIST riemlab_parts_seen)
           message(FATAL_ERROR
-                  "RIEMLAB_PYTHON_UNITS: ${key}.regressions${i}of${regression_parts} is missing")
+                  "RIEMLAB_PYTHON_UNITS: ${key}.conditionals${i}of${conditional_parts} is missing")
         endif()
       endforeach()
       string(APPEND riemlab_declarations "template <>\ninline constexpr unsigned "
-                                         "kRegressionParts<${type}> = ${regression_parts};\n")
+                                         "kConditionalParts<${type}> = ${conditional_parts};\n")
     endif()
   endif()
   string(APPEND riemlab_table "    &manifold_api<${type}>(),  // ${key}\n")
@@ -189,7 +189,7 @@ ${riemlab_table}" @ONLY)
 set(riemlab_unit_sources "")
 foreach(unit parts IN ZIP_LISTS RIEMLAB_PYTHON_UNITS riemlab_units_parts)
   string(REPLACE "|" ";" parts "${parts}")
-  foreach(kind core mixtures splits regressions)
+  foreach(kind core mixtures splits conditionals)
     set(body_${kind} "")
   endforeach()
   set(keys "")
@@ -199,12 +199,12 @@ foreach(unit parts IN ZIP_LISTS RIEMLAB_PYTHON_UNITS riemlab_units_parts)
     set(kind "${CMAKE_MATCH_2}")
     list(APPEND keys "${key}")
     riemlab_python_type("${key}" type)
-    if(kind STREQUAL "regressions")
+    if(kind STREQUAL "conditionals")
       set(index 0)
       if(CMAKE_MATCH_3)
         math(EXPR index "${CMAKE_MATCH_3} - 1")
       endif()
-      string(APPEND body_regressions "RIEMLAB_PYTHON_REGRESSIONS(${index}, ${type})\n")
+      string(APPEND body_conditionals "RIEMLAB_PYTHON_CONDITIONALS(${index}, ${type})\n")
     else()
       string(TOUPPER "${kind}" macro)
       string(APPEND body_${kind} "RIEMLAB_PYTHON_${macro}(${type})\n")
@@ -213,7 +213,7 @@ foreach(unit parts IN ZIP_LISTS RIEMLAB_PYTHON_UNITS riemlab_units_parts)
   # Each part's header just before its instantiations: a class instantiated by a core part then
   # instantiates only the core members, and the other parts add theirs one by one.
   set(content "")
-  foreach(kind core mixtures splits regressions)
+  foreach(kind core mixtures splits conditionals)
     if(body_${kind})
       string(APPEND content "\n#include \"python/src/erased_${kind}.hpp\"\n${body_${kind}}")
     endif()
@@ -233,6 +233,12 @@ foreach(unit parts IN ZIP_LISTS RIEMLAB_PYTHON_UNITS riemlab_units_parts)
 ${content}" @ONLY)
   list(APPEND riemlab_unit_sources "${source}")
 endforeach()
+# Units of an earlier list are removed, so that the folder holds what is compiled.
+file(GLOB riemlab_stale_units "${riemlab_generated}/units/*.cpp")
+list(REMOVE_ITEM riemlab_stale_units ${riemlab_unit_sources})
+if(riemlab_stale_units)
+  file(REMOVE ${riemlab_stale_units})
+endif()
 
 # The generated units: an object library of their own, compiled as the module's files are
 # (position independent, hidden visibility, -O2), so that they can have their own precompiled

@@ -8,9 +8,10 @@
 //   erased_core.hpp         Table I maps, the Gaussian (6) and its MLE (7) and product (12-15),
 //                           GMM densities, task parameters (26-27); defines manifold_api<M>()
 //   erased_mixtures.hpp     EM, k-means and the time-based initialisation (Sec. III-C)
-//   erased_splits.hpp       marginals, conditioning (16-18) and the choice of GMR for every split
-//                           of a product into input and output factors that the module supports
-//   erased_regressions.hpp  GMR (19-25) for those splits, in one or more parts
+//   erased_splits.hpp       marginals, and the choice of the code for every split of a product
+//                           into input and output factors that the module supports
+//   erased_conditionals.hpp conditioning (16-18) and GMR (19-25) on those splits, in one or more
+//                           parts
 // An explicit instantiation of a class in a unit instantiates the members defined there only.
 #pragma once
 

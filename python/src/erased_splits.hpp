@@ -1,5 +1,6 @@
-// The splits part of GaussianImpl<M> and GmmImpl<M> (erased_impl.hpp): marginals, conditioning
-// (16-18) and the choice of GMR (19-25) for the splits of a product into input and output factors.
+// The splits part of GaussianImpl<M> and GmmImpl<M> (erased_impl.hpp): marginals, and which code
+// conditions (16-18) or regresses (GMR, 19-25) on each split of a product into input and output
+// factors.
 //
 // A split is a set of input factors, some but not all, given as a bit mask. It is supported when
 // its input and its output sub-products are supported manifolds themselves (kSupported, from the
@@ -7,9 +8,11 @@
 // supported when its sub-product is. The tables below hold one function per mask, nullptr for
 // those that are not supported. RIEMLAB_PYTHON_SPLITS(M) instantiates the part.
 //
-// GMR for each split is the regressions part (erased_regressions.hpp): the heaviest code of the
-// module (one Gmr<P, In...> per split), so a product's supported splits, in mask order, can be
-// dealt in kRegressionParts<P> runs to as many translation units (python/CMakeLists.txt).
+// The conditioning and the GMR of each split are the conditionals part (erased_conditionals.hpp),
+// the heaviest code of the module (one Conditioner<P, In...> and one Gmr<P, In...> per split): a
+// product's supported splits, in mask order, are dealt in kConditionalParts<P> runs, each
+// compiled in its own translation unit (python/CMakeLists.txt), a split's conditioning and GMR
+// together since they share most of their instantiations.
 #pragma once
 
 #include <array>
@@ -41,7 +44,7 @@ struct ToSequence<Array, std::index_sequence<J...>> {
 template <class P, unsigned Mask>
 using FactorsOf = typename ToSequence<bits_of<Mask, P::kFactors>()>::type;
 
-// Conditioning with the factors In... of P as input (GMR: make_gmr, erased_regressions.hpp).
+// Conditioning with the factors In... of P as input (GMR: make_gmr, erased_conditionals.hpp).
 template <class P, std::size_t... In>
 struct SplitOps {
   using Conditional = Conditioner<P, In...>;
@@ -87,10 +90,13 @@ struct MarginalOpsOf<P, std::index_sequence<Fs...>> {
   using type = MarginalOps<P, Fs...>;
 };
 
-// GMR on the supported splits of the regressions part `Part` of P, for one of them (mask); defined
-// in erased_regressions.hpp and instantiated by RIEMLAB_PYTHON_REGRESSIONS(Part, P).
+// Conditioning and GMR on one of the supported splits (mask) of the conditionals part `Part` of P;
+// defined in erased_conditionals.hpp and instantiated by RIEMLAB_PYTHON_CONDITIONALS(Part, P).
 template <class P, unsigned Part>
-GmrPtr regression_part(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options);
+std::vector<Estimated> condition_part(const Gaussian<P>& joint, unsigned mask, Rows inputs,
+                                      const ConditionOptions& options);
+template <class P, unsigned Part>
+GmrPtr gmr_part(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options);
 
 // Tables indexed by mask - 1: splits for masks 1 .. 2^K - 2 (some but not all factors),
 // marginals for 1 .. 2^K - 1; nullptr where not supported.
@@ -99,22 +105,15 @@ struct Splits {
   static constexpr unsigned kAll = (1u << P::kFactors) - 1;
   using ConditionFn = std::vector<Estimated> (*)(const Gaussian<P>&, Rows, const ConditionOptions&);
   using GmrFn = GmrPtr (*)(const Gmm<P>&, const GmrOptions&);
-  using RegressionFn = GmrPtr (*)(const Gmm<P>&, unsigned, const GmrOptions&);
+  using ConditionPartFn = std::vector<Estimated> (*)(const Gaussian<P>&, unsigned, Rows,
+                                                     const ConditionOptions&);
+  using GmrPartFn = GmrPtr (*)(const Gmm<P>&, unsigned, const GmrOptions&);
   using MarginalFn = GaussianPtr (*)(const Gaussian<P>&);
 
-  template <class Ops>
-  static constexpr ConditionFn condition_of() {
-    if constexpr (Ops::kSupported) return &Ops::condition;
-    else return nullptr;
-  }
   template <class Ops>
   static constexpr MarginalFn marginal_of() {
     if constexpr (Ops::kSupported) return &Ops::marginal;
     else return nullptr;
-  }
-  template <unsigned... M>
-  static constexpr std::array<ConditionFn, sizeof...(M)> conditions(std::integer_sequence<unsigned, M...>) {
-    return {condition_of<typename SplitOpsOf<P, FactorsOf<P, M + 1>>::type>()...};
   }
   template <unsigned... M>
   static constexpr std::array<bool, sizeof...(M)> splits_supported(
@@ -122,9 +121,14 @@ struct Splits {
     return {SplitOpsOf<P, FactorsOf<P, M + 1>>::type::kSupported...};
   }
   template <unsigned... Part>
-  static constexpr std::array<RegressionFn, sizeof...(Part)> regression_parts(
+  static constexpr std::array<ConditionPartFn, sizeof...(Part)> condition_parts(
       std::integer_sequence<unsigned, Part...>) {
-    return {&regression_part<P, Part>...};
+    return {&condition_part<P, Part>...};
+  }
+  template <unsigned... Part>
+  static constexpr std::array<GmrPartFn, sizeof...(Part)> gmr_parts(
+      std::integer_sequence<unsigned, Part...>) {
+    return {&gmr_part<P, Part>...};
   }
   template <unsigned... M>
   static constexpr std::array<MarginalFn, sizeof...(M)> marginals(std::integer_sequence<unsigned, M...>) {
@@ -135,34 +139,35 @@ struct Splits {
     throw DimensionError(std::string(operation) + ": the " + what + " of the factors with mask " +
                          std::to_string(mask) + " of " + P::name() + " is not supported");
   }
-  static std::vector<Estimated> condition(const Gaussian<P>& g, unsigned mask, Rows inputs,
-                                          const ConditionOptions& options) {
-    static constexpr auto table = conditions(std::make_integer_sequence<unsigned, kAll - 1>{});
-    if (mask == 0 || mask >= kAll || !table[mask - 1]) unsupported(mask, "condition", "split");
-    return table[mask - 1](g, inputs, options);
-  }
 
-  // Whether the split `mask` (1 .. kAll - 1) is supported, and the regressions part that holds
-  // its GMR: the supported splits, in mask order, are dealt in kRegressionParts<P> runs of
+  // Whether the split `mask` (1 .. kAll - 1) is supported, and the conditionals part that holds
+  // its code: the supported splits, in mask order, are dealt in kConditionalParts<P> runs of
   // (nearly) equal length.
   static constexpr bool split_supported(unsigned mask) {
     constexpr auto table = splits_supported(std::make_integer_sequence<unsigned, kAll - 1>{});
     return mask >= 1 && mask < kAll && table[mask - 1];
   }
-  static constexpr unsigned regression_part_of(unsigned mask) {
+  static constexpr unsigned part_of(unsigned mask) {
     unsigned before = 0, count = 0;
     for (unsigned m = 1; m < kAll; ++m) {
       if (!split_supported(m)) continue;
       before += m < mask;
       ++count;
     }
-    return before * kRegressionParts<P> / count;
+    return before * kConditionalParts<P> / count;
+  }
+  static std::vector<Estimated> condition(const Gaussian<P>& g, unsigned mask, Rows inputs,
+                                          const ConditionOptions& options) {
+    static constexpr auto parts =
+        condition_parts(std::make_integer_sequence<unsigned, kConditionalParts<P>>{});
+    if (!split_supported(mask)) unsupported(mask, "condition", "split");
+    return parts[part_of(mask)](g, mask, inputs, options);
   }
   static GmrPtr gmr(const Gmm<P>& gmm, unsigned mask, const GmrOptions& options) {
     static constexpr auto parts =
-        regression_parts(std::make_integer_sequence<unsigned, kRegressionParts<P>>{});
+        gmr_parts(std::make_integer_sequence<unsigned, kConditionalParts<P>>{});
     if (!split_supported(mask)) unsupported(mask, "GMR", "split");
-    return parts[regression_part_of(mask)](gmm, mask, options);
+    return parts[part_of(mask)](gmm, mask, options);
   }
   static GaussianPtr marginal(const Gaussian<P>& g, unsigned mask) {
     static constexpr auto table = marginals(std::make_integer_sequence<unsigned, kAll>{});
