@@ -20,8 +20,9 @@ option(RIEMLAB_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache, when installed and no other launcher is given. With precompiled headers it needs the
 # sloppiness pch_defines,time_macros (else every translation unit using a PCH misses the cache),
-# -fpch-preprocess, and the stale .gch removed before a PCH is rebuilt (cmake/ccache-launcher.sh
-# says why); all are set here, also for -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
+# -fpch-preprocess, the stale .gch removed before a PCH is rebuilt and a checksum of the new one
+# written beside it for ccache to hash instead (cmake/ccache-launcher.sh says why); all are set
+# here, also for -DCMAKE_CXX_COMPILER_LAUNCHER=ccache.
 if(RIEMLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(RIEMLAB_CCACHE_PROGRAM ccache)
   if(RIEMLAB_CCACHE_PROGRAM)
@@ -33,6 +34,13 @@ if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "(^|/)ccache$")
       ${PROJECT_SOURCE_DIR}/cmake/ccache-launcher.sh ${CMAKE_CXX_COMPILER_LAUNCHER})
   add_compile_options(-fpch-preprocess)
   message(STATUS "riemlab: compiling through ccache")
+else()
+  # Only the launcher writes a PCH's checksum: one left by an earlier configuration with ccache
+  # would describe a .gch that a build without it replaces, and mislead ccache once it is back.
+  file(GLOB_RECURSE riemlab_stale_pch_sums "${CMAKE_BINARY_DIR}/*.gch.sum")
+  if(riemlab_stale_pch_sums)
+    file(REMOVE ${riemlab_stale_pch_sums})
+  endif()
 endif()
 
 # The Python module is a shared library linking the project's static libraries: every translation

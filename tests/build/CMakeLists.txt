@@ -1,0 +1,11 @@
+# The build's own machinery: the ccache launcher's handling of precompiled headers
+# (cmake/ccache-launcher.sh), when ccache is installed. Builds three tiny files in a scratch folder
+# with a scratch cache (about 2 s).
+find_program(riemlab_test_ccache ccache)
+if(riemlab_test_ccache)
+  add_test(NAME "build: ccache launcher and precompiled headers"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_ccache_launcher.sh
+                   ${PROJECT_SOURCE_DIR}/cmake/ccache-launcher.sh ${riemlab_test_ccache}
+                   ${CMAKE_CXX_COMPILER})
+  set_tests_properties("build: ccache launcher and precompiled headers" PROPERTIES LABELS build)
+endif()
