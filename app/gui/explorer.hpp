@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/gui/display_settings.hpp"
@@ -50,6 +51,8 @@ class Explorer {
   render::Scene scene_to_draw(const render::Viewport& view, bool decorations = true) const;
   const render::Camera& camera() const { return camera_; }
   OutputRequests take_output_requests();
+  // The loop's word that a requested file could not be written: shown as an error, in the panel.
+  void report_output_failure(std::string message) { report_error(std::move(message)); }
   bool quit_requested() const { return quit_; }
   // True while the mouse drags something (a point, the camera): the view is redrawn every frame.
   bool interacting() const { return drag_ != Drag::none; }

@@ -148,15 +148,15 @@ render::Image read_window(const render::GlFunctions& gl, int width, int height) 
   return image;
 }
 
-// Returns false (after saying why) if the file could not be written.
-bool write_screenshot(const std::string& path, const render::Image& image) {
+// Returns why the file could not be written (also said on stderr), or "" when it was.
+std::string write_screenshot(const std::string& path, const render::Image& image) {
   try {
     render::write_png(path, image);
     std::printf("riemlab gui: wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
-    return true;
+    return {};
   } catch (const std::exception& e) {
     std::fprintf(stderr, "riemlab gui: could not write the screenshot: %s\n", e.what());
-    return false;
+    return std::string("could not write the screenshot: ") + e.what();
   }
 }
 
@@ -313,6 +313,14 @@ int run_explorer(const GuiOptions& options) {
     int settle = kSettleFrames;
     auto previous = std::chrono::steady_clock::now();
     int exit_code = 0;
+    // A screenshot asked for during the session (S, the View button, an event's command): a
+    // failure shows in the panel and makes the exit status 1; the session goes on.
+    const auto session_screenshot = [&](const std::string& path, const render::Image& image) {
+      const std::string failure = write_screenshot(path, image);
+      if (failure.empty()) return;
+      explorer.report_output_failure(failure);
+      exit_code = 1;
+    };
     using Clock = std::chrono::steady_clock;
     const auto ms = [](Clock::time_point a, Clock::time_point b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
@@ -352,7 +360,8 @@ int run_explorer(const GuiOptions& options) {
         const render::Scene plain = explorer.scene_to_draw(view.viewport(), false);
         quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
         last_view = quality.target->read_rgba();
-        for (const std::string& path : requests.view_screenshots) write_screenshot(path, last_view);
+        for (const std::string& path : requests.view_screenshots)
+          session_screenshot(path, last_view);
       }
       const render::Scene scene = explorer.scene_to_draw(view.viewport(), true);
       const std::uint64_t view_print = scene_fingerprint(scene);
@@ -398,11 +407,10 @@ int run_explorer(const GuiOptions& options) {
         const double panel_cpu = process_cpu_ms();
         record.view_cpu_ms = view_cpu - ui_cpu;
         record.panel_cpu_ms = panel_cpu - view_cpu;
-        for (const std::string& path : requests.window_screenshots) {
-          write_screenshot(path, read_window(gl, width, height));
-        }
+        for (const std::string& path : requests.window_screenshots)
+          session_screenshot(path, read_window(gl, width, height));
         if (last && options.window_shot &&
-            !write_screenshot(*options.window_shot, read_window(gl, width, height)))
+            !write_screenshot(*options.window_shot, read_window(gl, width, height)).empty())
           exit_code = 1;
         window.swap_buffers();
         shown_view = view_print;
@@ -427,7 +435,7 @@ int run_explorer(const GuiOptions& options) {
             quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
             last_view = quality.target->read_rgba();
           }
-          if (!write_screenshot(*options.screenshot, last_view)) exit_code = 1;
+          if (!write_screenshot(*options.screenshot, last_view).empty()) exit_code = 1;
         }
         if (!write_exit_files(options, explorer, input)) exit_code = 1;
         if (!explorer.error().empty()) std::printf("riemlab gui: last message: %s\n", explorer.error().c_str());

@@ -378,3 +378,21 @@ TEST_CASE("a malformed event list is refused with its place named", "[gui][windo
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("[0].type") && Catch::Contains("teleport"));
 }
+
+TEST_CASE("a screenshot asked for during a session that cannot be written fails the exit status", "[gui][window]") {
+  const fs::path dir = work_dir("failed_screenshot");
+  const fs::path missing = dir / "no_such_folder" / "step.png";
+  write_file(dir / "events.json",
+             R"([{"frame": 1, "type": "command", "name": "screenshot", "path": ")" + missing.string() +
+                 R"("}, {"frame": 2, "type": "command", "name": "window_screenshot", "path": ")" +
+                 (dir / "window.png").string() + R"("}])");
+  const Run r = gui("--scene " + scene("fig3a") + " --frames 4 --events " + quoted((dir / "events.json").string()) +
+                        " --state " + quoted((dir / "state.json").string()),
+                    dir);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("could not write the screenshot") && Catch::Contains("no_such_folder"));
+  // The session went on: the later screenshot and the exit files are written.
+  CHECK(fs::exists(dir / "window.png"));
+  REQUIRE(fs::exists(dir / "state.json"));
+  CHECK_THAT(read_json(dir / "state.json")["error"].as_string(), Catch::Contains("could not write the screenshot"));
+}
