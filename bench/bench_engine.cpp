@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "bench/s2_bench_data.hpp"
-#include "engine/gaussian/batch.hpp"
-#include "engine/gaussian/condition.hpp"
-#include "engine/gaussian/mle.hpp"
-#include "engine/gaussian/product.hpp"
-#include "engine/manifold/batch.hpp"
+#include "engine/typed/batch.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/mle.hpp"
+#include "engine/typed/product.hpp"
+#include "engine/typed/batch.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"
 #include "engine/manifold/sphere2.hpp"

@@ -22,8 +22,8 @@
 
 #include "bench/kernel_floor.hpp"
 #include "bench/s2_bench_data.hpp"
-#include "engine/gaussian/batch.hpp"
-#include "engine/manifold/batch.hpp"
+#include "engine/typed/batch.hpp"
+#include "engine/typed/batch.hpp"
 
 namespace {
 

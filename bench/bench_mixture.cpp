@@ -13,7 +13,7 @@
 namespace {
 
 using namespace riemlab;
-using M = toy::Manifold;
+using M = toy::TimeSphere;
 
 const toy::ToyExample& example() {
   static const toy::ToyExample e = toy::make_toy_example();  // 4 x 100 points, 100 steps

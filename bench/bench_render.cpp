@@ -14,7 +14,7 @@
 #include <array>
 #include <vector>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
 #include "render/field_grid.hpp"
 #include "render/image.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
 
 namespace riemlab::bench {

@@ -1,7 +1,7 @@
-# The engine: manifolds, the Riemannian Gaussian and its Gauss-Newton operations, mixtures.
-# Header-only templates for the math (products of manifolds are composed at compile time), plus a
-# small compiled part for I/O (JSON, CSV), the vectorised S^2 batch kernels and the thread pool
-# of the batch functions.
+# The engine: manifolds chosen at run time, the Riemannian Gaussian and its Gauss-Newton
+# operations, mixtures; every algorithm compiled once, here, on the run-time Manifold. The typed
+# front ends (typed/) are headers over it. Also the I/O (JSON, CSV), the vectorised S^2 batch
+# kernels and the thread pool of the batch functions.
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # the JSON reader and writer (engine/io/json_*.cpp)
 
@@ -12,7 +12,26 @@ target_include_directories(riemlab_files PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_files PUBLIC Eigen3::Eigen PRIVATE riemlab_warnings)
 
 add_library(riemlab_engine STATIC
+  manifold/manifold.cpp
+  manifold/factor.cpp
+  manifold/factor_kinds.cpp
+  manifold/euclidean_factor.cpp
+  manifold/sphere2_factor.cpp
+  manifold/sphere3_factor.cpp
+  manifold/batch.cpp
   gaussian/covariance_error.cpp
+  gaussian/gaussian.cpp
+  gaussian/mle.cpp
+  gaussian/product.cpp
+  gaussian/condition.cpp
+  gaussian/batch.cpp
+  mixture/gmm.cpp
+  mixture/em.cpp
+  mixture/kmeans.cpp
+  mixture/time_based_init.cpp
+  mixture/gmr.cpp
+  mixture/task_parameters.cpp
+  mixture/tpgmm.cpp
   linalg/inverse.cpp
   linalg/symmetric_eigen.cpp
   io/assets.cpp
@@ -50,4 +69,3 @@ set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
 set_source_files_properties(linalg/symmetric_eigen.cpp linalg/inverse.cpp PROPERTIES
   SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
-add_subdirectory(instantiations)

@@ -1,7 +1,9 @@
-// The whole engine in one include.
+// The whole engine in one include: the run-time engine (a Manifold chosen at run time, and every
+// algorithm on it) and its typed front ends for manifold types known at compile time.
 #pragma once
 
 #include "engine/errors.hpp"
+#include "engine/gaussian/batch.hpp"
 #include "engine/gaussian/condition.hpp"
 #include "engine/gaussian/gauss_newton.hpp"
 #include "engine/gaussian/gaussian.hpp"
@@ -10,6 +12,7 @@
 #include "engine/linalg/cholesky.hpp"
 #include "engine/linalg/inverse.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
+#include "engine/manifold/batch.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/manifold.hpp"
 #include "engine/manifold/product.hpp"
@@ -21,6 +24,17 @@
 #include "engine/mixture/kmeans.hpp"
 #include "engine/mixture/task_parameters.hpp"
 #include "engine/mixture/time_based_init.hpp"
-#include "engine/mixture/tpgmm.hpp"
 #include "engine/mixture/toy_example.hpp"
-#include "engine/mixture/log_at.hpp"
+#include "engine/mixture/tpgmm.hpp"
+#include "engine/typed/batch.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/em.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/gmm.hpp"
+#include "engine/typed/gmr.hpp"
+#include "engine/typed/kmeans.hpp"
+#include "engine/typed/mle.hpp"
+#include "engine/typed/product.hpp"
+#include "engine/typed/task_parameters.hpp"
+#include "engine/typed/time_based_init.hpp"
+#include "engine/typed/tpgmm.hpp"

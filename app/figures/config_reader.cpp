@@ -7,7 +7,7 @@
 #include "app/scenes/camera_json.hpp"
 #include "app/scenes/scene_limits.hpp"
 #include "engine/errors.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::figures {

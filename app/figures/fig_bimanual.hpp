@@ -12,8 +12,8 @@
 #include "app/figures/figure.hpp"
 #include "engine/bimanual/bimanual.hpp"
 #include "engine/bimanual/crossval.hpp"
-#include "engine/gaussian/gauss_newton.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "render/scene.hpp"
 
 namespace riemlab::figures {

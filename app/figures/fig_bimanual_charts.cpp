@@ -17,7 +17,7 @@
 #include "app/figures/figures.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
-#include "engine/gaussian/gauss_newton.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "app/scenes/scene_limits.hpp"
 #include "engine/bimanual/bimanual_json.hpp"

@@ -15,7 +15,7 @@
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
-#include "engine/gaussian/condition.hpp"
+#include "engine/typed/condition.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"
 

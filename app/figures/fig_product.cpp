@@ -25,8 +25,8 @@
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_contours.hpp"
 #include "app/figures/sphere_drawing.hpp"
-#include "engine/gaussian/batch.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/batch.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::figures {

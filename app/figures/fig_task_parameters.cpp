@@ -16,7 +16,7 @@
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
-#include "engine/mixture/task_parameters.hpp"
+#include "engine/typed/task_parameters.hpp"
 
 namespace riemlab::figures {
 namespace {

@@ -15,14 +15,14 @@
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
-#include "engine/gaussian/condition.hpp"
+#include "engine/typed/condition.hpp"
 #include "engine/mixture/toy_example.hpp"
 
 namespace riemlab::figures {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-using toy::Manifold;
+using toy::TimeSphere;
 
 const render::Color& frame_colour(std::size_t frame) {
   return frame == 0 ? palette::red : palette::blue;
@@ -72,11 +72,11 @@ toy::ToyExample toy_example(const json::Value& parameters) {
   return out;
 }
 
-Vec3 sphere_part(const Manifold::Point& x) { return x.tail<3>(); }
+Vec3 sphere_part(const TimeSphere::Point& x) { return x.tail<3>(); }
 
 // A frame on S^2: its origin and its local axes, basis(b) * A (red: the first, along the
 // direction of travel; green: the second).
-void draw_frame(render::Scene& scene, const TaskParameters<Manifold>& frame, const render::Color& colour) {
+void draw_frame(render::Scene& scene, const TaskParameters<TimeSphere>& frame, const render::Color& colour) {
   const Vec3 b = sphere_part(frame.b());
   const Eigen::Matrix<double, 3, 2> axes = S2::tangent_basis(b) * frame.a().bottomRightCorner<2, 2>();
   add_arrow(scene, b, 0.25 * axes.col(0), palette::black, 5.0f);
@@ -84,8 +84,8 @@ void draw_frame(render::Scene& scene, const TaskParameters<Manifold>& frame, con
   scene.markers.push_back(marker(b, colour, 18.0f, render::MarkerShape::square));
 }
 
-void draw_gmm(render::Scene& scene, const Gmm<Manifold>& gmm, const render::Color& colour) {
-  for (const Gaussian<Manifold>& component : gmm.components()) {
+void draw_gmm(render::Scene& scene, const Gmm<TimeSphere>& gmm, const render::Color& colour) {
+  for (const Gaussian<TimeSphere>& component : gmm.components()) {
     const Gaussian<S2> spatial = marginal<1>(component);
     scene.polylines.push_back(polyline(sphere_ellipse(spatial, 1.0), colour, 4.0f, false, true));
     scene.polylines.push_back(polyline(sphere_ellipse(spatial, 2.0), colour, 2.0f, true, true));
@@ -93,24 +93,24 @@ void draw_gmm(render::Scene& scene, const Gmm<Manifold>& gmm, const render::Colo
   }
 }
 
-void draw_path(render::Scene& scene, const std::vector<Manifold::Point>& points,
+void draw_path(render::Scene& scene, const std::vector<TimeSphere::Point>& points,
                const render::Color& colour, float width) {
   std::vector<Eigen::Vector3f> line;
-  for (const Manifold::Point& x : points) line.push_back(to_float(sphere_part(x)));
+  for (const TimeSphere::Point& x : points) line.push_back(to_float(sphere_part(x)));
   scene.polylines.push_back(polyline(std::move(line), colour, width));
 }
 
-json::Value gmm_numbers(const Gmm<Manifold>& gmm) {
+json::Value gmm_numbers(const Gmm<TimeSphere>& gmm) {
   json::Value out;
   json::Value priors, components;
   for (double p : gmm.priors()) priors.push_back(p);
-  for (const Gaussian<Manifold>& g : gmm.components()) components.push_back(to_json(g));
+  for (const Gaussian<TimeSphere>& g : gmm.components()) components.push_back(to_json(g));
   out.set("priors", std::move(priors));
   out.set("components", std::move(components));
   return out;
 }
 
-json::Value frame_numbers(const TaskParameters<Manifold>& f) {
+json::Value frame_numbers(const TaskParameters<TimeSphere>& f) {
   json::Value out;
   out.set("A", to_json(f.a()));
   out.set("b", to_json(f.b()));
@@ -119,7 +119,7 @@ json::Value frame_numbers(const TaskParameters<Manifold>& f) {
 
 Figure start(const json::Value& config, const std::string& caption) {
   Figure fig = make_figure(config, std::vector<render::Scene>{}, caption);
-  fig.numbers.set("manifold", Manifold::name() + " (t, x, y, z); tangent (dt, v1, v2)");
+  fig.numbers.set("manifold", TimeSphere::name() + " (t, x, y, z); tangent (dt, v1, v2)");
   return fig;
 }
 
@@ -133,7 +133,7 @@ Figure build_fig5a(const json::Value& config) {
   const std::size_t per_demo = toy.demonstrations.front().size();
   json::Value frames;
   for (std::size_t j = 0; j < toy.local_models.size(); ++j) {
-    const std::vector<Manifold::Point>& data = toy.local_data[j];
+    const std::vector<TimeSphere::Point>& data = toy.local_data[j];
     std::vector<Vec3> focus;
     for (std::size_t i = 0; i < data.size(); i += 10) focus.push_back(sphere_part(data[i]));
     render::Scene scene =
@@ -141,10 +141,10 @@ Figure build_fig5a(const json::Value& config) {
                    focus, static_cast<int>(j));
     add_subtitle(scene, j == 0 ? "seen from the start frame (red)" : "seen from the end frame (blue)", 512.0f);
     for (std::size_t d = 0; d * per_demo < data.size(); ++d)
-      draw_path(scene, std::vector<Manifold::Point>(data.begin() + d * per_demo, data.begin() + (d + 1) * per_demo),
+      draw_path(scene, std::vector<TimeSphere::Point>(data.begin() + d * per_demo, data.begin() + (d + 1) * per_demo),
                 palette::gray, 3.0f);
     draw_gmm(scene, toy.local_models[j], frame_colour(j));
-    draw_frame(scene, TaskParameters<Manifold>::translation(Manifold::origin()), frame_colour(j));
+    draw_frame(scene, TaskParameters<TimeSphere>::translation(TimeSphere::origin()), frame_colour(j));
     if (j == 0) add_note(scene, "gray: the four demonstrations in the frame's coordinates; ellipses: 1 and 2 σ of each component's S² part");
     fig.panels.push_back(std::move(scene));
 
@@ -182,8 +182,8 @@ Figure build_fig5b(const json::Value& config) {
                              "GMM moved with its frame (eqs. 26-27): start red, end blue.");
   const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
   std::vector<Vec3> focus{s, e};
-  for (const Gmm<Manifold>& g : toy.reproduction.global_models)
-    for (const Gaussian<Manifold>& c : g.components()) focus.push_back(sphere_part(c.mean()));
+  for (const Gmm<TimeSphere>& g : toy.reproduction.global_models)
+    for (const Gaussian<TimeSphere>& c : g.components()) focus.push_back(sphere_part(c.mean()));
   render::Scene scene = make_panel(config, figure_title(config, "TP-GMM, the frames and their GMMs moved"), focus);
   json::Value frames, models;
   for (std::size_t j = 0; j < toy.new_frames.size(); ++j) {

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/gaussian/gauss_newton.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/io/json.hpp"
 
 namespace riemlab::figures {
@@ -26,7 +26,7 @@ json::Value to_json(const Eigen::MatrixBase<Derived>& m) {
   return json::Value(std::move(out));
 }
 
-template <Manifold M>
+template <StaticManifold M>
 json::Value to_json(const Gaussian<M>& g) {
   json::Value out;
   out.set("mean", to_json(g.mean()));

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "app/figures/figure.hpp"
-#include "engine/gaussian/gauss_newton.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/io/json.hpp"
 #include "render/scene.hpp"
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "app/scenes/sphere_curves.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
 #include "render/scene.hpp"
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "app/gui/teaching.hpp"
-#include "engine/gaussian/condition.hpp"
+#include "engine/typed/condition.hpp"
 #include "engine/io/json.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"

@@ -10,7 +10,7 @@
 #include "app/figures/config_reader.hpp"
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figure_renderer.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/manifold/sphere2.hpp"
 
 namespace riemlab::gui {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "app/scenes/scene_limits.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab::scenes {

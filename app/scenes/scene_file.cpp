@@ -15,7 +15,7 @@
 #include "app/scenes/scene_limits.hpp"
 #include "app/scenes/sphere_curves.hpp"
 #include "engine/errors.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
 
 namespace riemlab::scenes {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/sphere2.hpp"
 #include "render/scene.hpp"
 

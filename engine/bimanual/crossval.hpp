@@ -10,8 +10,8 @@
 
 #include "engine/bimanual/bimanual.hpp"
 #include "engine/bimanual/box_statistics.hpp"
-#include "engine/gaussian/condition.hpp"
-#include "engine/gaussian/mle.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/mle.hpp"
 
 namespace riemlab::bimanual {
 

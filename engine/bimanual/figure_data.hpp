@@ -16,7 +16,7 @@
 
 #include "engine/bimanual/bimanual.hpp"
 #include "engine/bimanual/pose_model.hpp"
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 
 namespace riemlab::bimanual {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "engine/bimanual/bimanual.hpp"
-#include "engine/gaussian/condition.hpp"
-#include "engine/gaussian/mle.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/mle.hpp"
 
 namespace riemlab::bimanual {
 

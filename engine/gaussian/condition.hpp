@@ -1,171 +1,108 @@
 // Gaussian conditioning on a product manifold (paper eqs. 16-18; Table II row 3), and marginals.
 //
-// The joint Gaussian lives on M = M_1 x ... x M_K; the factors In... are the input x_I (given),
-// the others the output x_O. Gauss-Newton on x = (x_I, x_O) with x_I fixed:
+// The joint Gaussian lives on M = M_1 x ... x M_K; some factors are the input x_I (given), the
+// others the output x_O. Gauss-Newton on x = (x_I, x_O) with x_I fixed:
 //   eps = Log_x(mu),   Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18),   J = [0; -I],
 //   Delta = Log_xO(mu_O) + (Lambda||_OO)^-1 Lambda||_OI Log_xI(mu_I),   x_O <- Exp_xO(Delta),
 // and after convergence Sigma_O|I = (Lambda||_OO)^-1. Without transport (Lambda in place of
-// Lambda||, as in previous work; Fig. 9; the input deviation measured at mu_I, see precision_at)
-// the conditioned means leave the geodesic, and the loop may not converge.
+// Lambda||, as in previous work; Fig. 9; the input deviation still measured at mu_I) the
+// conditioned means leave the geodesic, and the loop may not converge.
 #pragma once
 
+#include <cstddef>
 #include <optional>
-#include <string>
+#include <span>
+#include <vector>
 
 #include "engine/gaussian/gauss_newton.hpp"
 #include "engine/linalg/cholesky.hpp"
-#include "engine/manifold/product.hpp"
 
 namespace riemlab {
+
+// A product split into input factors (some, not all, listed in increasing order) and the output
+// (the others, in order), with the coordinates each takes in points and tangent vectors.
+class FactorSplit {
+ public:
+  // Throws DimensionError naming the joint manifold and the bad list: empty, all factors, an
+  // index out of range, repeated, or out of order.
+  FactorSplit(const Manifold& joint, std::span<const int> input_factors);
+
+  const Manifold& joint() const { return joint_; }
+  const Manifold& input() const { return input_; }
+  const Manifold& output() const { return output_; }
+  const std::vector<int>& input_factors() const { return input_factors_; }
+  const std::vector<int>& output_factors() const { return output_factors_; }
+  // Coordinates of the joint's points / tangents that belong to the input and to the output.
+  const std::vector<int>& input_point() const { return input_point_; }
+  const std::vector<int>& output_point() const { return output_point_; }
+  const std::vector<int>& input_tangent() const { return input_tangent_; }
+  const std::vector<int>& output_tangent() const { return output_tangent_; }
+
+ private:
+  Manifold joint_, input_, output_;
+  std::vector<int> input_factors_, output_factors_;
+  std::vector<int> input_point_, output_point_, input_tangent_, output_tangent_;
+};
+
+// The marginal of the listed factors (distinct, in any order) of a Gaussian: their mean parts and
+// the corresponding covariance block, on the sub-product Manifold::sub(factors).
+Gaussian<Manifold> marginal(const Gaussian<Manifold>& joint, std::span<const int> factors);
 
 struct ConditionOptions {
   GaussNewtonOptions gauss_newton{};
   bool parallel_transport = true;
 };
 
-namespace detail {
-
-template <class P, std::size_t... Fs>
-struct FactorSet {
-  using Manifold = SubProduct<P, Fs...>;
-  static constexpr auto tangent = coordinates_of<P, Coordinates::Tangent, Fs...>();
-  static constexpr auto point = coordinates_of<P, Coordinates::Point, Fs...>();
-
-  static typename Manifold::Point take_point(const typename P::Point& x) {
-    typename Manifold::Point out;
-    for (std::size_t k = 0; k < point.size(); ++k) out[k] = x[point[k]];
-    return out;
-  }
-  static void put_point(typename P::Point& x, const typename Manifold::Point& part) {
-    for (std::size_t k = 0; k < point.size(); ++k) x[point[k]] = part[k];
-  }
-  template <class V>
-  static Eigen::Matrix<double, Manifold::kDim, 1> take_tangent(const V& v) {
-    Eigen::Matrix<double, Manifold::kDim, 1> out;
-    for (std::size_t k = 0; k < tangent.size(); ++k) out[k] = v[tangent[k]];
-    return out;
-  }
-};
-
-template <class P, class A, class B>
-Eigen::Matrix<double, A::Manifold::kDim, B::Manifold::kDim> take_block(
-    const typename P::Matrix& m) {
-  Eigen::Matrix<double, A::Manifold::kDim, B::Manifold::kDim> out;
-  for (std::size_t i = 0; i < A::tangent.size(); ++i)
-    for (std::size_t j = 0; j < B::tangent.size(); ++j) out(i, j) = m(A::tangent[i], B::tangent[j]);
-  return out;
-}
-
-template <class P, class Seq>
-struct FactorSetOf;
-template <class P, std::size_t... Fs>
-struct FactorSetOf<P, std::index_sequence<Fs...>> {
-  using type = FactorSet<P, Fs...>;
-};
-
-}  // namespace detail
-
-// The marginal of the factors Fs... of a Gaussian on a product: their mean parts and the
-// corresponding covariance block.
-template <std::size_t... Fs, class P>
-Gaussian<SubProduct<P, Fs...>> marginal(const Gaussian<P>& joint) {
-  using Set = detail::FactorSet<P, Fs...>;
-  return Gaussian<typename Set::Manifold>(Set::take_point(joint.mean()),
-                                          detail::take_block<P, Set, Set>(joint.covariance()));
-}
-
-// Conditioning of one joint Gaussian, prepared once for many inputs (GMR, trajectories).
 template <class P, std::size_t... In>
-class Conditioner {
-  static_assert(detail::strictly_increasing<In...>(), "input factors must be listed in order");
-  static_assert(sizeof...(In) >= 1 && sizeof...(In) < P::kFactors,
-                "inputs must be some, but not all, factors of the product");
+class Conditioner;
 
+// The conditional mean and covariance of one input, with the loop's report: what a conditioning
+// computes before it is made a Gaussian (GMR uses it as is).
+struct Conditional {
+  Eigen::VectorXd mean;        // a point of the output
+  Eigen::MatrixXd covariance;  // Sigma_O|I, in the tangent space at the mean
+  ConvergenceReport report;
+};
+
+// Conditioning of one joint Gaussian on one split, prepared once for many inputs (GMR,
+// trajectories).
+template <>
+class Conditioner<Manifold> {
  public:
-  using Inputs = detail::FactorSet<P, In...>;
-  using Outputs = typename detail::FactorSetOf<P, ComplementFactors<P, In...>>::type;
-  using Input = typename Inputs::Manifold;
-  using Output = typename Outputs::Manifold;
+  Conditioner(const Gaussian<Manifold>& joint, std::span<const int> input_factors,
+              const ConditionOptions& options = {});
 
-  Conditioner(const Gaussian<P>& joint, const ConditionOptions& options = {})
-      : joint_(joint), options_(options) {
-    detail::check_options(options.gauss_newton, "condition");
-  }
-
-  const Gaussian<P>& joint() const { return joint_; }
+  const Gaussian<Manifold>& joint() const { return joint_; }
+  const FactorSplit& split() const { return split_; }
+  const Manifold& input() const { return split_.input(); }
+  const Manifold& output() const { return split_.output(); }
 
   // The conditional N(x_O | x_I); `initial` starts the iteration elsewhere than mu_O (the
   // teaching mode steps through it one iteration at a time).
-  Estimate<Output> operator()(const typename Input::Point& x_in,
-                              const std::optional<typename Output::Point>& initial = {}) const;
+  Estimate<Manifold> operator()(ConstVectorRef x_in,
+                                const std::optional<Eigen::VectorXd>& initial = {}) const;
+
+  // Buffers of one conditioning, sized at the first call and reused by the next (no allocation).
+  struct Workspace {
+    Eigen::VectorXd x, next, point_in, point_out, eps, step, eps_in, delta;
+    Eigen::MatrixXd r, scratch, lambda, lambda_oo, lambda_oi, sigma;
+    Cholesky<Eigen::Dynamic> cholesky;
+  };
+  // The same into `out` with the buffers of `work`: x_in is checked, the initial estimate (a
+  // point of the output, or null) too.
+  void condition(ConstVectorRef x_in, const Eigen::VectorXd* initial, Workspace& work,
+                 Conditional& out) const;
 
  private:
-  Gaussian<P> joint_;
+  void precision_at(const Eigen::VectorXd& at, Workspace& work) const;
+
+  Gaussian<Manifold> joint_;
+  FactorSplit split_;
   ConditionOptions options_;
 };
 
-// Outside the class, so that it is not inline: for the products declared in
-// engine/instantiations/condition_extern.hpp it is compiled once, there.
-template <class P, std::size_t... In>
-auto Conditioner<P, In...>::operator()(const typename Input::Point& x_in,
-                                       const std::optional<typename Output::Point>& initial) const
-    -> Estimate<Output> {
-  using OutMatrix = typename Output::Matrix;
-  using OutTangent = typename Output::Tangent;
-  constexpr std::string_view op = "condition";
-  Input::check_point(x_in, "condition: input x_I");
-
-  typename P::Point x = joint_.mean();
-  Inputs::put_point(x, Input::project(x_in));
-  if (initial) {
-    Output::check_point(*initial, "condition: initial output estimate");
-    Outputs::put_point(x, Output::project(*initial));
-  }
-
-  // Lambda|| = R Lambda R^T, R = transport mu -> x (eq. 18). Without transport the output
-  // blocks of R are the identity (Lambda used as is for the output), while the input deviation
-  // is still measured at mu_I, as the reference does: Lambda_OI R_I^T Log_xI(mu_I) =
-  // -Lambda_OI Log_muI(x_I). For a Euclidean input (Fig. 9) R_I = I: this is plain Lambda.
-  auto precision_at = [&](const typename P::Point& at) {
-    typename P::Matrix r = P::transport(joint_.mean(), at);
-    if (!options_.parallel_transport)
-      for (const int k : Outputs::tangent) {
-        r.row(k).setZero();
-        r.col(k).setZero();
-        r(k, k) = 1.0;
-      }
-    return typename P::Matrix(r * joint_.precision() * r.transpose());
-  };
-
-  ConvergenceReport report;
-  for (;;) {
-    const typename P::Tangent eps = P::log(x, joint_.mean());
-    const typename P::Matrix lambda = precision_at(x);
-    const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(lambda);
-    const auto lambda_oi = detail::take_block<P, Outputs, Inputs>(lambda);
-    const OutTangent delta =
-        Outputs::take_tangent(eps) +
-        Cholesky<Output::kDim>(lambda_oo).solve(lambda_oi * Inputs::take_tangent(eps));
-    typename P::Tangent step = P::Tangent::Zero();
-    for (std::size_t k = 0; k < Outputs::tangent.size(); ++k) step[Outputs::tangent[k]] = delta[k];
-    x = P::exp(x, step);  // moves the output factors only: Exp_g(0) = g on every factor
-    if (detail::record_step(report, delta.norm(), options_.gauss_newton, op)) break;
-  }
-  detail::finish(report, options_.gauss_newton, op);
-  const OutMatrix lambda_oo = detail::take_block<P, Outputs, Outputs>(precision_at(x));
-  const OutMatrix sigma = Cholesky<Output::kDim>(lambda_oo).inverse();
-  return {Gaussian<Output>(Outputs::take_point(x), 0.5 * (sigma + sigma.transpose())),
-          std::move(report)};
-}
-
-// N(x_O | x_I) for the input factors In... of the joint Gaussian's product manifold.
-template <std::size_t... In, class P>
-auto condition(const Gaussian<P>& joint,
-               const typename SubProduct<P, In...>::Point& x_in,
-               const ConditionOptions& options = {}) {
-  return Conditioner<P, In...>(joint, options)(x_in);
-}
+// N(x_O | x_I) for the input factors of the joint Gaussian's manifold.
+Estimate<Manifold> condition(const Gaussian<Manifold>& joint, std::span<const int> input_factors,
+                             ConstVectorRef x_in, const ConditionOptions& options = {});
 
 }  // namespace riemlab
-
-#include "engine/instantiations/condition_extern.hpp"

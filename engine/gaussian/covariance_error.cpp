@@ -1,7 +1,7 @@
-// The errors of checked_covariance (gaussian.hpp), worded here once for every matrix size.
+// The errors of checked_covariance (covariance.hpp), worded here once for every matrix size.
 #include <string>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/gaussian/covariance.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
 namespace riemlab {

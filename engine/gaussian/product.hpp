@@ -12,15 +12,13 @@
 
 #include <optional>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "engine/gaussian/gauss_newton.hpp"
-#include "engine/linalg/cholesky.hpp"
 
 namespace riemlab {
 
-template <Manifold M>
+template <class M>
 struct ProductOptions {
   GaussNewtonOptions gauss_newton{};
   bool parallel_transport = true;
@@ -29,64 +27,14 @@ struct ProductOptions {
 
 // The true log-likelihood of the product at x, up to the constant: eq. (12) with each Gaussian's
 // own normaliser, sum_p log N(x; mu_p, Sigma_p).
-template <Manifold M>
-double product_log_likelihood(std::span<const Gaussian<M>> factors, const typename M::Point& x) {
-  double sum = 0.0;
-  for (const Gaussian<M>& g : factors) sum += g.log_density(x);
-  return sum;
-}
+double product_log_likelihood(std::span<const Gaussian<Manifold>* const> factors,
+                              ConstVectorRef x);
+double product_log_likelihood(std::span<const Gaussian<Manifold>> factors, ConstVectorRef x);
 
-template <Manifold M>
-Estimate<M> product(std::span<const Gaussian<M>> factors, const ProductOptions<M>& options = {}) {
-  using Point = typename M::Point;
-  using Tangent = typename M::Tangent;
-  using Matrix = typename M::Matrix;
-  constexpr std::string_view op = "product";
-  detail::check_options(options.gauss_newton, op);
-  if (factors.empty()) throw DataError("product: no Gaussians to multiply");
-
-  Point mu = factors[0].mean();
-  if (options.initial) {
-    M::check_point(*options.initial, "product: initial estimate");
-    mu = M::project(*options.initial);
-  }
-
-  // Sum of the (transported) precisions at mu, and the precision-weighted sum of Log_mu(mu_p).
-  auto accumulate = [&](const Point& at, Matrix& lambda_sum, Tangent& weighted) {
-    lambda_sum.setZero();
-    weighted.setZero();
-    for (const Gaussian<M>& g : factors) {
-      Matrix lambda = g.precision();
-      if (options.parallel_transport) {
-        const Matrix r = M::transport(g.mean(), at);
-        lambda = r * lambda * r.transpose();
-      }
-      lambda_sum += lambda;
-      weighted += lambda * M::log(at, g.mean());
-    }
-  };
-
-  ConvergenceReport report;
-  Matrix lambda_sum;
-  Tangent weighted;
-  for (;;) {
-    accumulate(mu, lambda_sum, weighted);
-    const Tangent delta = Cholesky<M::kDim>(lambda_sum).solve(weighted);
-    mu = M::exp(mu, delta);
-    if (detail::record_step(report, delta.norm(), options.gauss_newton, op)) break;
-  }
-  detail::finish(report, options.gauss_newton, op);
-  accumulate(mu, lambda_sum, weighted);
-  const Matrix sigma = Cholesky<M::kDim>(lambda_sum).inverse();
-  return {Gaussian<M>(mu, 0.5 * (sigma + sigma.transpose())), std::move(report)};
-}
-
-template <Manifold M>
-Estimate<M> product(const std::vector<Gaussian<M>>& factors,
-                    const ProductOptions<M>& options = {}) {
-  return product<M>(std::span<const Gaussian<M>>(factors), options);
-}
+// Every Gaussian must be on the same manifold (DimensionError otherwise); DataError for none.
+Estimate<Manifold> product(std::span<const Gaussian<Manifold>* const> factors,
+                           const ProductOptions<Manifold>& options = {});
+Estimate<Manifold> product(std::span<const Gaussian<Manifold>> factors,
+                           const ProductOptions<Manifold>& options = {});
 
 }  // namespace riemlab
-
-#include "engine/instantiations/product_extern.hpp"

@@ -20,9 +20,19 @@ class Cholesky {
  public:
   using Matrix = Eigen::Matrix<double, N, N>;
 
+  Cholesky() = default;
   // Factorises the lower triangle of `a` (its upper triangle is not read).
-  explicit Cholesky(const Matrix& a) : lower_(Matrix::Zero(a.rows(), a.cols())) {
+  template <class A>
+  explicit Cholesky(const Eigen::MatrixBase<A>& a) {
+    compute(a);
+  }
+
+  // Factorises again, reusing the storage when the size is unchanged (no allocation).
+  template <class A>
+  void compute(const Eigen::MatrixBase<A>& a) {
     const Eigen::Index n = a.rows();
+    lower_.setZero(n, n);
+    positive_definite_ = true;
     for (Eigen::Index j = 0; j < n; ++j) {
       double pivot = a(j, j);
       for (Eigen::Index k = 0; k < j; ++k) pivot -= lower_(j, k) * lower_(j, k);
@@ -52,6 +62,13 @@ class Cholesky {
   template <class B>
   Eigen::Matrix<double, N, B::ColsAtCompileTime> solve(const Eigen::MatrixBase<B>& b) const {
     Eigen::Matrix<double, N, B::ColsAtCompileTime> x = b;
+    solve_in_place(x);
+    return x;
+  }
+
+  // The same, overwriting B with X (no allocation).
+  template <class X>
+  void solve_in_place(X&& x) const {
     const Eigen::Index n = lower_.rows();
     for (Eigen::Index c = 0; c < x.cols(); ++c) {
       for (Eigen::Index i = 0; i < n; ++i) {
@@ -65,7 +82,13 @@ class Cholesky {
         x(i, c) = sum / lower_(i, i);
       }
     }
-    return x;
+  }
+
+  // A^-1 into `out` (resized if needed).
+  template <class Out>
+  void inverse_into(Out& out) const {
+    out.setIdentity(lower_.rows(), lower_.cols());
+    solve_in_place(out);
   }
 
   // A^-1.

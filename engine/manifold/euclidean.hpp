@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/manifold/point_checks.hpp"
 
 namespace riemlab {
 

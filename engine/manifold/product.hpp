@@ -1,8 +1,11 @@
-// Cartesian products of manifolds, composed at compile time (paper Sec. II-A, end).
+// Cartesian products of manifolds known at compile time (paper Sec. II-A, end): a typed view of
+// the run-time product (manifold.hpp) with fixed-size points.
 //
 // Product<R1, S2> is R^1 x S^2: a point is the concatenation of the factors' points, (t, x, y, z),
 // a tangent vector the concatenation of their tangent vectors, (dt, v1, v2), and every map of
 // Table I works factor by factor; transport is block diagonal. Factors may themselves be products.
+// The layout (sizes, offsets, the factors' types) is known at compile time; the maps are the
+// run-time Manifold's.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,11 +18,12 @@
 #include <utility>
 
 #include "engine/errors.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/manifold/static_manifold.hpp"
+#include "engine/typed/runtime_manifold.hpp"
 
 namespace riemlab {
 
-template <Manifold... Ms>
+template <StaticManifold... Ms>
 struct Product {
   static_assert(sizeof...(Ms) >= 1, "a product needs at least one factor");
   static constexpr std::size_t kFactors = sizeof...(Ms);
@@ -70,89 +74,40 @@ struct Product {
     }(std::make_index_sequence<kFactors>{});
   }
 
-  static Point origin() {
-    Point e;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value; point<I>(e) = Factor<I>::origin(); });
-    return e;
-  }
+  // The run-time product these types view (typed/runtime_manifold.hpp); every map of Table I
+  // is its, factor by factor with each factor's kernel, transport block diagonal.
+  static const riemlab::Manifold& manifold() { return runtime_manifold<Product>(); }
 
+  static Point origin() { return manifold().origin(); }
   static Point exp(const Point& g, const Tangent& v) {
     Point x;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      point<I>(x) = F::exp(typename F::Point(point<I>(g)), typename F::Tangent(tangent<I>(v)));
-    });
+    manifold().exp(g, v, x);
     return x;
   }
-
   static Tangent log(const Point& g, const Point& x) {
     Tangent v;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      tangent<I>(v) = F::log(typename F::Point(point<I>(g)), typename F::Point(point<I>(x)));
-    });
+    manifold().log(g, x, v);
     return v;
   }
-
   static Point action(const Point& g, const Point& h, const Point& p) {
     Point out;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      point<I>(out) = F::action(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)),
-                                typename F::Point(point<I>(p)));
-    });
+    manifold().action(g, h, p, out);
     return out;
   }
-
-  // Block diagonal: each factor's transport in its own block.
   static Matrix transport(const Point& g, const Point& h) {
-    Matrix r = Matrix::Zero();
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      r.template block<F::kDim, F::kDim>(kTangentOffset[I], kTangentOffset[I]) =
-          F::transport(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)));
-    });
+    Matrix r;
+    manifold().transport(g, h, r);
     return r;
   }
-
   // The product metric: sqrt of the sum of the factors' squared distances.
-  static double distance(const Point& g, const Point& h) {
-    double d2 = 0.0;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      const double d = F::distance(typename F::Point(point<I>(g)), typename F::Point(point<I>(h)));
-      d2 += d * d;
-    });
-    return std::sqrt(d2);
-  }
-
+  static double distance(const Point& g, const Point& h) { return manifold().distance(g, h); }
   static Point project(const Point& x) {
     Point out;
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      point<I>(out) = F::project(typename F::Point(point<I>(x)));
-    });
+    manifold().project(x, out);
     return out;
   }
-
   static void check_point(const Point& x, std::string_view context) {
-    for_each_factor([&](auto i) {
-      constexpr std::size_t I = decltype(i)::value;
-      using F = Factor<I>;
-      try {
-        F::check_point(typename F::Point(point<I>(x)), context);
-      } catch (const DomainError& e) {  // the factor's message, with where in the product it is
-        throw DomainError(std::string(e.what()) + " (factor " + std::to_string(I) + ", " +
-                          F::name() + ", of " + name() + ")");
-      }
-    });
+    manifold().check_point(x, context);
   }
 };
 

@@ -1,4 +1,4 @@
-// The sphere S^2 (Table I, second column; conventions of NOTES.md).
+// The sphere S^2 (Table I, second column; docs/conventions.md).
 //
 // A point is a unit vector (x, y, z); the origin e is the north pole (0, 0, 1). The tangent basis
 // at g is R_e^g B2 (eq. 5), with R_e^g the minimal rotation taking e to g (Rodrigues about the axis
@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/manifold/point_checks.hpp"
 #include "engine/manifold/trigonometry.hpp"
 
 namespace riemlab {

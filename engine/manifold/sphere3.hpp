@@ -1,4 +1,4 @@
-// The 3-sphere S^3 of unit quaternions (Table I, third column; conventions of NOTES.md).
+// The 3-sphere S^3 of unit quaternions (Table I, third column; docs/conventions.md).
 //
 // A point is a unit quaternion q = (w, x, y, z), w first, with the Hamilton product; the origin
 // is the identity (1, 0, 0, 0). q and -q are the same rotation, and the logarithm respects that:
@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "engine/errors.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/manifold/point_checks.hpp"
 
 namespace riemlab {
 
@@ -84,7 +84,7 @@ struct UnitQuaternion {
     return log_e(multiply(inverse(g), q));
   }
 
-  // A_g^h(p) = h * g^-1 * p (NOTES.md: the form consistent with eq. 1).
+  // A_g^h(p) = h * g^-1 * p (docs/conventions.md: the form consistent with eq. 1).
   static Point action(const Point& g, const Point& h, const Point& p) {
     check_point(p, "S3 action: point p");
     return multiply(h, multiply(inverse(g), p));
@@ -93,7 +93,7 @@ struct UnitQuaternion {
   // Parallel transport T_g -> T_h in tangent coordinates (eqs. 3-4):
   //   R = B3^T Q_h^T R_par Q_g B3,  R_par = I - sin(m) g u^T + (cos(m) - 1) u u^T.
   // When dot(g, h) < 0 the acos* logarithm aims the geodesic at -h; the transported vectors then
-  // live at -h, whose basis is -Q_h B3, so R is computed against -h (NOTES.md: the printed eq. (4)
+  // live at -h, whose basis is -Q_h B3, so R is computed against -h (docs/conventions.md: the printed eq. (4)
   // would give -R, an improper matrix).
   static Matrix transport(const Point& g, const Point& h) {
     check_point(g, "S3 transport: point g");

@@ -5,14 +5,9 @@
 // gets a very negative log-density and well-defined responsibilities, never 0/0.
 #pragma once
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <span>
-#include <string>
 #include <vector>
 
-#include "engine/errors.hpp"
 #include "engine/gaussian/gaussian.hpp"
 
 namespace riemlab {
@@ -21,90 +16,47 @@ namespace riemlab {
 inline constexpr double kPriorSumTolerance = 1e-6;
 
 namespace detail {
-
 // log(sum_k exp(a_k)), exact for values of any magnitude; -inf when every a_k is -inf.
-inline double log_sum_exp(std::span<const double> a) {
-  double top = -std::numeric_limits<double>::infinity();
-  for (double v : a) top = std::max(top, v);
-  if (!std::isfinite(top)) return top;
-  double sum = 0.0;
-  for (double v : a) sum += std::exp(v - top);
-  return top + std::log(sum);
-}
-
+double log_sum_exp(std::span<const double> a);
 }  // namespace detail
 
-template <Manifold M>
-class Gmm {
+template <class M>
+class Gmm;
+
+template <>
+class Gmm<Manifold> {
  public:
-  using Manifold = M;
-  using Point = typename M::Point;
+  using Point = Eigen::VectorXd;
 
-  // Validates: at least one component, one prior per component, priors finite and >= 0 summing to
-  // 1 (within kPriorSumTolerance). Throws DataError or DimensionError naming the problem.
-  Gmm(std::vector<double> priors, std::vector<Gaussian<M>> components)
-      : priors_(std::move(priors)), components_(std::move(components)) {
-    if (components_.empty()) throw DataError("Gmm on " + M::name() + ": no components");
-    if (priors_.size() != components_.size())
-      throw DimensionError("Gmm on " + M::name() + ": " + std::to_string(priors_.size()) +
-                           " priors for " + std::to_string(components_.size()) + " components");
-    double total = 0.0;
-    for (std::size_t k = 0; k < priors_.size(); ++k) {
-      if (!std::isfinite(priors_[k]) || priors_[k] < 0.0)
-        throw DataError("Gmm on " + M::name() + ": prior " + std::to_string(k) + " is " +
-                        format(priors_[k]) + " (priors must be finite and >= 0)");
-      total += priors_[k];
-    }
-    if (!(std::abs(total - 1.0) <= kPriorSumTolerance))
-      throw DataError("Gmm on " + M::name() + ": the priors sum to " + format(total) +
-                      " (must be 1 within " + format(kPriorSumTolerance) + ")");
-    for (double& p : priors_) p /= total;
-  }
+  // Validates: at least one component, all on one manifold, one prior per component, priors
+  // finite and >= 0 summing to 1 (within kPriorSumTolerance). Throws DataError or DimensionError
+  // naming the problem.
+  Gmm(std::vector<double> priors, std::vector<Gaussian<Manifold>> components);
 
+  const Manifold& manifold() const { return components_.front().manifold(); }
   std::size_t size() const { return components_.size(); }
   const std::vector<double>& priors() const { return priors_; }
   double prior(std::size_t k) const { return priors_.at(k); }
-  const std::vector<Gaussian<M>>& components() const { return components_; }
-  const Gaussian<M>& component(std::size_t k) const { return components_.at(k); }
+  const std::vector<Gaussian<Manifold>>& components() const { return components_; }
+  const Gaussian<Manifold>& component(std::size_t k) const { return components_.at(k); }
 
   // log(pi_k N(x; mu_k, Sigma_k)) for every k into `out` (size K); returns their log-sum-exp,
   // log P(x). A zero prior gives -inf for its component and no NaN.
-  double log_joint(const Point& x, std::span<double> out) const {
-    if (out.size() != size())
-      throw DimensionError("Gmm::log_joint: output of size " + std::to_string(out.size()) +
-                           " for " + std::to_string(size()) + " components");
-    for (std::size_t k = 0; k < size(); ++k)
-      out[k] = std::log(priors_[k]) + components_[k].log_density(x);
-    return detail::log_sum_exp(out);
-  }
+  double log_joint(ConstVectorRef x, std::span<double> out) const;
 
   // log P(x), eq. before (19), computed by log-sum-exp.
-  double log_density(const Point& x) const {
-    std::vector<double> terms(size());
-    return log_joint(x, terms);
-  }
-  double density(const Point& x) const { return std::exp(log_density(x)); }
+  double log_density(ConstVectorRef x) const;
+  double density(ConstVectorRef x) const;
 
   // The posterior probability of every component given x: pi_k N_k(x) / P(x). They sum to 1.
-  std::vector<double> responsibilities(const Point& x) const {
-    std::vector<double> h(size());
-    const double total = log_joint(x, h);
-    for (double& v : h) v = std::exp(v - total);
-    return h;
-  }
+  std::vector<double> responsibilities(ConstVectorRef x) const;
 
-  // The average log-likelihood (1/N) sum_n log P(x_n) of a data set. Throws DataError if empty.
-  double average_log_likelihood(std::span<const Point> data) const {
-    if (data.empty()) throw DataError("Gmm::average_log_likelihood: no data points");
-    std::vector<double> terms(size());
-    double sum = 0.0;
-    for (const Point& x : data) sum += log_joint(x, terms);
-    return sum / static_cast<double>(data.size());
-  }
+  // The average log-likelihood (1/N) sum_n log P(x_n) of the columns of data. DataError if empty.
+  double average_log_likelihood(ConstMatrixRef data) const;
 
  private:
   std::vector<double> priors_;
-  std::vector<Gaussian<M>> components_;
+  std::vector<Gaussian<Manifold>> components_;
 };
 
 }  // namespace riemlab

@@ -9,85 +9,42 @@
 // On a product manifold A acts on the whole tangent vector (for R1 x S2: 3 x 3, time included).
 #pragma once
 
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "engine/errors.hpp"
-#include "engine/gaussian/gaussian.hpp"
-#include "engine/linalg/inverse.hpp"
 #include "engine/mixture/gmm.hpp"
 
 namespace riemlab {
 
-template <Manifold M>
-class TaskParameters {
- public:
-  using Point = typename M::Point;
-  using Tangent = typename M::Tangent;
-  using Matrix = typename M::Matrix;
+template <class M>
+class TaskParameters;
 
-  // Throws DomainError if b is not on the manifold, DataError if A is not finite or not
-  // invertible (the local <-> global map must be one to one).
-  TaskParameters(const Matrix& a, const Point& b);
+template <>
+class TaskParameters<Manifold> {
+ public:
+  // Throws DimensionError for sizes that do not fit the manifold, DomainError if b is not on it,
+  // DataError if A is not finite or not invertible (the local <-> global map must be one to one).
+  TaskParameters(const Manifold& m, ConstMatrixRef a, ConstVectorRef b);
 
   // The frame at b with A = I.
-  static TaskParameters translation(const Point& b) { return TaskParameters(Matrix::Identity(), b); }
+  static TaskParameters translation(const Manifold& m, ConstVectorRef b);
 
-  const Matrix& a() const { return a_; }
-  const Point& b() const { return b_; }
+  const Manifold& manifold() const { return manifold_; }
+  const Eigen::MatrixXd& a() const { return a_; }
+  const Eigen::VectorXd& b() const { return b_; }
 
-  // Local -> global for a point, eq. (26).
-  Point to_global(const Point& local) const {
-    M::check_point(local, "TaskParameters::to_global: point");
-    return M::exp(b_, Tangent(a_ * M::log(M::origin(), M::project(local))));
-  }
-  // Global -> local, the inverse of eq. (26).
-  Point to_local(const Point& global) const {
-    M::check_point(global, "TaskParameters::to_local: point");
-    return M::exp(M::origin(), Tangent(a_inverse_ * M::log(b_, M::project(global))));
-  }
+  // Local -> global for a point, eq. (26); global -> local, its inverse.
+  Eigen::VectorXd to_global(ConstVectorRef local) const;
+  Eigen::VectorXd to_local(ConstVectorRef global) const;
 
   // A Gaussian given in the frame, moved to the global frame: eqs. (26)-(27).
-  Gaussian<M> to_global(const Gaussian<M>& local) const {
-    const Point mu = M::exp(b_, Tangent(a_ * M::log(M::origin(), local.mean())));
-    const Matrix r = M::transport(b_, mu);
-    const Matrix sigma = r * a_ * local.covariance() * a_.transpose() * r.transpose();
-    return Gaussian<M>(mu, 0.5 * (sigma + sigma.transpose()));
-  }
+  Gaussian<Manifold> to_global(const Gaussian<Manifold>& local) const;
 
   // Every component moved by (26)-(27); the priors are unchanged.
-  Gmm<M> to_global(const Gmm<M>& local) const {
-    std::vector<Gaussian<M>> moved;
-    moved.reserve(local.size());
-    for (const Gaussian<M>& g : local.components()) moved.push_back(to_global(g));
-    return Gmm<M>(local.priors(), std::move(moved));
-  }
+  Gmm<Manifold> to_global(const Gmm<Manifold>& local) const;
 
  private:
-  static Point checked_origin(const Point& b) {
-    M::check_point(b, "TaskParameters on " + M::name() + ": origin b");
-    return M::project(b);
-  }
-
-  Matrix a_;
-  Point b_;
-  Matrix a_inverse_;
+  Manifold manifold_;
+  Eigen::MatrixXd a_;
+  Eigen::VectorXd b_;
+  Eigen::MatrixXd a_inverse_;
 };
 
-// Outside the class, so that it is not inline: for the manifolds declared in
-// engine/instantiations/task_parameters_extern.hpp it is compiled once, there.
-template <Manifold M>
-TaskParameters<M>::TaskParameters(const Matrix& a, const Point& b) : a_(a), b_(checked_origin(b)) {
-  if (!a.allFinite())
-    throw DataError("TaskParameters on " + M::name() + ": A " + format(a) + " is not finite");
-  const std::optional<Eigen::MatrixXd> inverse = inverse_if_invertible(a);
-  if (!inverse)
-    throw DataError("TaskParameters on " + M::name() + ": A " + format(a) +
-                    " is not invertible");
-  a_inverse_ = *inverse;
-}
-
 }  // namespace riemlab
-
-#include "engine/instantiations/task_parameters_extern.hpp"

@@ -12,21 +12,16 @@
 
 #include <optional>
 #include <span>
-#include <type_traits>
-#include <string>
-#include <vector>
 
-#include "engine/errors.hpp"
-#include "engine/gaussian/mle.hpp"
-#include "engine/manifold/euclidean.hpp"
-#include "engine/manifold/product.hpp"
+#include "engine/gaussian/covariance.hpp"
+#include "engine/gaussian/gauss_newton.hpp"
 #include "engine/mixture/gmm.hpp"
 
 namespace riemlab {
 
 enum class TimeBins { Closed, ReferenceHalfOpen };
 
-template <Manifold M>
+template <class M>
 struct TimeBasedOptions {
   Regularization regularization = Regularization::shrinkage(1e-3);
   TimeBins bins = TimeBins::Closed;
@@ -37,69 +32,12 @@ struct TimeBasedOptions {
   std::optional<typename M::Point> initial_mean;
 };
 
-// The time-based GMM of `data` with the times `t` given separately (one per point).
-template <Manifold M>
-Gmm<M> init_time_based(std::span<const typename M::Point> data, std::span<const double> t, int k,
-                       const TimeBasedOptions<M>& options = {}) {
-  constexpr const char* op = "init_time_based";
-  if (k < 1) throw DataError(std::string(op) + ": the number of components must be >= 1 (got " +
-                             std::to_string(k) + ")");
-  if (data.empty()) throw DataError(std::string(op) + ": no data points");
-  if (t.size() != data.size())
-    throw DimensionError(std::string(op) + ": " + std::to_string(t.size()) + " times for " +
-                         std::to_string(data.size()) + " points");
-  if (data.size() < static_cast<std::size_t>(k))
-    throw DataError(std::string(op) + ": " + std::to_string(data.size()) + " points for " +
-                    std::to_string(k) + " components (need at least one point per component)");
-  double t_min = t[0], t_max = t[0];
-  for (std::size_t n = 0; n < t.size(); ++n) {
-    if (!std::isfinite(t[n]))
-      throw DataError(std::string(op) + ": time " + std::to_string(n) + " is " + format(t[n]));
-    t_min = std::min(t_min, t[n]);
-    t_max = std::max(t_max, t[n]);
-  }
-  if (!(t_max > t_min))
-    throw DataError(std::string(op) + ": every point has the same time " + format(t_min) +
-                    "; there is nothing to split into " + std::to_string(k) + " bins");
+// The time-based GMM of the columns of data with the times `t` given separately (one per point).
+Gmm<Manifold> init_time_based(const Manifold& m, ConstMatrixRef data, std::span<const double> t,
+                              int k, const TimeBasedOptions<Manifold>& options = {});
 
-  const double width = (t_max - t_min) / k;
-  std::vector<double> priors(k, 1.0 / k);
-  std::vector<Gaussian<M>> components;
-  for (int c = 0; c < k; ++c) {
-    const double lo = t_min + c * width;
-    const double hi = c + 1 == k ? t_max : t_min + (c + 1) * width;
-    const bool closed = c + 1 == k && options.bins == TimeBins::Closed;
-    std::vector<double> w(data.size(), 0.0);
-    int count = 0;
-    for (std::size_t n = 0; n < data.size(); ++n)
-      if (t[n] >= lo && (t[n] < hi || (closed && t[n] == hi))) w[n] = 1.0, ++count;
-    if (count == 0)
-      throw DataError(std::string(op) + ": no point has its time in bin " + std::to_string(c) +
-                      " [" + format(lo) + ", " + format(hi) + ")");
-    try {
-      components.push_back(
-          mle<M>(data, w, MleOptions<M>{options.mean, options.regularization, options.initial_mean})
-              .gaussian);
-    } catch (const CovarianceError& e) {
-      throw CovarianceError(std::string(op) + ": component " + std::to_string(c) + " (" +
-                            std::to_string(count) + " points with t in [" + format(lo) + ", " +
-                            format(hi) + ")): " + e.what());
-    }
-  }
-  return Gmm<M>(std::move(priors), std::move(components));
-}
-
-// The time-based GMM on a product whose factor T (an R1) is the time.
-template <std::size_t T, class P>
-Gmm<P> init_time_based(std::span<const typename P::Point> data, int k,
-                       const TimeBasedOptions<P>& options = {}) {
-  static_assert(std::is_same_v<typename P::template Factor<T>, R1>,
-                "init_time_based<T>: factor T of the product must be R1 (the time)");
-  std::vector<double> t(data.size());
-  for (std::size_t n = 0; n < data.size(); ++n) t[n] = data[n][P::kPointOffset[T]];
-  return init_time_based<P>(data, std::span<const double>(t), k, options);
-}
+// The time-based GMM with the times in factor `time_factor` of the manifold, which must be R1.
+Gmm<Manifold> init_time_based(const Manifold& m, ConstMatrixRef data, int time_factor, int k,
+                              const TimeBasedOptions<Manifold>& options = {});
 
 }  // namespace riemlab
-
-#include "engine/instantiations/time_based_init_extern.hpp"

@@ -6,23 +6,23 @@
 #include <string>
 
 #include "engine/errors.hpp"
-#include "engine/mixture/time_based_init.hpp"
+#include "engine/typed/time_based_init.hpp"
 
 namespace riemlab::toy {
 
-TaskParameters<Manifold> frame_at(const S2::Point& origin, const S2::Tangent& direction) {
+TaskParameters<TimeSphere> frame_at(const S2::Point& origin, const S2::Tangent& direction) {
   if (!(direction.norm() > 0.0) || !direction.allFinite())
     throw DataError("toy frame_at: the direction " + format(direction) + " must be a finite, "
                     "non-zero tangent vector");
   const double theta = std::atan2(direction.y(), direction.x());
-  Manifold::Matrix a = Manifold::Matrix::Identity();
+  TimeSphere::Matrix a = TimeSphere::Matrix::Identity();
   a.block<2, 2>(1, 1) << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta);
   Point b;
   b << 0.0, origin;
-  return TaskParameters<Manifold>(a, b);
+  return TaskParameters<TimeSphere>(a, b);
 }
 
-std::vector<TaskParameters<Manifold>> start_and_end_frames(const S2::Point& start,
+std::vector<TaskParameters<TimeSphere>> start_and_end_frames(const S2::Point& start,
                                                            const S2::Point& end) {
   return {frame_at(start, S2::log(start, end)), frame_at(end, S2::Tangent(-S2::log(end, start)))};
 }
@@ -88,12 +88,12 @@ ToyExample learn_toy_example(const ToyExampleOptions& options) {
     for (int m = 0; m < options.demonstrations; ++m)
       for (const Point& x : out.demonstrations[m])
         out.local_data[j].push_back(out.demo_frames[m][j].to_local(x));
-    TimeBasedOptions<Manifold> init;
+    TimeBasedOptions<TimeSphere> init;
     init.regularization = options.em.regularization;
     init.mean = options.em.mle;
-    const Gmm<Manifold> initial =
-        init_time_based<0, Manifold>(out.local_data[j], options.components, init);
-    EmFit<Manifold> fit = fit_em<Manifold>(out.local_data[j], initial, options.em);
+    const Gmm<TimeSphere> initial =
+        init_time_based<0, TimeSphere>(out.local_data[j], options.components, init);
+    EmFit<TimeSphere> fit = fit_em<TimeSphere>(out.local_data[j], initial, options.em);
     out.local_models.push_back(std::move(fit.gmm));
     out.em_reports.push_back(std::move(fit.report));
   }

@@ -21,16 +21,16 @@
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"
 #include "engine/manifold/sphere2.hpp"
-#include "engine/mixture/em.hpp"
-#include "engine/mixture/gmm.hpp"
-#include "engine/mixture/task_parameters.hpp"
-#include "engine/mixture/tpgmm.hpp"
+#include "engine/typed/em.hpp"
+#include "engine/typed/gmm.hpp"
+#include "engine/typed/task_parameters.hpp"
+#include "engine/typed/tpgmm.hpp"
 
 namespace riemlab::toy {
 
-using Manifold = Product<R1, S2>;  // (t, x, y, z); tangent (dt, v1, v2)
-using Point = Manifold::Point;
-using Model = TpGmm<Manifold, 0>;  // input: time (factor 0); output: S2
+using TimeSphere = Product<R1, S2>;  // (t, x, y, z); tangent (dt, v1, v2)
+using Point = TimeSphere::Point;
+using Model = TpGmm<TimeSphere, 0>;  // input: time (factor 0); output: S2
 
 struct ToyExampleOptions {
   int demonstrations = 4;
@@ -61,11 +61,11 @@ struct ToyExampleOptions {
 
 struct ToyExample {
   std::vector<std::vector<Point>> demonstrations;                   // [demo][n], global
-  std::vector<std::vector<TaskParameters<Manifold>>> demo_frames;   // [demo][frame: start, end]
+  std::vector<std::vector<TaskParameters<TimeSphere>>> demo_frames;   // [demo][frame: start, end]
   std::vector<std::vector<Point>> local_data;                       // [frame][demo * n + n]
-  std::vector<Gmm<Manifold>> local_models;                          // [frame], K components each
+  std::vector<Gmm<TimeSphere>> local_models;                          // [frame], K components each
   std::vector<EmReport> em_reports;                                 // [frame]
-  std::vector<TaskParameters<Manifold>> new_frames;                 // [frame: start, end]
+  std::vector<TaskParameters<TimeSphere>> new_frames;                 // [frame: start, end]
   std::vector<double> times;                                        // the reproduction's steps
   Model::Reproduction reproduction;  // global_models [frame], frame_gmr [frame][step] (the
                                      // tubes), product [step] (the reproduction)
@@ -73,11 +73,11 @@ struct ToyExample {
 
 // The frame at `origin` whose first local axis points along `direction` (a tangent vector at
 // origin, in its basis R_e^origin B2): A = diag(1, rotation by atan2(d2, d1)), b = (0, origin).
-TaskParameters<Manifold> frame_at(const S2::Point& origin, const S2::Tangent& direction);
+TaskParameters<TimeSphere> frame_at(const S2::Point& origin, const S2::Tangent& direction);
 
 // The start frame (at `start`, facing `end`) and the end frame (at `end`, facing away from
 // `start`, i.e. along the arrival direction) of a point-to-point movement.
-std::vector<TaskParameters<Manifold>> start_and_end_frames(const S2::Point& start,
+std::vector<TaskParameters<TimeSphere>> start_and_end_frames(const S2::Point& start,
                                                            const S2::Point& end);
 
 // The whole example: learn_toy_example, then reproduce_toy_example.

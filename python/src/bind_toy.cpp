@@ -28,15 +28,15 @@ py::array_t<double> stacked(const std::vector<std::vector<Point>>& rows) {
   return out;
 }
 
-py::list frames_of(const std::vector<TaskParameters<toy::Manifold>>& frames) {
-  const ManifoldApi& m = manifold_api<toy::Manifold>();
+py::list frames_of(const std::vector<TaskParameters<toy::TimeSphere>>& frames) {
+  const ManifoldApi& m = manifold_api<toy::TimeSphere>();
   py::list out;
   for (const auto& f : frames) out.append(PyTaskParameters{m.adopt_task_parameters(&f)});
   return out;
 }
 
 PyReproduction reproduction_of(const toy::Model::Reproduction& r) {
-  const ManifoldApi& joint = manifold_api<toy::Manifold>();
+  const ManifoldApi& joint = manifold_api<toy::TimeSphere>();
   const ManifoldApi& output = manifold_api<S2>();
   PyReproduction out;
   for (const auto& g : r.global_models) out.global_models.push_back({joint.adopt_gmm(&g), std::nullopt});
@@ -71,7 +71,7 @@ py::dict toy_example(py::handle seed, py::handle demonstrations, py::handle poin
     py::gil_scoped_release release;
     t = toy::make_toy_example(o);
   }
-  const ManifoldApi& m = manifold_api<toy::Manifold>();
+  const ManifoldApi& m = manifold_api<toy::TimeSphere>();
   py::dict out;
   out["manifold"] = manifold_object(m);
   out["demonstrations"] = stacked(t.demonstrations);

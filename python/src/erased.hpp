@@ -21,13 +21,13 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/gaussian/condition.hpp"
-#include "engine/gaussian/gauss_newton.hpp"
-#include "engine/gaussian/mle.hpp"
-#include "engine/mixture/em.hpp"
-#include "engine/mixture/gmr.hpp"
-#include "engine/mixture/kmeans.hpp"
-#include "engine/mixture/time_based_init.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/mle.hpp"
+#include "engine/typed/em.hpp"
+#include "engine/typed/gmr.hpp"
+#include "engine/typed/kmeans.hpp"
+#include "engine/typed/time_based_init.hpp"
 
 namespace riemlab::python {
 

@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/gaussian/condition.hpp"
-#include "engine/mixture/gmr.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/gmr.hpp"
 #include "python/src/erased_impl.hpp"
 #include "python/src/erased_splits.hpp"
 

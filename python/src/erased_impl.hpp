@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "engine/errors.hpp"
-#include "engine/gaussian/gaussian.hpp"
-#include "engine/mixture/gmm.hpp"
-#include "engine/mixture/task_parameters.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/gmm.hpp"
+#include "engine/typed/task_parameters.hpp"
 #include "python/src/erased.hpp"
 #include "python/src/manifold_api.hpp"
 #include "python/src/manifold_types.hpp"
@@ -109,7 +109,7 @@ inline std::string key_of(const std::string& name) {
 
 // ---- The classes --------------------------------------------------------------------------------
 
-template <Manifold M>
+template <StaticManifold M>
 class GaussianImpl final : public GaussianBase {
  public:
   explicit GaussianImpl(Gaussian<M> g) : g_(std::move(g)) {}
@@ -133,7 +133,7 @@ class GaussianImpl final : public GaussianBase {
   Gaussian<M> g_;
 };
 
-template <Manifold M>
+template <StaticManifold M>
 class GmmImpl final : public GmmBase {
  public:
   explicit GmmImpl(Gmm<M> g) : g_(std::move(g)) {}
@@ -152,7 +152,7 @@ class GmmImpl final : public GmmBase {
   Gmm<M> g_;
 };
 
-template <Manifold M>
+template <StaticManifold M>
 class TaskParametersImpl final : public TaskParametersBase {
  public:
   explicit TaskParametersImpl(TaskParameters<M> t) : t_(std::move(t)) {}
@@ -169,7 +169,7 @@ class TaskParametersImpl final : public TaskParametersBase {
   TaskParameters<M> t_;
 };
 
-template <Manifold M>
+template <StaticManifold M>
 class ManifoldImpl final : public ManifoldApi {
  public:
   ManifoldImpl() : name_(M::name()), key_(key_of(name_)) {}
@@ -220,18 +220,18 @@ class ManifoldImpl final : public ManifoldApi {
 
 // ---- Between erased and engine objects ------------------------------------------------------------
 
-template <Manifold M>
+template <StaticManifold M>
 GaussianPtr adopt(Gaussian<M> g) {
   return std::make_shared<const GaussianImpl<M>>(std::move(g));
 }
-template <Manifold M>
+template <StaticManifold M>
 GmmPtr adopt(Gmm<M> g) {
   return std::make_shared<const GmmImpl<M>>(std::move(g));
 }
 
 // The engine object behind an erased one on M; one on another manifold is a DimensionError
 // naming both.
-template <Manifold M>
+template <StaticManifold M>
 const Gaussian<M>& unwrap(const GaussianBase& g, std::string_view context) {
   const ManifoldApi& m = manifold_api<M>();
   if (&g.manifold() != &m)
@@ -239,7 +239,7 @@ const Gaussian<M>& unwrap(const GaussianBase& g, std::string_view context) {
                          " where one on " + m.name() + " is expected");
   return static_cast<const GaussianImpl<M>&>(g).engine();
 }
-template <Manifold M>
+template <StaticManifold M>
 const Gmm<M>& unwrap(const GmmBase& g, std::string_view context) {
   const ManifoldApi& m = manifold_api<M>();
   if (&g.manifold() != &m)
@@ -248,7 +248,7 @@ const Gmm<M>& unwrap(const GmmBase& g, std::string_view context) {
   return static_cast<const GmmImpl<M>&>(g).engine();
 }
 
-template <Manifold M>
+template <StaticManifold M>
 std::vector<Gaussian<M>> unwrap_all(std::span<const GaussianBase* const> list,
                                     std::string_view context) {
   std::vector<Gaussian<M>> out;

@@ -5,14 +5,14 @@
 #include <optional>
 #include <random>
 
-#include "engine/mixture/em.hpp"
-#include "engine/mixture/kmeans.hpp"
-#include "engine/mixture/time_based_init.hpp"
+#include "engine/typed/em.hpp"
+#include "engine/typed/kmeans.hpp"
+#include "engine/typed/time_based_init.hpp"
 #include "python/src/erased_impl.hpp"
 
 namespace riemlab::python::erased {
 
-template <Manifold M>
+template <StaticManifold M>
 GmmPtr ManifoldImpl<M>::init_time_based(Rows x, const double* times, int k,
                                         const TimeBasedSettings& s) const {
   TimeBasedOptions<M> options{s.regularization, s.bins, s.mean, std::nullopt};
@@ -21,7 +21,7 @@ GmmPtr ManifoldImpl<M>::init_time_based(Rows x, const double* times, int k,
       rows_as<typename M::Point>(x), std::span<const double>(times, x.rows), k, options));
 }
 // k-means++ seeding from one std::mt19937_64(seed).
-template <Manifold M>
+template <StaticManifold M>
 GmmPtr ManifoldImpl<M>::init_kmeans(Rows x, int k, std::uint64_t seed,
                                     const Regularization& regularization,
                                     const KMeansOptions& options) const {
@@ -29,7 +29,7 @@ GmmPtr ManifoldImpl<M>::init_kmeans(Rows x, int k, std::uint64_t seed,
   return erased::adopt(
       riemlab::init_kmeans<M>(rows_as<typename M::Point>(x), k, rng, regularization, options));
 }
-template <Manifold M>
+template <StaticManifold M>
 FittedGmm ManifoldImpl<M>::fit_em(Rows x, const GmmBase& initial, const EmOptions& options) const {
   EmFit<M> fit = riemlab::fit_em<M>(rows_as<typename M::Point>(x),
                                     unwrap<M>(initial, "EM: initial model"), options);

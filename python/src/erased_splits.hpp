@@ -20,8 +20,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/gaussian/condition.hpp"
-#include "engine/mixture/gmr.hpp"
+#include "engine/typed/condition.hpp"
+#include "engine/typed/gmr.hpp"
 #include "python/src/erased_impl.hpp"
 
 namespace riemlab::python::erased {
@@ -176,7 +176,7 @@ struct Splits {
   }
 };
 
-template <Manifold M>
+template <StaticManifold M>
 GaussianPtr GaussianImpl<M>::marginal(unsigned mask) const {
   if constexpr (factor_count<M>() > 1) {
     return Splits<M>::marginal(g_, mask);
@@ -185,7 +185,7 @@ GaussianPtr GaussianImpl<M>::marginal(unsigned mask) const {
     return adopt(g_);
   }
 }
-template <Manifold M>
+template <StaticManifold M>
 std::vector<Estimated> GaussianImpl<M>::condition(unsigned mask, Rows inputs,
                                                   const ConditionOptions& options) const {
   if constexpr (factor_count<M>() > 1) {
@@ -196,7 +196,7 @@ std::vector<Estimated> GaussianImpl<M>::condition(unsigned mask, Rows inputs,
                          "no input and output factors to condition on");
   }
 }
-template <Manifold M>
+template <StaticManifold M>
 GmrPtr GmmImpl<M>::gmr(unsigned mask, const GmrOptions& options) const {
   if constexpr (factor_count<M>() > 1) {
     return Splits<M>::gmr(g_, mask, options);

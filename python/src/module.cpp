@@ -2,8 +2,8 @@
 // docs/python.md is the guide; each binding file documents its classes.
 #include <pybind11/pybind11.h>
 
-#include "engine/gaussian/gaussian.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/manifold/static_manifold.hpp"
 #include "python/src/errors.hpp"
 #include "python/src/py_objects.hpp"
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/gaussian/gauss_newton.hpp"
-#include "engine/mixture/em.hpp"
-#include "engine/mixture/tpgmm.hpp"
+#include "engine/typed/gaussian.hpp"
+#include "engine/typed/em.hpp"
+#include "engine/typed/tpgmm.hpp"
 #include "python/src/arrays.hpp"
 #include "python/src/erased.hpp"
 

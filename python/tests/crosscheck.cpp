@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "app/figures/numbers_json.hpp"
-#include "engine/gaussian/batch.hpp"
+#include "engine/typed/batch.hpp"
 #include "engine/io/json.hpp"
-#include "engine/manifold/batch.hpp"
+#include "engine/typed/batch.hpp"
 #include "engine/riemlab.hpp"
 
 namespace {
@@ -45,14 +45,14 @@ json::Value report(const ConvergenceReport& r) {
   return out;
 }
 
-template <Manifold M>
+template <StaticManifold M>
 json::Value estimate(const Estimate<M>& e) {
   json::Value out = to_json(e.gaussian);
   out.set("report", report(e.report));
   return out;
 }
 
-template <Manifold M>
+template <StaticManifold M>
 json::Value gmm(const Gmm<M>& g) {
   json::Value out;
   out.set("priors", numbers(g.priors()));

@@ -35,7 +35,7 @@ inline double spd_log_determinant(const Eigen::MatrixXd& s) {
 }
 
 // The log-density is the closed form.
-template <Manifold M>
+template <StaticManifold M>
 void check_log_density() {
   constexpr int d = M::kDim;
   std::mt19937_64 rng(20170110);
@@ -51,7 +51,7 @@ void check_log_density() {
 }
 
 // The weighted MLE is the weighted sample mean and covariance.
-template <Manifold M>
+template <StaticManifold M>
 void check_mle() {
   std::mt19937_64 rng(20170111);
   std::uniform_real_distribution<double> weight(0.1, 1.0);
@@ -81,7 +81,7 @@ void check_mle() {
 }
 
 // The product is the information-form closed form: the precisions add.
-template <Manifold M>
+template <StaticManifold M>
 void check_product() {
   std::mt19937_64 rng(20170112);
   for (int k = 0; k < 50; ++k) {

@@ -43,7 +43,7 @@ using Nested = Product<Product<R1, S2>, S3>;
 
 // Exp_g(Log_g(x)) is x (for S^3 up to sign: it is -x when dot(g, x) < 0, the same rotation;
 // M::distance is sign-blind there and exact elsewhere).
-template <Manifold M>
+template <StaticManifold M>
 void check_exp_of_log(const typename M::Point& g, const typename M::Point& x, double tolerance) {
   const typename M::Point back = M::exp(g, M::log(g, x));
   INFO("g = " << format(g) << ", x = " << format(x) << ", Exp_g(Log_g(x)) = " << format(back));
@@ -51,7 +51,7 @@ void check_exp_of_log(const typename M::Point& g, const typename M::Point& x, do
 }
 
 // Log_g(Exp_g(v)) is v, for v inside the injectivity radius.
-template <Manifold M>
+template <StaticManifold M>
 void check_log_of_exp(const typename M::Point& g, const typename M::Tangent& v, double tolerance) {
   INFO("g = " << format(g) << ", v = " << format(v));
   CHECK_THAT(dense(M::log(g, M::exp(g, v))), IsNear(v, tolerance));
@@ -84,7 +84,7 @@ inline double determinant(Eigen::MatrixXd a) {
 // Parallel transport g -> h: a rotation (orthogonal, det +1), inverted by the transport h -> g,
 // and it carries the direction to h into minus the direction back to g: R Log_g(h) = -Log_h(g).
 // The last two depend on the geodesic's direction, hence `direction_tolerance` (see the header).
-template <Manifold M>
+template <StaticManifold M>
 void check_transport(const typename M::Point& g, const typename M::Point& h, double tolerance,
                      double direction_tolerance) {
   using Mat = typename M::Matrix;
@@ -96,7 +96,7 @@ void check_transport(const typename M::Point& g, const typename M::Point& h, dou
   CHECK_THAT(dense(r * M::log(g, h)), IsNear(-M::log(h, g), direction_tolerance));
 }
 
-template <Manifold M>
+template <StaticManifold M>
 void check_distance(const typename M::Point& g, const typename M::Point& h, double tolerance) {
   INFO("g = " << format(g) << ", h = " << format(h));
   const double d = M::distance(g, h);
@@ -106,7 +106,7 @@ void check_distance(const typename M::Point& g, const typename M::Point& h, doub
 }
 
 // A_g^h moves g to h, and moves points rigidly (an isometry).
-template <Manifold M>
+template <StaticManifold M>
 void check_action(const typename M::Point& g, const typename M::Point& h,
                   const typename M::Point& p, const typename M::Point& q, double tolerance) {
   INFO("g = " << format(g) << ", h = " << format(h) << ", p = " << format(p) << ", q = " << format(q));
@@ -118,7 +118,7 @@ void check_action(const typename M::Point& g, const typename M::Point& h,
 // ---- The cases, for one manifold ------------------------------------------------------------
 
 // Random cases (fixed seed).
-template <Manifold M>
+template <StaticManifold M>
 void check_random_cases() {
   std::mt19937_64 rng(20170101);
   for (int k = 0; k < kCases; ++k) {
@@ -137,7 +137,7 @@ void check_random_cases() {
 }
 
 // Zero and tiny (1e-8) tangent vectors.
-template <Manifold M>
+template <StaticManifold M>
 void check_zero_and_tiny_cases() {
   using Mat = typename M::Matrix;
   std::mt19937_64 rng(20170102);
@@ -166,7 +166,7 @@ void check_zero_and_tiny_cases() {
 }
 
 // Log_g(Exp_g(v)) = v right next to each factor's injectivity radius.
-template <Manifold M>
+template <StaticManifold M>
 void check_near_injectivity_radius() {
   // Each sphere factor gets |v| = radius - 1e-6 (S^2: pi - 1e-6, next to the antipode; S^3:
   // pi/2 - 1e-6), each Euclidean factor |v| = 3.

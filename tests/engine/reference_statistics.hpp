@@ -35,13 +35,13 @@ constexpr double kOracleTolerance = 1e-3;
 constexpr double kTightGaussNewtonTolerance = 1e-12;  // statistics.json: tight_tolerance_norm_delta
 
 // A mean on M compared with the reference: up to sign when M is S^3.
-template <Manifold M>
+template <StaticManifold M>
 test::NearMatcher IsNearMean(const typename M::Point& expected, double tolerance) {
   if constexpr (std::is_same_v<M, S3>) return IsNearUpToSign(expected, tolerance);
   return IsNear(expected, tolerance);
 }
 
-template <Manifold M>
+template <StaticManifold M>
 std::vector<typename M::Point> points_of(const json::Value& rows) {
   const Eigen::MatrixXd m = test::to_matrix(rows);
   REQUIRE(m.cols() == M::kAmbientDim);
@@ -50,7 +50,7 @@ std::vector<typename M::Point> points_of(const json::Value& rows) {
   return out;
 }
 
-template <Manifold M>
+template <StaticManifold M>
 std::vector<Gaussian<M>> gaussians_of(const json::Value& c) {
   const std::vector<typename M::Point> mus = points_of<M>(c["mus"]);
   REQUIRE(mus.size() == c["sigmas"].size());

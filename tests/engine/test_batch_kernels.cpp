@@ -19,7 +19,7 @@
 #include <span>
 #include <vector>
 
-#include "engine/gaussian/batch.hpp"
+#include "engine/typed/batch.hpp"
 #include "engine/riemlab.hpp"
 #include "tests/engine/near.hpp"
 #include "tests/support/random.hpp"

@@ -25,7 +25,7 @@ const json::Value& cases_of(const char* manifold, const char* map) {
 }
 
 // The maps shared by both spheres, on manifold M with point key `point` ("x" on S^2, "q" on S^3).
-template <Manifold M>
+template <StaticManifold M>
 void check_sphere_maps(const char* manifold, const char* point) {
   constexpr int N = M::kAmbientDim;
   constexpr int D = M::kDim;

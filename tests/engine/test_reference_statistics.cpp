@@ -17,7 +17,7 @@ using namespace test::stats;
 
 // ---- Log-density (eq. 6) ------------------------------------------------------------------
 
-template <Manifold M>
+template <StaticManifold M>
 void check_logpdf(const char* key) {
   const json::Value& entry = test::statistics()["gaussian_logpdf"][key];
   REQUIRE(entry["manifold"].string() == M::name());
@@ -60,7 +60,7 @@ Regularization regularization_of(const std::string& key, const json::Value& entr
   return Regularization::shrinkage(std::stod(key.substr(at + marker.size())));
 }
 
-template <Manifold M>
+template <StaticManifold M>
 void check_mle(const char* key) {
   const json::Value& entry = test::statistics()["mle"][key];
   REQUIRE(entry["manifold"].string() == M::name());
@@ -122,7 +122,7 @@ TEST_CASE("The reference's SHRINKAGE is (1 - lambda) Sigma + lambda diag(Sigma)"
 
 // ---- Product of Gaussians (eqs. 12-15) ----------------------------------------------------
 
-template <Manifold M>
+template <StaticManifold M>
 void check_product(const char* key) {
   const json::Value& entry = test::statistics()["product"][key];
   REQUIRE(entry["manifold"].string() == M::name());

@@ -10,7 +10,7 @@
 
 #include "app/figures/convergence.hpp"
 #include "app/figures/sphere_drawing.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "render/label_layout.hpp"
 #include "tests/figures/figure_fixture.hpp"

@@ -6,7 +6,7 @@
 #include "app/gui/contours.hpp"
 #include "app/gui/covariance_2d.hpp"
 #include "app/gui/teaching.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
 using namespace riemlab;

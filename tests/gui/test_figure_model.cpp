@@ -8,7 +8,7 @@
 #include "app/figures/figures.hpp"
 #include "app/gui/display_settings.hpp"
 #include "app/gui/figure_model.hpp"
-#include "engine/gaussian/product.hpp"
+#include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "tests/gui/conditioned_curve.hpp"
 #include "tests/support/reference.hpp"

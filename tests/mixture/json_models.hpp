@@ -9,7 +9,7 @@
 
 namespace riemlab::test {
 
-template <Manifold M>
+template <StaticManifold M>
 std::vector<typename M::Point> points_of(const json::Value& rows) {
   const Eigen::MatrixXd m = to_matrix(rows);
   REQUIRE(m.cols() == M::kAmbientDim);
@@ -18,7 +18,7 @@ std::vector<typename M::Point> points_of(const json::Value& rows) {
   return out;
 }
 
-template <Manifold M>
+template <StaticManifold M>
 Gmm<M> gmm_of(const json::Value& g) {
   const std::vector<typename M::Point> mus = points_of<M>(g["mus"]);
   REQUIRE(mus.size() == g["sigmas"].size());
@@ -29,7 +29,7 @@ Gmm<M> gmm_of(const json::Value& g) {
 }
 
 // Largest entrywise difference of two GMMs' priors, means and covariances.
-template <Manifold M>
+template <StaticManifold M>
 double gmm_difference(const Gmm<M>& a, const Gmm<M>& b) {
   REQUIRE(a.size() == b.size());
   double d = 0.0;

@@ -43,7 +43,7 @@ GmrOptions tight_gmr() { return {ConditionOptions{tight(), true}, tight(), 1e-5}
 
 const json::Value& entry(const char* name) { return test::statistics()[name]; }
 
-template <Manifold M>
+template <StaticManifold M>
 test::NearMatcher IsNearMean(const typename M::Point& expected, double tolerance) {
   if constexpr (std::is_same_v<M, S3>) return IsNearUpToSign(expected, tolerance);
   return IsNear(expected, tolerance);

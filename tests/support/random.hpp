@@ -12,9 +12,9 @@
 #include <random>
 #include <type_traits>
 
-#include "engine/gaussian/gaussian.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/euclidean.hpp"
-#include "engine/manifold/manifold.hpp"
+#include "engine/manifold/static_manifold.hpp"
 #include "engine/manifold/product.hpp"
 #include "engine/manifold/sphere2.hpp"
 #include "engine/manifold/sphere3.hpp"
@@ -37,7 +37,7 @@ struct IsProduct<Product<Ms...>> : std::true_type {};
 //   R^d: infinite.  S^2: pi (the antipode is the cut locus).
 //   S^3: pi/2, because the acos* logarithm identifies q with -q (|v| is half the rotation angle).
 //   Product: the smallest of its factors'.
-template <Manifold M>
+template <StaticManifold M>
 constexpr double injectivity_radius() {
   if constexpr (IsEuclidean<M>::value) {
     return std::numeric_limits<double>::infinity();
@@ -79,7 +79,7 @@ Eigen::Matrix<double, N, 1> random_unit_vector(Rng& rng) {
 
 // A random point: the projection onto M of a standard normal vector in the ambient coordinates.
 // That is uniform on S^2 and S^3 (rotation-invariant), N(0, I) on R^d, factor by factor on products.
-template <Manifold M, class Rng>
+template <StaticManifold M, class Rng>
 typename M::Point random_point(Rng& rng) {
   for (;;) {
     const typename M::Point z = random_normal_vector<M::kAmbientDim>(rng);
@@ -98,13 +98,13 @@ typename M::Point random_point(Rng& rng) {
 }
 
 // A tangent vector of exactly the given norm, in a uniformly random direction.
-template <Manifold M, class Rng>
+template <StaticManifold M, class Rng>
 typename M::Tangent random_tangent_of_norm(Rng& rng, double norm) {
   return norm * random_unit_vector<M::kDim>(rng);
 }
 
 // A tangent vector in a uniformly random direction, its norm uniform in [0, max_norm].
-template <Manifold M, class Rng>
+template <StaticManifold M, class Rng>
 typename M::Tangent random_tangent(Rng& rng, double max_norm) {
   std::uniform_real_distribution<double> uniform(0.0, max_norm);
   return random_tangent_of_norm<M>(rng, uniform(rng));
@@ -114,7 +114,7 @@ typename M::Tangent random_tangent(Rng& rng, double max_norm) {
 // injectivity radius (Euclidean parts: norm up to `euclidean_norm`), so that Log_g(Exp_g(v)) = v.
 // Unlike random_tangent<M>(rng, fraction * injectivity_radius<M>()), this also reaches the long
 // tangent vectors of S^2 factors in products that contain S^3.
-template <Manifold M, class Rng>
+template <StaticManifold M, class Rng>
 typename M::Tangent random_tangent_inside(Rng& rng, double fraction, double euclidean_norm = 3.0) {
   if constexpr (IsProduct<M>::value) {
     typename M::Tangent v;
@@ -153,7 +153,7 @@ Eigen::Matrix<double, N, N> random_spd(std::mt19937_64& rng, double min_eig, dou
 }
 
 // A Gaussian with a random mean and a random covariance with eigenvalues in [min_eig, max_eig].
-template <Manifold M, class Rng>
+template <StaticManifold M, class Rng>
 Gaussian<M> random_gaussian(Rng& rng, double min_eig, double max_eig) {
   const typename M::Point mean = random_point<M>(rng);
   return Gaussian<M>(mean, random_spd<M::kDim>(rng, min_eig, max_eig));
