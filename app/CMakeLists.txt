@@ -11,6 +11,7 @@ add_library(riemlab_commands STATIC
   cmd_gui.cpp
   cmd_crossval.cpp
   cmd_bimanual_data.cpp
+  cmd_manifold.cpp
 )
 target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_gui PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_commands engine)

@@ -15,6 +15,7 @@ int run_figures(Args args);   // cmd_figures.cpp: regenerate the paper's figures
 int run_gui(Args args);       // cmd_gui.cpp: the interactive explorer
 int run_crossval(Args args);  // cmd_crossval.cpp: bimanual cross-validation (Fig. 7)
 int run_bimanual_data(Args args);  // cmd_bimanual_data.cpp: (re)write the bimanual pouring CSV
+int run_manifold(Args args);  // cmd_manifold.cpp: describe a manifold given by name
 
 // Each subcommand's command line read as run_X reads it, without running anything: throws
 // cli::UsageError (app/cli/arguments.hpp) where run_X would, before any work, and returns
@@ -25,5 +26,6 @@ void check_figures_arguments(Args args);
 void check_gui_arguments(Args args);
 void check_crossval_arguments(Args args);
 void check_bimanual_data_arguments(Args args);
+void check_manifold_arguments(Args args);
 
 }  // namespace riemlab::app

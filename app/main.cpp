@@ -28,6 +28,8 @@ constexpr Command kCommands[] = {
      riemlab::app::run_crossval},
     {"bimanual-data", "write synthetic bimanual pouring demonstrations as CSV (--help)",
      riemlab::app::run_bimanual_data},
+    {"manifold", "describe a manifold given by name, e.g. riemlab manifold R1xR3xS3",
+     riemlab::app::run_manifold},
     {"demo", "print a product of Gaussians and a conditioning on S^2 with their reports",
      riemlab::app::run_demo},
 };

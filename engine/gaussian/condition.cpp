@@ -113,10 +113,10 @@ void Conditioner<Manifold>::condition(ConstVectorRef x_in, const Eigen::VectorXd
   input.check_point_size(x_in.size(), "condition: input x_I");
   input.check_point(x_in, "condition: input x_I");
 
-  const auto& in_point = split_.input_point();
-  const auto& out_point = split_.output_point();
-  const auto& in_tangent = split_.input_tangent();
-  const auto& out_tangent = split_.output_tangent();
+  const std::span<const int> in_point = split_.input_point();
+  const std::span<const int> out_point = split_.output_point();
+  const std::span<const int> in_tangent = split_.input_tangent();
+  const std::span<const int> out_tangent = split_.output_tangent();
   work.x = joint_.mean();
   work.point_in.resize(input.ambient_dim());
   input.project(x_in, work.point_in);
@@ -159,10 +159,12 @@ void Conditioner<Manifold>::condition(ConstVectorRef x_in, const Eigen::VectorXd
 
 Estimate<Manifold> Conditioner<Manifold>::operator()(
     ConstVectorRef x_in, const std::optional<Eigen::VectorXd>& initial) const {
-  Workspace work;
-  Conditional out;
+  // The buffers of this thread's previous conditioning, reused (no allocation when the sizes
+  // are the same).
+  thread_local Workspace work;
+  thread_local Conditional out;
   condition(x_in, initial ? &*initial : nullptr, work, out);
-  return {Gaussian<Manifold>(split_.output(), out.mean, out.covariance), std::move(out.report)};
+  return {Gaussian<Manifold>(split_.output(), out.mean, out.covariance), out.report};
 }
 
 Estimate<Manifold> condition(const Gaussian<Manifold>& joint, std::span<const int> input_factors,

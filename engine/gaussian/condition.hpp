@@ -32,11 +32,13 @@ class FactorSplit {
   const Manifold& output() const { return output_; }
   const std::vector<int>& input_factors() const { return input_factors_; }
   const std::vector<int>& output_factors() const { return output_factors_; }
-  // Coordinates of the joint's points / tangents that belong to the input and to the output.
-  const std::vector<int>& input_point() const { return input_point_; }
-  const std::vector<int>& output_point() const { return output_point_; }
-  const std::vector<int>& input_tangent() const { return input_tangent_; }
-  const std::vector<int>& output_tangent() const { return output_tangent_; }
+  // Coordinates of the joint's points / tangents that belong to the input and to the output, as
+  // views (Eigen's indexed views copy their index objects: a std::vector would be copied, and
+  // allocated, at every use).
+  std::span<const int> input_point() const { return input_point_; }
+  std::span<const int> output_point() const { return output_point_; }
+  std::span<const int> input_tangent() const { return input_tangent_; }
+  std::span<const int> output_tangent() const { return output_tangent_; }
 
  private:
   Manifold joint_, input_, output_;

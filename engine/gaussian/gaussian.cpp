@@ -2,6 +2,7 @@
 // every estimate shares (eqs. 8-11).
 #include "engine/gaussian/gaussian.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -13,17 +14,41 @@
 namespace riemlab {
 namespace {
 
-Eigen::VectorXd validated_mean(const Manifold& m, ConstVectorRef mean, const std::string& context) {
-  const std::string what = context + ": mean";
-  m.check_point_size(mean.size(), what);
-  m.check_point(mean, what);
+std::string context_of(const Manifold& m) {
+  std::string c = "Gaussian on ";  // (appended: GCC 12 warns -Wrestrict falsely on "..." + name)
+  c += m.name();
+  return c;
+}
+
+// The mean checked and projected; the message with the manifold's name is built only for a bad
+// one (building it for every Gaussian cost an allocation).
+Eigen::VectorXd validated_mean(const Manifold& m, ConstVectorRef mean) {
+  if (mean.size() != m.ambient_dim()) m.check_point_size(mean.size(), context_of(m) + ": mean");
+  try {
+    m.check_point(mean, "mean");
+  } catch (const DomainError&) {
+    m.check_point(mean, context_of(m) + ": mean");
+    throw;
+  }
   return m.project(mean);
 }
 
+// checked_covariance (covariance.hpp) with one Cholesky factorisation, kept: the symmetric part of
+// the covariance, whose factor `cholesky` then holds.
 Eigen::MatrixXd validated_covariance(const Manifold& m, ConstMatrixRef covariance,
-                                     const std::string& context) {
-  m.check_matrix_size(covariance.rows(), covariance.cols(), context + ": covariance");
-  return checked_covariance(Eigen::MatrixXd(covariance), context);
+                                     Cholesky<Eigen::Dynamic>& cholesky) {
+  if (covariance.rows() != m.dim() || covariance.cols() != m.dim())
+    m.check_matrix_size(covariance.rows(), covariance.cols(), context_of(m) + ": covariance");
+  if (!covariance.allFinite())
+    throw_covariance_error(CovarianceDefect::kNonFinite, covariance, context_of(m));
+  const double scale = std::max(1.0, covariance.cwiseAbs().maxCoeff());
+  if ((covariance - covariance.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale)
+    throw_covariance_error(CovarianceDefect::kAsymmetric, covariance, context_of(m));
+  Eigen::MatrixXd sym = 0.5 * (covariance + covariance.transpose());
+  cholesky.compute(sym);
+  if (!cholesky.positive_definite())
+    throw_covariance_error(CovarianceDefect::kNotPositiveDefinite, covariance, context_of(m));
+  return sym;
 }
 
 }  // namespace
@@ -31,12 +56,12 @@ Eigen::MatrixXd validated_covariance(const Manifold& m, ConstMatrixRef covarianc
 Gaussian<Manifold>::Gaussian(const Manifold& manifold, ConstVectorRef mean,
                              ConstMatrixRef covariance)
     : manifold_(manifold),
-      mean_(validated_mean(manifold, mean, "Gaussian on " + manifold.name())),
-      at_mean_(manifold, mean_),
-      covariance_(validated_covariance(manifold, covariance, "Gaussian on " + manifold.name())) {
-  const Cholesky<Eigen::Dynamic> cholesky(covariance_);
+      mean_(validated_mean(manifold, mean)),
+      at_mean_(manifold, mean_) {
+  Cholesky<Eigen::Dynamic> cholesky;
+  covariance_ = validated_covariance(manifold, covariance, cholesky);
   lower_ = cholesky.lower();
-  precision_ = cholesky.inverse();
+  cholesky.inverse_into(precision_);
   log_normalizer_ =
       -0.5 * (dim() * std::log(2.0 * std::numbers::pi) + cholesky.log_determinant());
 }

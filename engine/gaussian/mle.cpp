@@ -48,6 +48,26 @@ Eigen::MatrixXd validated_points(const Manifold& m, ConstMatrixRef points,
 
 namespace {
 
+// delta = sum_i w_i v_i over the columns v_i, in index order (plain loops: Eigen's expressions on
+// a dynamic column per point cost more than the sum).
+void weighted_sum(const Eigen::MatrixXd& v, std::span<const double> w, Eigen::VectorXd& delta) {
+  const Eigen::Index d = v.rows();
+  delta.setZero();
+  double* out = delta.data();
+  const double* col = v.data();
+  for (std::size_t i = 0; i < w.size(); ++i, col += d)
+    for (Eigen::Index r = 0; r < d; ++r) out[r] += w[i] * col[r];
+}
+
+// sigma += sum_i (w_i v_i) v_i^T over the columns v_i, in index order.
+void weighted_scatter(const Eigen::MatrixXd& v, std::span<const double> w, Eigen::MatrixXd& sigma) {
+  const Eigen::Index d = v.rows();
+  const double* col = v.data();
+  for (std::size_t i = 0; i < w.size(); ++i, col += d)
+    for (Eigen::Index c = 0; c < d; ++c)
+      for (Eigen::Index r = 0; r < d; ++r) sigma(r, c) += (w[i] * col[r]) * col[c];
+}
+
 // Gauss-Newton and the covariance on points that all have positive weight.
 Estimate<Manifold> positive_weighted_mle(const Manifold& m, ConstMatrixRef x,
                                          std::span<const double> w, ConstVectorRef start,
@@ -63,8 +83,7 @@ Estimate<Manifold> positive_weighted_mle(const Manifold& m, ConstMatrixRef x,
   for (;;) {
     const MapsAt<Manifold> at(m, mu);
     at.log_columns(x, logs, false, operation);
-    delta.setZero();
-    for (Eigen::Index i = 0; i < n; ++i) delta += w[i] * logs.col(i);
+    weighted_sum(logs, w, delta);
     // The step is recorded first: a non-finite one raises record_step's ConvergenceError (Exp
     // would raise a DomainError for it).
     const bool done = record_step(report, delta.norm(), gauss_newton, operation);
@@ -75,7 +94,7 @@ Estimate<Manifold> positive_weighted_mle(const Manifold& m, ConstMatrixRef x,
 
   MapsAt<Manifold>(m, mu).log_columns(x, logs, false, operation);
   Eigen::MatrixXd sigma = Eigen::MatrixXd::Zero(m.dim(), m.dim());
-  for (Eigen::Index i = 0; i < n; ++i) sigma += w[i] * logs.col(i) * logs.col(i).transpose();
+  weighted_scatter(logs, w, sigma);
   return {Gaussian<Manifold>(m, mu, regularization.apply(sigma)), std::move(report)};
 }
 

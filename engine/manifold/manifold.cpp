@@ -254,13 +254,15 @@ Eigen::VectorXd Manifold::project(ConstVectorRef x) const {
 // ---- MapsAt<Manifold> --------------------------------------------------------------------------
 
 MapsAt<Manifold>::MapsAt(const Manifold& manifold, ConstVectorRef g, std::string_view context)
-    : manifold_(manifold), g_(g) {
-  manifold_.check_point_size(g.size(), context.empty() ? "Log_g: base point g" : context);
-  state_offset_.push_back(0);
-  for (int i = 0; i < manifold_.factor_count(); ++i)
-    state_offset_.push_back(state_offset_.back() + manifold_.factor(i).prepared_size());
-  state_.resize(state_offset_.back());
-  for (int i = 0; i < manifold_.factor_count(); ++i)
+    : manifold_(manifold), g_(g), state_offset_(manifold.factor_count() + 1) {
+  if (g.size() != manifold_.ambient_dim())
+    manifold_.check_point_size(g.size(), context.empty() ? "Log_g: base point g" : context);
+  const int n = manifold_.factor_count();
+  state_offset_[0] = 0;
+  for (int i = 0; i < n; ++i)
+    state_offset_[i + 1] = state_offset_[i] + manifold_.factor(i).prepared_size();
+  state_ = SmallBuffer<double, 48>(state_offset_[n]);
+  for (int i = 0; i < n; ++i)
     in_factor(manifold_, i, [&] {
       manifold_.factor(i).prepare(g_.data() + manifold_.point_offset(i),
                                   state_.data() + state_offset_[i], context);

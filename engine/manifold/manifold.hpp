@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/linalg/small_buffer.hpp"
 #include "engine/manifold/factor.hpp"
 #include "engine/manifold/maps_at.hpp"
 
@@ -134,8 +135,8 @@ class MapsAt<Manifold> {
  private:
   Manifold manifold_;
   Eigen::VectorXd g_;
-  std::vector<double> state_;       // each factor's prepared state, one after the other
-  std::vector<int> state_offset_;   // factor_count() + 1 entries
+  SmallBuffer<double, 48> state_;     // each factor's prepared state, one after the other
+  SmallBuffer<int, 9> state_offset_;  // factor_count() + 1 entries
 };
 
 }  // namespace riemlab

@@ -105,11 +105,11 @@ void Gmr<Manifold>::predict(ConstVectorRef x_in, Prediction& out, Workspace& wor
 }
 
 GmrResult<Manifold> Gmr<Manifold>::operator()(ConstVectorRef x_in) const {
-  Prediction out;
-  Workspace work;
+  thread_local Prediction out;  // this thread's buffers of the previous query, reused
+  thread_local Workspace work;
   predict(x_in, out, work);
-  return {Gaussian<Manifold>(output(), out.mean, out.covariance), std::move(out.responsibilities),
-          std::move(out.report)};
+  return {Gaussian<Manifold>(output(), out.mean, out.covariance), out.responsibilities,
+          out.report};
 }
 
 std::vector<GmrResult<Manifold>> Gmr<Manifold>::batch(ConstMatrixRef inputs) const {

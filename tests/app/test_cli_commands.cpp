@@ -57,10 +57,27 @@ TEST_CASE("each subcommand: a bad number, a bad size, a missing value, an unknow
   check_usage_error("gui --size 1280", "--size: expected WxH with sides in [64, 8192]");
   check_usage_error("gui --frames -5", "--frames: expected an integer in [1, 10000000], got '-5'");
   check_usage_error("gui --scene", "--scene needs a value");
+
+  check_usage_error("manifold", "needs a manifold NAME");
+  check_usage_error("manifold R1xQ3", "unknown factor 'Q3'");
+  check_usage_error("manifold R0", "R^n needs 1 <= n <= 1024");
+  check_usage_error("manifold R1 S2", "unknown argument 'S2'");
+}
+
+TEST_CASE("riemlab manifold describes a user's product: factors, offsets, origin", "[cli]") {
+  const ProcessRun r = run_riemlab("manifold R1xR3xS3");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("R1 x R3 x S3: dimension 7, a point has 8 coordinates") == 0);
+  CHECK(r.out.find("factor 2  S3    point [4, 8)  tangent [4, 7)") != std::string::npos);
+  CHECK(r.out.find("origin e = (0, 0, 0, 0, 1, 0, 0, 0)") != std::string::npos);
+  const ProcessRun j = run_riemlab("manifold 'r1 * s2' --json");
+  CHECK(j.exit_code == 0);
+  CHECK(j.out.find("\"manifold\": \"R1xS2\"") != std::string::npos);
+  CHECK(j.out.find("\"ambient_dim\": 4") != std::string::npos);
 }
 
 TEST_CASE("help is not a mistake, an unknown subcommand is", "[cli]") {
-  for (const char* command : {"crossval", "bimanual-data", "render", "figures", "gui"}) {
+  for (const char* command : {"crossval", "bimanual-data", "render", "figures", "gui", "manifold"}) {
     INFO(command);
     const ProcessRun r = run_riemlab(std::string(command) + " --help");
     CHECK(r.exit_code == 0);

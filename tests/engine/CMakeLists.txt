@@ -18,3 +18,7 @@ riemlab_add_test(test_errors test_errors.cpp)
 riemlab_add_test(test_linalg test_symmetric_eigen.cpp test_cholesky.cpp)
 # The vectorised S^2 batch kernels and the fast trigonometry against the per-point functions.
 riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)
+# The run-time manifold and the engine on it alone: names, limits, properties, user products and
+# every reference case through Manifold::parse.
+riemlab_add_test(test_runtime test_runtime_manifold.cpp test_runtime_algorithms.cpp
+                 test_runtime_reference.cpp LABELS runtime)
