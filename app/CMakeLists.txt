@@ -12,6 +12,9 @@ add_library(riemlab_commands STATIC
   cmd_crossval.cpp
   cmd_bimanual_data.cpp
   cmd_manifold.cpp
+  cmd_fit.cpp
+  cmd_reproduce.cpp
+  cmd_demo_data.cpp
 )
 target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_gui PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_commands engine)

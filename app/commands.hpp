@@ -16,6 +16,9 @@ int run_gui(Args args);       // cmd_gui.cpp: the interactive explorer
 int run_crossval(Args args);  // cmd_crossval.cpp: bimanual cross-validation (Fig. 7)
 int run_bimanual_data(Args args);  // cmd_bimanual_data.cpp: (re)write the bimanual pouring CSV
 int run_manifold(Args args);  // cmd_manifold.cpp: describe a manifold given by name
+int run_fit(Args args);       // cmd_fit.cpp: fit a GMM / TP-GMM to demonstrations
+int run_reproduce(Args args); // cmd_reproduce.cpp: GMR of a fitted model
+int run_demo_data(Args args); // cmd_demo_data.cpp: write the synthetic reach demonstrations
 
 // Each subcommand's command line read as run_X reads it, without running anything: throws
 // cli::UsageError (app/cli/arguments.hpp) where run_X would, before any work, and returns
@@ -27,5 +30,8 @@ void check_gui_arguments(Args args);
 void check_crossval_arguments(Args args);
 void check_bimanual_data_arguments(Args args);
 void check_manifold_arguments(Args args);
+void check_fit_arguments(Args args);
+void check_reproduce_arguments(Args args);
+void check_demo_data_arguments(Args args);
 
 }  // namespace riemlab::app

@@ -69,3 +69,4 @@ set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
 set_source_files_properties(linalg/symmetric_eigen.cpp linalg/inverse.cpp PROPERTIES
   SKIP_PRECOMPILE_HEADERS ON)
 add_subdirectory(bimanual)
+add_subdirectory(learn)

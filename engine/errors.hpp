@@ -39,6 +39,27 @@ struct ConvergenceError : Error {
   using Error::Error;
 };
 
+// Rethrows the exception being handled (an Error) as the same type with `prefix` before its
+// message: context added on the way up ("fit with K = 4: ...") without losing what kind of error
+// it is. Call it only inside a catch block.
+[[noreturn]] inline void rethrow_with_prefix(const std::string& prefix) {
+  try {
+    throw;
+  } catch (const DomainError& e) {
+    throw DomainError(prefix + e.what());
+  } catch (const CovarianceError& e) {
+    throw CovarianceError(prefix + e.what());
+  } catch (const DimensionError& e) {
+    throw DimensionError(prefix + e.what());
+  } catch (const ConvergenceError& e) {
+    throw ConvergenceError(prefix + e.what());
+  } catch (const DataError& e) {
+    throw DataError(prefix + e.what());
+  } catch (const Error& e) {
+    throw Error(prefix + e.what());
+  }
+}
+
 // Formats a number for messages with enough digits to tell it from its neighbours.
 inline std::string format(double x) {
   std::ostringstream out;

@@ -13,6 +13,7 @@
 #include <charconv>
 #include <concepts>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -69,6 +70,22 @@ T parse_integer(std::string_view option, std::string_view text, T min, T max) {
   if (text.empty() || error != std::errc() || stop != end || value < min || value > max) {
     throw UsageError(std::string(option) + ": expected an integer in [" + std::to_string(min) +
                      ", " + std::to_string(max) + "], got '" + std::string(text) + "'");
+  }
+  return value;
+}
+
+// The whole of `text` as a finite number in [min, max] (decimal or scientific; no "nan", "inf",
+// spaces or trailing characters).
+inline double parse_number(std::string_view option, std::string_view text, double min,
+                           double max) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end || !(value >= min && value <= max)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g]", min, max);
+    throw UsageError(std::string(option) + ": expected a number in " + range + ", got '" +
+                     std::string(text) + "'");
   }
   return value;
 }

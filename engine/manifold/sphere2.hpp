@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross()
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -140,7 +141,14 @@ struct Sphere2 {
     return trig::upper_angle(g.cross(h).norm(), g.dot(h));
   }
 
-  static Point project(const Point& x) { return x.normalized(); }
+  // The nearest point: x / |x|; a point already of unit norm to rounding (within 4 ulp of 1) is
+  // returned as it is, so that projecting is idempotent, bit for bit (a model saved and loaded
+  // keeps its means).
+  static Point project(const Point& x) {
+    const double n = x.norm();
+    if (n == 0.0 || std::abs(n - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon()) return x;
+    return x / n;
+  }
 
   static void check_point(const Point& x, std::string_view context) {
     const double n = x.norm();

@@ -109,6 +109,7 @@ EmFit<Manifold> fit_em(ConstMatrixRef data, const Gmm<Manifold>& initial,
   std::optional<Gmm<Manifold>> before;  // theta_{s-1}, to return if step s is rejected
   for (int s = 0;; ++s) {
     const double l = expectation(fit.gmm, x, logs, gamma);
+    if (options.on_step) options.on_step(s, l);
     if (before) {
       const double l_prev = report.average_log_likelihood.back();
       if (l < l_prev) {  // reject the step: return theta_{s-1}

@@ -24,6 +24,7 @@
 // components or another initialisation); it never divides by ~0 into a NaN.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct EmOptions {
   Regularization regularization = Regularization::shrinkage(1e-3);
   GaussNewtonOptions mle{};           // the Gauss-Newton of every M step's weighted MLE
   double min_component_weight = 1e-6;  // in points: below it a component has lost its data
+  // Called after every E step with the step s (0: the initial model) and L_s: progress for a
+  // user watching a long fit (riemlab fit prints it). Empty: nothing is called.
+  std::function<void(int step, double average_log_likelihood)> on_step;
 };
 
 enum class EmStop { Converged, StepCap, LikelihoodDecreased };

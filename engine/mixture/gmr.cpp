@@ -63,7 +63,12 @@ void Gmr<Manifold>::predict(ConstVectorRef x_in, Prediction& out, Workspace& wor
     if (h[i] > h[top]) top = i;
     Conditional& c = work.conditionals[i];
     if (h[i] >= options_.marginal_below && h[i] > 0.0) {
-      conditioners_[i].condition(x_in, nullptr, work.condition, c);
+      try {
+        conditioners_[i].condition(x_in, nullptr, work.condition, c);
+      } catch (const ConvergenceError&) {
+        rethrow_with_prefix("GMR: component " + std::to_string(i) + " (responsibility " +
+                            format(h[i]) + "): ");
+      }
       o.project(c.mean, c.mean);
       work.contributes[i] = 1;
     } else if (h[i] > 0.0) {

@@ -29,10 +29,13 @@ struct GmrOptions {
   ConditionOptions condition{};  // each component's conditioning (16-18)
   GaussNewtonOptions mean{};     // the iterated weighted mean (22-23)
   // A component with 0 < h_i < marginal_below contributes its output marginal N(mu_i,O,
-  // Sigma_i,OO) in place of its conditional, saving the conditioning. 0 (the default) conditions
-  // every contributing component: exact. The reference library does this with 1e-5 (its "tight"
-  // GMR numbers in statistics.json are reproduced to 1e-10 only with it).
-  double marginal_below = 0.0;
+  // Sigma_i,OO) in place of its conditional, saving the conditioning. The default, 1e-12, keeps
+  // the answer exact to the loop's tolerance (such a component moves the mean by less than 1e-12
+  // of a distance) and spares the conditioning of components far from the input, whose
+  // regression can reach beyond the output's injectivity radius (pi/2 on S^3) and not converge.
+  // 0 conditions every component with h_i > 0. The reference library uses 1e-5 (its "tight" GMR
+  // numbers in statistics.json are reproduced to 1e-10 only with it).
+  double marginal_below = 1e-12;
 };
 
 template <class Out>

@@ -9,3 +9,13 @@ if(riemlab_test_ccache)
                    ${CMAKE_CXX_COMPILER})
   set_tests_properties("build: ccache launcher and precompiled headers" PROPERTIES LABELS build)
 endif()
+
+# The include graph: no cycle, and no folder including a layer above it.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "build: no include cycle, layers include only what is below them"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties("build: no include cycle, layers include only what is below them"
+                       PROPERTIES LABELS build)
+endif()

@@ -152,7 +152,7 @@ TEST_CASE("Conditioning on a Euclidean input with transport reaches the closed f
   }
 }
 
-TEST_CASE("GMR on R1xR7: eqs. (19)-(25) written out; on R1xR3xS3 with one component, the conditional",
+TEST_CASE("GMR on R1xR7: eqs. (19)-(25) written out, and on R1xR3xS3 with one component the conditional",
           "[runtime][gmr]") {
   std::mt19937_64 rng(17);
   {

@@ -21,7 +21,8 @@ constexpr Parser kParsers[] = {
     {"demo", app::check_demo_arguments},         {"render", app::check_render_arguments},
     {"figures", app::check_figures_arguments},   {"gui", app::check_gui_arguments},
     {"crossval", app::check_crossval_arguments}, {"bimanual-data", app::check_bimanual_data_arguments},
-    {"manifold", app::check_manifold_arguments},
+    {"manifold", app::check_manifold_arguments}, {"fit", app::check_fit_arguments},
+    {"reproduce", app::check_reproduce_arguments}, {"demo-data", app::check_demo_data_arguments},
 };
 
 }  // namespace

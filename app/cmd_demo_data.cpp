@@ -1,0 +1,98 @@
+// `riemlab demo-data [--out CSV] [--frames JSON] [--seed N] [--demos N] [--samples N]`: writes the
+// synthetic reach demonstrations on R1xR3xS3 (engine/learn/reach_generator.hpp) and their start
+// and end frames. With the defaults it reproduces the bundled assets/demos/reach.csv and
+// reach_frames.json byte for byte.
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "app/cli/arguments.hpp"
+#include "app/commands.hpp"
+#include "engine/io/output_file.hpp"
+#include "engine/learn/frames_file.hpp"
+#include "engine/learn/reach_generator.hpp"
+
+namespace riemlab::app {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: riemlab demo-data [--out CSV] [--frames JSON] [--seed N] [--demos N] [--samples N]\n"
+    "\n"
+    "Writes synthetic demonstrations of a reach on R1xR3xS3 (time, position, orientation) from a\n"
+    "start pose to an end pose that differ per demonstration, and their start and end frames.\n"
+    "\n"
+    "  --out CSV      the demonstrations (default: reach.csv in the working directory)\n"
+    "  --frames JSON  their frames (default: reach_frames.json beside --out)\n"
+    "  --seed N       random seed (default: 20261221)\n"
+    "  --demos N      demonstrations, 1 to 1000 (default: 6)\n"
+    "  --samples N    samples per demonstration, 2 to 10000 (default: 100)\n";
+
+struct Arguments {
+  std::string out = "reach.csv";
+  std::string frames;
+  learn::ReachOptions options;
+  bool help = false;
+};
+
+Arguments parse(Args all) {
+  Arguments o;
+  for (cli::ArgumentReader args(all); !args.done();) {
+    const std::string_view a = args.next();
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+      return o;
+    } else if (a == "--out") {
+      o.out = std::string(args.value());
+    } else if (a == "--frames") {
+      o.frames = std::string(args.value());
+    } else if (a == "--seed") {
+      o.options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
+                                            std::numeric_limits<std::uint64_t>::max());
+    } else if (a == "--demos") {
+      o.options.demonstrations = cli::parse_integer(a, args.value(), 1, 1000);
+    } else if (a == "--samples") {
+      o.options.samples = cli::parse_integer(a, args.value(), 2, 10000);
+    } else {
+      throw cli::unknown_argument(a);
+    }
+  }
+  if (o.frames.empty()) {
+    const std::string stem = o.out.ends_with(".csv") ? o.out.substr(0, o.out.size() - 4) : o.out;
+    o.frames = stem + "_frames.json";
+  }
+  return o;
+}
+
+}  // namespace
+
+void check_demo_data_arguments(Args args) { (void)parse(args); }
+
+int run_demo_data(Args all) {
+  const Arguments o = parse(all);
+  if (o.help) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  io::check_outputs({{o.out, "--out"}, {o.frames, "--frames"}});
+  const learn::Reach reach = learn::make_reach(o.options);
+  std::ostringstream csv;
+  learn::write_demonstrations_csv(
+      csv, reach.demos,
+      {"Synthetic reach demonstrations (riemlab demo-data --seed " +
+           std::to_string(o.options.seed) + " --demos " +
+           std::to_string(o.options.demonstrations) + " --samples " +
+           std::to_string(o.options.samples) + "; engine/learn/reach_generator.hpp).",
+       "t in [0, 1]; position x, y, z in m; orientation qw, qx, qy, qz (w first). " +
+           std::to_string(reach.flipped) + " samples are written as -q (the same rotation)."});
+  io::write_file_atomically(o.out, csv.str());
+  io::write_file_atomically(o.frames,
+                            json::dump(learn::demonstration_frames_json(reach.demos, reach.frames)) +
+                                "\n");
+  std::printf("wrote %s (%d demonstrations x %d samples) and %s\n", o.out.c_str(),
+              o.options.demonstrations, o.options.samples, o.frames.c_str());
+  return 0;
+}
+
+}  // namespace riemlab::app
