@@ -26,7 +26,7 @@ std::string shape_text(const py::array& a) {
                        "integer and bool arrays are converted to float64), got " + got);
 }
 
-// `value` as a C-contiguous, native, 16-byte-aligned float64 array (a copy when needed).
+// `value` as a C-contiguous, native, aligned float64 array (a copy when needed).
 py::array_t<double> as_float64(py::handle value, const char* name) {
   if (Float64::check_(value)) {
     auto a = py::reinterpret_borrow<py::array_t<double>>(value);
@@ -60,16 +60,16 @@ py::array_t<double> as_float64(py::handle value, const char* name) {
   if (!aligned(out.data())) {  // a C-contiguous view at an odd offset: copy into new memory
     py::array_t<double> copy(std::vector<py::ssize_t>(out.shape(), out.shape() + out.ndim()));
     if (!aligned(copy.data()) && copy.size() > 0)
-      throw std::runtime_error("numpy returned memory not aligned to 16 bytes");
+      throw std::runtime_error("numpy returned memory not aligned for doubles");
     std::memcpy(copy.mutable_data(), out.data(), sizeof(double) * out.size());
     out = std::move(copy);
   }
   return out;
 }
 
-RowsArg rows_arg(py::array_t<double> a, std::size_t n, bool single) {
+RowsArg rows_arg(py::array_t<double> a, std::size_t n, Eigen::Index width, bool single) {
   const double* data = a.data();
-  return RowsArg{std::move(a), Rows{data, n}, single};
+  return RowsArg{std::move(a), data, n, width, single};
 }
 
 std::string expected_rows(int width) {
@@ -84,10 +84,10 @@ RowsArg read_rows(py::handle value, const char* name, int width, std::string_vie
   py::array_t<double> a = as_float64(value, name);
   const py::ssize_t w = width;
   const py::ssize_t n = a.ndim() >= 1 ? a.shape(0) : 1;  // (read before `a` is moved)
-  if (a.ndim() == 2 && a.shape(1) == w) return rows_arg(std::move(a), n, false);
-  if (a.ndim() == 1 && n == w) return rows_arg(std::move(a), 1, true);
-  if (a.ndim() == 1 && width == 1) return rows_arg(std::move(a), n, false);
-  if (a.ndim() == 0 && width == 1) return rows_arg(std::move(a), 1, true);
+  if (a.ndim() == 2 && a.shape(1) == w) return rows_arg(std::move(a), n, width, false);
+  if (a.ndim() == 1 && n == w) return rows_arg(std::move(a), 1, width, true);
+  if (a.ndim() == 1 && width == 1) return rows_arg(std::move(a), n, width, false);
+  if (a.ndim() == 0 && width == 1) return rows_arg(std::move(a), 1, width, true);
   throw DimensionError(std::string(name) + ": expected " + expected_rows(width) + " (" +
                        std::string(what) + "), got shape " + shape_text(a));
 }
@@ -95,7 +95,7 @@ RowsArg read_rows(py::handle value, const char* name, int width, std::string_vie
 RowsArg read_row(py::handle value, const char* name, int width, std::string_view what) {
   py::array_t<double> a = as_float64(value, name);
   if ((a.ndim() == 1 && a.shape(0) == width) || (a.ndim() == 0 && width == 1))
-    return rows_arg(std::move(a), 1, true);
+    return rows_arg(std::move(a), 1, width, true);
   throw DimensionError(std::string(name) + ": expected one row of shape (" +
                        std::to_string(width) + ",)" + (width == 1 ? " or a number" : "") + " (" +
                        std::string(what) + "), got shape " + shape_text(a));
@@ -105,7 +105,7 @@ RowsArg read_matrix(py::handle value, const char* name, int d, std::string_view 
   py::array_t<double> a = as_float64(value, name);
   if ((a.ndim() == 2 && a.shape(0) == d && a.shape(1) == d) ||
       (d == 1 && (a.ndim() == 0 || (a.ndim() == 1 && a.shape(0) == 1))))
-    return rows_arg(std::move(a), d, true);
+    return rows_arg(std::move(a), d, d, true);
   throw DimensionError(std::string(name) + ": expected a matrix of shape (" + std::to_string(d) +
                        ", " + std::to_string(d) + ") (" + std::string(what) + "), got shape " +
                        shape_text(a));
@@ -116,7 +116,7 @@ RowsArg read_vector(py::handle value, const char* name, std::ptrdiff_t length,
   py::array_t<double> a = as_float64(value, name);
   if (a.ndim() == 1 && (length < 0 || a.shape(0) == length)) {
     const py::ssize_t n = a.shape(0);
-    return rows_arg(std::move(a), n, false);
+    return rows_arg(std::move(a), n, 1, false);
   }
   throw DimensionError(std::string(name) + ": expected a vector of shape (" +
                        (length < 0 ? std::string("N") : std::to_string(length)) + ",) (" +
@@ -171,6 +171,26 @@ py::array_t<double> new_matrices(std::size_t n, int d, bool single) {
 }
 
 double* data_of(py::array_t<double>& a) { return a.mutable_data(); }
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+Eigen::MatrixXd RowsArg::matrix() const { return Eigen::Map<const RowMajor>(data, width, width); }
+
+void put_matrix(const Eigen::MatrixXd& m, double* out) {
+  Eigen::Map<RowMajor>(out, m.rows(), m.cols()) = m;
+}
+
+py::array_t<double> vector_array(const Eigen::VectorXd& v, const char* what) {
+  py::array_t<double> out = new_rows(1, static_cast<int>(v.size()), true, what);
+  Eigen::Map<Eigen::VectorXd>(data_of(out), v.size()) = v;
+  return out;
+}
+
+py::array_t<double> matrix_array(const Eigen::MatrixXd& m) {
+  py::array_t<double> out = new_matrices(1, static_cast<int>(m.rows()), true);
+  put_matrix(m, data_of(out));
+  return out;
+}
 
 std::int64_t read_integer(py::handle value, const char* name, std::int64_t low, std::int64_t high) {
   const std::string range = "[" + std::to_string(low) + ", " + std::to_string(high) + "]";

@@ -1,5 +1,7 @@
 // Helpers shared by the binding files (py_objects.hpp).
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/errors.hpp"
@@ -7,17 +9,17 @@
 
 namespace riemlab::python {
 
-std::string factor_list(const ManifoldApi& m) {
-  const std::vector<const ManifoldApi*> f = m.factors();
+std::string factor_list(const Manifold& m) {
   std::string out;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    out += (i ? ", " : "") + std::to_string(i) + " (" + f[i]->key() + ")";
+  for (int i = 0; i < m.factor_count(); ++i)
+    out += (i ? ", " : "") + std::to_string(i) + " (" + m.factor(i).name() + ")";
   return out;
 }
 
-unsigned read_factors(py::handle value, const ManifoldApi& m, const char* name,
-                      std::vector<int>* indices) {
-  const std::size_t count = m.factors().size();
+namespace {
+
+// The items of an index or a sequence of them (a str is not one).
+std::vector<py::object> index_items(py::handle value, const Manifold& m, const char* name) {
   std::vector<py::object> items;
   if (PyIndex_Check(value.ptr()) && !PyBool_Check(value.ptr())) {
     items.push_back(py::reinterpret_borrow<py::object>(value));
@@ -29,128 +31,116 @@ unsigned read_factors(py::handle value, const ManifoldApi& m, const char* name,
                          "factors of " + m.key() + ": " + factor_list(m) + "), got " +
                          py::repr(value).cast<std::string>());
   }
-  unsigned mask = 0;
-  for (const py::object& item : items) {
-    const auto i = static_cast<int>(read_integer(item, name, 0, 1000));
-    if (i >= static_cast<int>(count))
-      throw DimensionError(std::string(name) + ": " + m.key() + " has no factor " +
-                           std::to_string(i) + " (its factors: " + factor_list(m) + ")");
-    if (mask & (1u << i))
-      throw DimensionError(std::string(name) + ": factor " + std::to_string(i) +
-                           " is listed twice");
-    if (mask >> i)
-      throw DimensionError(std::string(name) + ": list the factors in increasing order (factor " +
-                           std::to_string(i) + " comes after a higher one)");
-    mask |= 1u << i;
-    if (indices) indices->push_back(i);
-  }
-  if (mask == 0) throw DimensionError(std::string(name) + ": no factors given");
-  return mask;
-}
-
-namespace {
-
-std::string sub_key(const ManifoldApi& m, unsigned mask) {
-  const std::vector<const ManifoldApi*> f = m.factors();
-  std::string key;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    if (mask & (1u << i)) key += (key.empty() ? "" : "x") + f[i]->key();
-  return key;
-}
-
-std::string mask_text(unsigned mask) {
-  std::string out = "[";
-  for (unsigned i = 0; (mask >> i) != 0; ++i)
-    if (mask & (1u << i)) out += (out.size() > 1 ? ", " : "") + std::to_string(i);
-  return out + "]";
+  return items;
 }
 
 }  // namespace
 
-const ManifoldApi& sub_manifold(const ManifoldApi& m, unsigned mask) {
-  const std::string key = sub_key(m, mask);
-  const ManifoldApi* sub = find_manifold(key);
-  if (!sub)
-    throw DimensionError("the factors " + mask_text(mask) + " of " + m.key() + " make " + key +
-                         ", which is not one of riemlab's manifolds (riemlab.manifolds())");
-  return *sub;
+std::vector<int> read_factors(py::handle value, const Manifold& m, const char* name) {
+  const std::vector<py::object> items = index_items(value, m, name);
+  std::vector<int> out;
+  std::vector<bool> seen(static_cast<std::size_t>(m.factor_count()), false);
+  for (const py::object& item : items) {
+    const auto i = static_cast<int>(read_integer(item, name, 0, std::numeric_limits<int>::max()));
+    if (i >= m.factor_count())
+      throw DimensionError(std::string(name) + ": " + m.key() + " has no factor " +
+                           std::to_string(i) + " (its factors: " + factor_list(m) + ")");
+    if (seen[i])
+      throw DimensionError(std::string(name) + ": factor " + std::to_string(i) +
+                           " is listed twice");
+    if (!out.empty() && i < out.back())
+      throw DimensionError(std::string(name) + ": list the factors in increasing order (factor " +
+                           std::to_string(i) + " comes after a higher one)");
+    seen[i] = true;
+    out.push_back(i);
+  }
+  if (out.empty()) throw DimensionError(std::string(name) + ": no factors given");
+  return out;
 }
 
-std::string supported_splits(const ManifoldApi& m) {
-  const unsigned all = (1u << m.factors().size()) - 1;
-  std::string out;
-  for (unsigned mask = 1; mask < all; ++mask)
-    if (find_manifold(sub_key(m, mask)) && find_manifold(sub_key(m, all & ~mask)))
-      out += (out.empty() ? "" : ", ") + mask_text(mask);
-  return out.empty() ? "none" : out;
-}
-
-Split split_of(const ManifoldApi& m, unsigned mask, const char* operation) {
-  const unsigned all = (1u << m.factors().size()) - 1;
-  if (mask == all)
+std::vector<int> read_inputs(py::handle value, const Manifold& m, const char* operation) {
+  std::vector<int> inputs = read_factors(value, m, "inputs");
+  if (static_cast<int>(inputs.size()) == m.factor_count())
     throw DimensionError(std::string(operation) + ": inputs: every factor of " + m.key() +
                          " is an input; at least one must remain as the output");
-  const ManifoldApi* in = find_manifold(sub_key(m, mask));
-  const ManifoldApi* out = find_manifold(sub_key(m, all & ~mask));
-  if (!in || !out)
-    throw DimensionError(std::string(operation) + ": the inputs " + mask_text(mask) + " of " +
-                         m.key() + " split it into " + sub_key(m, mask) + " and " +
-                         sub_key(m, all & ~mask) + ", and " + (in ? sub_key(m, all & ~mask) : sub_key(m, mask)) +
-                         " is not one of riemlab's manifolds; the inputs it supports on " + m.key() +
-                         ": " + supported_splits(m));
-  return {in, out};
+  return inputs;
 }
 
-std::string points_of(const ManifoldApi& m) { return "points of " + m.key(); }
-std::string tangents_of(const ManifoldApi& m) { return "tangent vectors of " + m.key(); }
+std::string points_of(const Manifold& m) {
+  return "points of " + m.key();
+}
+std::string tangents_of(const Manifold& m) {
+  return "tangent vectors of " + m.key();
+}
+std::string a_point_of(const Manifold& m) {
+  return "a point of " + m.key();
+}
 
 GaussNewtonOptions gauss_newton(double tolerance, int max_iterations, bool raise) {
   return GaussNewtonOptions{tolerance, max_iterations, raise};
 }
 
-std::vector<const GaussianBase*> read_gaussians(py::handle value, const char* name,
-                                                std::vector<GaussianPtr>& keep) {
+Regularization read_regularization(py::handle value, const char* name) {
+  if (value.is_none()) return Regularization::none();
+  if (!py::isinstance<Regularization>(value))
+    throw py::type_error(std::string(name) + ": expected a riemlab.Regularization or None, got " +
+                         py::repr(value).cast<std::string>());
+  return value.cast<Regularization>();
+}
+
+int read_threads(py::handle threads) {
+  return static_cast<int>(read_integer(threads, "threads", 0, 256));
+}
+
+std::vector<const Gaussian<Manifold>*> read_gaussians(py::handle value, const char* name,
+                                                      std::vector<GaussianPtr>& keep) {
   if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value))
     throw py::type_error(std::string(name) + ": expected a list of riemlab.Gaussian, got " +
                          py::repr(value).cast<std::string>());
-  std::vector<const GaussianBase*> out;
-  std::size_t i = 0;
+  std::vector<const Gaussian<Manifold>*> out;
   for (py::handle item : py::reinterpret_borrow<py::sequence>(value)) {
+    const std::string at = std::string(name) + "[" + std::to_string(out.size()) + "]";
     if (!py::isinstance<PyGaussian>(item))
-      throw py::type_error(std::string(name) + "[" + std::to_string(i) +
-                           "]: expected a riemlab.Gaussian, got " + py::repr(item).cast<std::string>());
+      throw py::type_error(at + ": expected a riemlab.Gaussian, got " +
+                           py::repr(item).cast<std::string>());
     keep.push_back(item.cast<const PyGaussian&>().gaussian);
     out.push_back(keep.back().get());
-    if (&out.back()->manifold() != &out.front()->manifold())
-      throw DimensionError(std::string(name) + "[" + std::to_string(i) + "]: a Gaussian on " +
-                           out.back()->manifold().key() + " among Gaussians on " +
-                           out.front()->manifold().key());
-    ++i;
+    if (!(out.back()->manifold() == out.front()->manifold()))
+      throw DimensionError(at + ": a Gaussian on " + out.back()->manifold().key() +
+                           " among Gaussians on " + out.front()->manifold().key());
   }
   return out;
 }
 
-PyGaussians to_batch(const ManifoldApi& m, std::vector<Estimated>&& estimates) {
-  PyGaussians out;
-  out.manifold = &m;
+PyGaussian gaussian_object(Gaussian<Manifold>&& g) {
+  return {std::make_shared<const Gaussian<Manifold>>(std::move(g)), std::nullopt, std::nullopt};
+}
+
+PyGaussian gaussian_object(Estimate<Manifold>&& e) {
+  PyGaussian out = gaussian_object(std::move(e.gaussian));
+  out.report = std::move(e.report);
+  return out;
+}
+
+PyGaussians to_batch(const Manifold& m, std::vector<Estimate<Manifold>>&& estimates) {
+  PyGaussians out{m, {}, {}, {}};
   out.gaussians.reserve(estimates.size());
   out.reports.reserve(estimates.size());
-  for (Estimated& e : estimates) {
-    out.gaussians.push_back(std::move(e.gaussian));
+  for (Estimate<Manifold>& e : estimates) {
+    out.gaussians.push_back(std::make_shared<const Gaussian<Manifold>>(std::move(e.gaussian)));
     out.reports.push_back(std::move(e.report));
   }
   return out;
 }
 
-PyGaussians to_batch(const ManifoldApi& m, std::vector<GmrAnswer>&& answers) {
-  PyGaussians out;
-  out.manifold = &m;
+PyGaussians to_batch(const Manifold& m, std::vector<GmrResult<Manifold>>&& answers) {
+  PyGaussians out{m, {}, {}, {}};
   out.gaussians.reserve(answers.size());
   out.reports.reserve(answers.size());
   out.responsibilities.reserve(answers.size());
-  for (GmrAnswer& a : answers) {
-    out.gaussians.push_back(std::move(a.gaussian));
-    out.reports.push_back(std::move(a.report));
+  for (GmrResult<Manifold>& a : answers) {
+    out.gaussians.push_back(std::make_shared<const Gaussian<Manifold>>(std::move(a.gaussian)));
+    out.reports.push_back(std::move(a.mean_report));
     out.responsibilities.push_back(std::move(a.responsibilities));
   }
   return out;

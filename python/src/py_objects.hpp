@@ -1,34 +1,41 @@
 // The Python-facing objects of the module (what each Python class holds) and the helpers the
 // binding files share. Each bind_*.cpp defines the classes of one area on the module.
+//
+// Every object holds the run-time engine's own value: a riemlab::Manifold (any product of R^n,
+// S^2, S^3, engine/manifold/manifold.hpp), Gaussian<Manifold>, Gmm<Manifold>, Gmr<Manifold>,
+// TaskParameters<Manifold>, TpGmm<Manifold>. The engine is compiled once for all manifolds, so
+// the module has no list of them (docs/python.md, "Supported manifolds"); every number is the
+// engine's, bit for bit.
 #pragma once
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "engine/typed/gaussian.hpp"
-#include "engine/typed/em.hpp"
-#include "engine/typed/tpgmm.hpp"
+#include "engine/gaussian/condition.hpp"
+#include "engine/gaussian/gaussian.hpp"
+#include "engine/mixture/em.hpp"
+#include "engine/mixture/gmr.hpp"
+#include "engine/mixture/tpgmm.hpp"
 #include "python/src/arrays.hpp"
-#include "python/src/erased.hpp"
 
 namespace riemlab::python {
 
 namespace py = pybind11;
 
-// riemlab.Manifold: one of the supported manifolds (they live as long as the process), or a
-// product written with * that is not one (only its key: R(3) * S3 * S2 is R3xS3xS2 on the way to
-// the supported R3xS3xS2xR1); using the latter raises the error listing what exists.
+// Immutable engine objects, shared between Python objects (a batch and the Gaussians taken from
+// it) without copies.
+using GaussianPtr = std::shared_ptr<const Gaussian<Manifold>>;
+using GmmPtr = std::shared_ptr<const Gmm<Manifold>>;
+
+// riemlab.Manifold.
 struct PyManifold {
-  const ManifoldApi* api = nullptr;
-  std::string key;  // when api is null
-  const ManifoldApi& get() const;
-  std::string name() const { return api ? api->key() : key; }
+  Manifold manifold;
 };
-inline PyManifold manifold_object(const ManifoldApi& m) { return PyManifold{&m, {}}; }
 
 // riemlab.Gaussian, with the report of the loop that produced it, if any.
 struct PyGaussian {
@@ -40,7 +47,7 @@ struct PyGaussian {
 // riemlab.Gaussians: a sequence of Gaussians on one manifold (conditionals at many inputs, GMR
 // predictions, a TP-GMM reproduction), with their reports and, for GMR, the responsibilities.
 struct PyGaussians {
-  const ManifoldApi* manifold = nullptr;
+  Manifold manifold;
   std::vector<GaussianPtr> gaussians;
   std::vector<ConvergenceReport> reports;             // empty or one per Gaussian
   std::vector<std::vector<double>> responsibilities;  // empty or one row per Gaussian
@@ -54,76 +61,78 @@ struct PyGmm {
 
 // riemlab.Gmr: a GMR prepared from a GMM for the input factors `inputs`.
 struct PyGmr {
-  GmrPtr gmr;
-  GmmPtr gmm;
+  std::shared_ptr<const Gmr<Manifold>> gmr;
   std::vector<int> inputs;
 };
 
 struct PyTaskParameters {
-  TaskParametersPtr parameters;
+  std::shared_ptr<const TaskParameters<Manifold>> parameters;
 };
 
-// riemlab.TpGmm: one GMM per frame, the input factors and the reproduction's options.
+// riemlab.TpGmm: one GMM per frame and the input factors (riemlab::TpGmm<Manifold>).
 struct PyTpGmm {
-  const ManifoldApi* manifold = nullptr;
-  std::vector<GmmPtr> local;
+  std::shared_ptr<const TpGmm<Manifold>> model;
   std::vector<int> inputs;
-  unsigned mask = 0;
-  TpGmmOptions options;
 };
 
-// riemlab.Reproduction: what TpGmm.reproduce returns (riemlab::TpGmm::Reproduction).
+// riemlab.Reproduction: what TpGmm.reproduce returns (riemlab::TpGmm<Manifold>::Reproduction).
 struct PyReproduction {
-  std::vector<PyGmm> global_models;      // [frame]
-  std::vector<PyGaussians> frame_gmr;    // [frame], one Gaussian per input
-  PyGaussians product;                   // one Gaussian per input
+  std::vector<PyGmm> global_models;    // [frame]
+  std::vector<PyGaussians> frame_gmr;  // [frame], one Gaussian per input
+  PyGaussians product;                 // one Gaussian per input
 };
 
 // ---- Shared helpers (bind_common.cpp) ---------------------------------------------------------
 
-// The factor indices of `value` (an int or a sequence of ints) on m, as a bit mask; each must
-// exist and appear once. `name` names the argument in errors.
-unsigned read_factors(py::handle value, const ManifoldApi& m, const char* name,
-                      std::vector<int>* indices = nullptr);
+// The factor indices `value` names (an int or a sequence of ints) on m, in increasing order, each
+// once, at least one; otherwise an error naming the argument `name` and the factors of m.
+std::vector<int> read_factors(py::handle value, const Manifold& m, const char* name);
+
+// The input factors of a conditioning or a regression (read_factors), leaving at least one factor
+// as the output; `operation` names it in the error.
+std::vector<int> read_inputs(py::handle value, const Manifold& m, const char* operation);
 
 // "0 (R1), 1 (S2)": the factors of m, for messages.
-std::string factor_list(const ManifoldApi& m);
+std::string factor_list(const Manifold& m);
 
-// The sub-manifold of m made of the factors of `mask` (DimensionError if it is not supported).
-const ManifoldApi& sub_manifold(const ManifoldApi& m, unsigned mask);
+// "points of S2", "tangent vectors of R1xS2", "a point of R1xS2", for array messages.
+std::string points_of(const Manifold& m);
+std::string tangents_of(const Manifold& m);
+std::string a_point_of(const Manifold& m);
 
-// The input and output sub-manifolds of the split of m with the input factors `mask`; a
-// DimensionError naming `operation` when they are not both supported, listing the splits that are.
-struct Split {
-  const ManifoldApi* input;
-  const ManifoldApi* output;
-};
-Split split_of(const ManifoldApi& m, unsigned mask, const char* operation);
-std::string supported_splits(const ManifoldApi& m);  // "[0], [1]"
-
-// "points of S2", "tangent vectors of R1 x S2", for array messages.
-std::string points_of(const ManifoldApi& m);
-std::string tangents_of(const ManifoldApi& m);
-
-// Reads Gauss-Newton options (tolerance, max_iterations, raise_if_not_converged).
+// Options read from keyword arguments.
 GaussNewtonOptions gauss_newton(double tolerance, int max_iterations, bool raise);
+Regularization read_regularization(py::handle value, const char* name);
+int read_threads(py::handle threads);
 
 // The Python list `value` of riemlab.Gaussian, all on one manifold (DimensionError otherwise);
-// `keep` holds them while the GIL is released.
-std::vector<const GaussianBase*> read_gaussians(py::handle value, const char* name,
-                                                std::vector<GaussianPtr>& keep);
+// the pointers stay valid while `keep` lives (also while the GIL is released).
+std::vector<const Gaussian<Manifold>*> read_gaussians(py::handle value, const char* name,
+                                                      std::vector<GaussianPtr>& keep);
 
-// A Gaussians batch from estimates / GMR answers.
-PyGaussians to_batch(const ManifoldApi& m, std::vector<Estimated>&& estimates);
-PyGaussians to_batch(const ManifoldApi& m, std::vector<GmrAnswer>&& answers);
+// A Python object for an engine result.
+PyGaussian gaussian_object(Gaussian<Manifold>&& g);
+PyGaussian gaussian_object(Estimate<Manifold>&& e);
+
+// A Gaussians batch from estimates / GMR answers, on the manifold m.
+PyGaussians to_batch(const Manifold& m, std::vector<Estimate<Manifold>>&& estimates);
+PyGaussians to_batch(const Manifold& m, std::vector<GmrResult<Manifold>>&& answers);
 
 // One Python object per result: a Gaussian when the input was a single row, else the batch.
 py::object single_or_batch(PyGaussians&& batch, bool single);
 
-void bind_manifolds(py::module_& m);
-void bind_gaussians(py::module_& m);
-void bind_mixtures(py::module_& m);
-void bind_toy(py::module_& m);
-void bind_figures(py::module_& m);
+// ---- The classes and functions, by area ---------------------------------------------------------
+
+void bind_manifolds(py::module_& m);        // bind_manifolds.cpp
+void bind_reports(py::module_& m);          // bind_reports.cpp
+void bind_gaussian(py::module_& m);         // bind_gaussian.cpp
+void bind_gaussian_batch(py::module_& m);   // bind_gaussian_batch.cpp
+void bind_products(py::module_& m);         // bind_estimates.cpp
+void bind_gmm(py::module_& m);              // bind_gmm.cpp
+void bind_gmr(py::module_& m);              // bind_gmr.cpp
+void bind_task_parameters(py::module_& m);  // bind_task_parameters.cpp
+void bind_tpgmm(py::module_& m);            // bind_tpgmm.cpp
+void bind_toy(py::module_& m);              // bind_toy.cpp
+void bind_figures(py::module_& m);          // bind_figures.cpp
 
 }  // namespace riemlab::python
