@@ -10,9 +10,7 @@
 #include <vector>
 
 #include "app/figures/numbers_json.hpp"
-#include "engine/typed/batch.hpp"
 #include "engine/io/json.hpp"
-#include "engine/typed/batch.hpp"
 #include "engine/riemlab.hpp"
 
 namespace {
@@ -23,6 +21,14 @@ using R3xS3 = Product<R3, S3>;
 
 // Vectors as arrays, matrices as rows, a Gaussian as {"mean", "covariance"}: as the figures write them.
 using figures::to_json;
+
+// A Gaussian of the run-time engine, the same way.
+json::Value to_json(const Gaussian<Manifold>& g) {
+  json::Value out;
+  out.set("mean", to_json(g.mean()));
+  out.set("covariance", to_json(g.covariance()));
+  return out;
+}
 
 template <class V>
 json::Value rows(const std::vector<V>& v) {
@@ -45,14 +51,14 @@ json::Value report(const ConvergenceReport& r) {
   return out;
 }
 
-template <StaticManifold M>
+template <class M>
 json::Value estimate(const Estimate<M>& e) {
   json::Value out = to_json(e.gaussian);
   out.set("report", report(e.report));
   return out;
 }
 
-template <StaticManifold M>
+template <class M>
 json::Value gmm(const Gmm<M>& g) {
   json::Value out;
   out.set("priors", numbers(g.priors()));
@@ -250,6 +256,62 @@ json::Value mixtures() {
   return out;
 }
 
+// The columns of a matrix (a batch of points of a run-time manifold) as rows.
+json::Value columns(const Eigen::MatrixXd& m) {
+  json::Value out = json::Value::Array{};
+  for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(to_json(Eigen::VectorXd(m.col(j))));
+  return out;
+}
+
+// A product no compile-time type names, on the run-time engine as a C++ user calls it:
+// sampling, MLE, conditioning on [0] and on [0, 2], k-means++ and EM, GMR on [0].
+json::Value r1xr3xs3(std::mt19937_64& rng) {
+  const Manifold m = Manifold::parse("R1xR3xS3");
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd mean(8);
+  mean << 0.5, 0.1, -0.2, 0.3, Eigen::Vector4d(0.9, 0.1, -0.3, 0.2).normalized();
+  Eigen::MatrixXd a(7, 7);
+  for (double& x : a.reshaped()) x = normal(rng);
+  const Eigen::MatrixXd sigma = 0.05 * (a * a.transpose() / 7.0 + 0.2 * Eigen::MatrixXd::Identity(7, 7));
+  const Gaussian<Manifold> g(m, mean, sigma);
+  std::mt19937_64 sampler(5);
+  Eigen::MatrixXd samples(8, 300);
+  for (Eigen::Index j = 0; j < samples.cols(); ++j) samples.col(j) = g.sample(sampler);
+  Eigen::MatrixXd t(1, 10), time_and_rotation(5, 10);
+  for (int j = 0; j < 10; ++j) t(0, j) = samples(0, j);
+  time_and_rotation << samples.topLeftCorner(1, 10), samples.bottomLeftCorner(4, 10);
+  json::Value on_0 = json::Value::Array{}, on_0_2 = json::Value::Array{};
+  const int first[] = {0}, first_and_last[] = {0, 2};
+  const Conditioner<Manifold> c0(g, first), c02(g, first_and_last);
+  for (int j = 0; j < 10; ++j) {
+    on_0.push_back(estimate(c0(t.col(j))));
+    on_0_2.push_back(estimate(c02(time_and_rotation.col(j))));
+  }
+  std::mt19937_64 seeding(3);
+  const Gmm<Manifold> kmeans = init_kmeans(m, samples, 2, seeding, Regularization::shrinkage(1e-3));
+  const EmFit<Manifold> fit = fit_em(samples, kmeans);
+  json::Value predictions = json::Value::Array{};
+  for (const auto& r : Gmr<Manifold>(fit.gmm, first).batch(t)) {
+    json::Value p = to_json(r.gaussian);
+    p.set("responsibilities", numbers(r.responsibilities));
+    p.set("report", report(r.mean_report));
+    predictions.push_back(std::move(p));
+  }
+  json::Value out;
+  out.set("gaussian", to_json(g));
+  out.set("samples_seed_5", columns(samples));
+  out.set("mle", estimate(mle(m, samples)));
+  out.set("t", columns(t));
+  out.set("time_and_rotation", columns(time_and_rotation));
+  out.set("condition_on_0", std::move(on_0));
+  out.set("condition_on_0_2", std::move(on_0_2));
+  out.set("kmeans_seed_3", gmm(kmeans));
+  out.set("em", gmm(fit.gmm));
+  out.set("em_trace", numbers(fit.report.average_log_likelihood));
+  out.set("gmr_on_0", std::move(predictions));
+  return out;
+}
+
 }  // namespace
 
 int main() {
@@ -261,6 +323,7 @@ int main() {
   out.set("r1xs2_conditioning", r1xs2_conditioning());
   out.set("r3xs3", r3xs3_maps(rng));
   out.set("mixtures", mixtures());
+  out.set("r1xr3xs3", r1xr3xs3(rng));
   const std::string text = json::dump(out, -1);
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fputc('\n', stdout);

@@ -119,6 +119,30 @@ def test_mixtures_kmeans_em_gmr(crosscheck):
         assert_identical(predictions[i].responsibilities, e["responsibilities"], f"GMR h {i}")
 
 
+def test_r1xr3xs3_a_product_no_compile_time_type_names(crosscheck):
+    """The run-time engine on R1xR3xS3 from C++ (crosscheck.cpp) and from Python: sampling, MLE,
+    conditioning on [0] and [0, 2], k-means++, EM and GMR, bit for bit."""
+    c = crosscheck["r1xr3xs3"]
+    m = riemlab.manifold("R1xR3xS3")
+    g = gaussian_of(m, c["gaussian"])
+    samples = g.sample(300, seed=5)
+    assert_identical(samples, c["samples_seed_5"], "sample(300, seed=5)")
+    same_gaussian(riemlab.Gaussian.mle(m, samples), c["mle"], "mle")
+    for inputs, values, key in (([0], c["t"], "condition_on_0"), ([0, 2], c["time_and_rotation"], "condition_on_0_2")):
+        batch = g.condition(inputs, np.array(values))
+        for i, e in enumerate(c[key]):
+            same_gaussian(batch[i], e, f"{key} {i}")
+    kmeans = riemlab.GMM.kmeans(m, samples, 2, seed=3)
+    same_gmm(kmeans, c["kmeans_seed_3"], "k-means")
+    fit = kmeans.em(samples)
+    same_gmm(fit, c["em"], "EM")
+    assert_identical(fit.report.average_log_likelihood, c["em_trace"], "EM trace")
+    predictions = riemlab.Gmr(fit, 0).predict(np.array(c["t"]))
+    for i, e in enumerate(c["gmr_on_0"]):
+        same_gaussian(predictions[i], e, f"GMR {i}")
+        assert_identical(predictions[i].responsibilities, e["responsibilities"], f"GMR h {i}")
+
+
 def start_and_end_frames(start, end):
     """riemlab::toy::start_and_end_frames, in Python (math.* is the same libm as std::)."""
     s2 = riemlab.S2

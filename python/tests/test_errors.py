@@ -82,6 +82,39 @@ def test_dimension_errors():
                   riemlab.DimensionError) == "TpGmm: 1 task parameters for 2 frames"
 
 
+def test_run_time_products_check_splits_and_widths_before_any_work():
+    m = riemlab.manifold("R1xR3xS3")
+    joint = riemlab.Gaussian(m, [0.0, 0, 0, 0, 1, 0, 0, 0], np.eye(7) * 0.1)
+    gmm = riemlab.GMM(m, [1.0], [joint])
+    # The split is read before the values: garbage values do not matter yet.
+    assert raised(lambda: joint.condition([0, 0], "not read"), riemlab.DimensionError) == (
+        "inputs: factor 0 is listed twice")
+    assert raised(lambda: joint.condition([0, 3], "not read"), riemlab.DimensionError) == (
+        "inputs: R1xR3xS3 has no factor 3 (its factors: 0 (R1), 1 (R3), 2 (S3))")
+    assert raised(lambda: joint.condition([2, 0], "not read"), riemlab.DimensionError).startswith(
+        "inputs: list the factors in increasing order")
+    assert raised(lambda: joint.condition([0, 1, 2], "not read"), riemlab.DimensionError) == (
+        "condition: inputs: every factor of R1xR3xS3 is an input; at least one must remain as the output")
+    assert raised(lambda: riemlab.Gmr(gmm, [1, 1]), riemlab.DimensionError) == "inputs: factor 1 is listed twice"
+    assert raised(lambda: gmm.gmr(7), riemlab.DimensionError).startswith("inputs: R1xR3xS3 has no factor 7")
+    assert raised(lambda: joint.marginal([2, 2]), riemlab.DimensionError) == "factors: factor 2 is listed twice"
+    assert raised(lambda: riemlab.TpGmm([gmm], [0, 0]), riemlab.DimensionError) == "inputs: factor 0 is listed twice"
+    # Points of the wrong width, named with the shape expected.
+    assert raised(lambda: riemlab.Gaussian(m, np.zeros(7), np.eye(7)), riemlab.DimensionError) == (
+        "mean: expected one row of shape (8,) (a point of R1xR3xS3), got shape (7,)")
+    assert raised(lambda: riemlab.Gaussian(m, joint.mean, np.eye(8)), riemlab.DimensionError) == (
+        "covariance: expected a matrix of shape (7, 7) (a covariance in the tangent space at the mean), "
+        "got shape (8, 8)")
+    assert raised(lambda: joint.logpdf(np.zeros((5, 7))), riemlab.DimensionError) == (
+        "x: expected an array of shape (N, 8) or (8,) (points of R1xR3xS3), got shape (5, 7)")
+    assert raised(lambda: joint.condition([0, 2], np.zeros((2, 4))), riemlab.DimensionError) == (
+        "values: expected an array of shape (N, 5) or (5,) (points of R1xS3 (the inputs)), got shape (2, 4)")
+    assert raised(lambda: m.exp(joint.mean, np.zeros(8)), riemlab.DimensionError) == (
+        "v: expected an array of shape (N, 7) or (7,) (tangent vectors of R1xR3xS3), got shape (8,)")
+    assert raised(lambda: riemlab.Gmr(gmm, [0, 2]).predict(np.zeros(3)), riemlab.DimensionError).startswith(
+        "values: expected an array of shape (N, 5) or (5,) (points of R1xS3 (the inputs))")
+
+
 def test_data_errors():
     x = [[0, 0, 1], [0, 1, 0]]
     assert raised(lambda: riemlab.Gaussian.mle(S2, x, [1.0, -1.0]), riemlab.DataError) == (
