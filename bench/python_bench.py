@@ -31,6 +31,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 SEED = 20170101  # bench/bench_engine.cpp's kSeed
 S2 = riemlab.S2
 R1xS2 = riemlab.manifold("R1xS2")
+R1xR3xS3 = riemlab.manifold("R1xR3xS3")  # time -> position and orientation (issue 23)
 
 
 def uniform_points(n, rng):
@@ -42,8 +43,31 @@ def test_gaussian():  # bench_engine.cpp: test_gaussian()
     return riemlab.Gaussian(S2, S2.project([0.3, -0.5, 0.8]), [[0.09, 0.024], [0.024, 0.04]])
 
 
+def r1xr3xs3_workloads():
+    """The run-time manifold on a product no compile-time type names: MLE, conditioning on the
+    time, EM and GMR. No C++ benchmark matches them yet (None): Python only."""
+    rng = np.random.default_rng(SEED)
+    a = rng.standard_normal((7, 7))
+    q = riemlab.S3.project([0.9, 0.1, -0.3, 0.2])
+    joint = riemlab.Gaussian(R1xR3xS3, np.r_[0.5, 0.1, -0.2, 0.3, q], 0.05 * (a @ a.T / 7 + 0.2 * np.eye(7)))
+    x = joint.sample(1000, seed=SEED)
+    t100 = np.linspace(-0.5, 1.5, 100)
+    data = x[:400].copy()
+    data[:, 0] = np.linspace(0, 2, 400)
+    gmm = riemlab.GMM.fit(R1xR3xS3, data, 3, init="time")
+    return [
+        ("MLE, 1,000 points of R1xR3xS3", None, None, "small", lambda: riemlab.Gaussian.mle(R1xR3xS3, x)),
+        ("conditioning on R1xR3xS3 (input: t), 100 inputs", None, None, "batch",
+         lambda: joint.condition(0, t100)),
+        ("EM, K = 3, R1xR3xS3, 400 points, time-based initialisation", None, None, "batch",
+         lambda: riemlab.GMM.fit(R1xR3xS3, data, 3, init="time")),
+        ("GMR, K = 3, R1xR3xS3 (input: t), 100 time steps", None, None, "batch",
+         lambda: riemlab.Gmr(gmm, 0).predict(t100)),
+    ]
+
+
 def workloads():
-    """(label, C++ benchmark, reference ms or None, kind, Python callable)."""
+    """(label, C++ benchmark or None, reference ms or None, kind, Python callable)."""
     rng = np.random.default_rng(SEED)
     g = test_gaussian()
     x = uniform_points(100_000, rng)
@@ -81,7 +105,7 @@ def workloads():
          lambda: riemlab.Gaussian.mle(S2, samples, weights)),
         ("product of 2 Gaussians on S2", "BM_Engine_S2_Product2", 2.6, "small",
          lambda: riemlab.product([a, b])),
-        ("conditioning on R1xS2, 100 inputs", "BM_Engine_R1xS2_Condition100_ConditionerOnce", 146, "batch",
+        ("conditioning on R1xS2, 100 inputs", "BM_Engine_R1xS2_Condition100", 146, "batch",
          lambda: joint.condition(0, t100)),
         ("EM, K = 3, R1xS2, 4 x 100 points, the reference's settings",
          "BM_EmTimeBasedToConvergence_R1xS2_K3_400pts_ReferenceSettings", 279, "batch",
@@ -92,7 +116,7 @@ def workloads():
          lambda: riemlab.Gmr(gmm, 0).predict(steps)),
         ("TP-GMM reproduction, toy example, 2 frames x 100 steps", "BM_TpGmmReproduction_Toy_2frames_100steps",
          None, "batch", lambda: model.reproduce(frames, times)),
-    ]
+    ] + r1xr3xs3_workloads()
 
 
 UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
@@ -158,15 +182,20 @@ def main():
     for label, cpp_name, reference_ms, kind, call in workloads():
         if args.only and args.only not in label:
             continue
-        cpp = cpp_time(args.bench, cpp_name, args.repetitions, args.min_time)
+        cpp = cpp_time(args.bench, cpp_name, args.repetitions, args.min_time) if cpp_name else None
         py = python_time(call, args.repetitions, args.min_time)
-        ratio, extra = py / cpp, py - cpp
-        goal = ratio <= 2.0 if kind == "batch" else extra <= 20e-6
         speedup = f"{reference_ms * 1e-3 / py:.0f}x" if reference_ms else ""
-        rows.append([label, duration(cpp), duration(py), f"{ratio:.2f}", duration(extra) if extra >= 0
-                     else "-" + duration(-extra), f"{reference_ms:g} ms" if reference_ms else "", speedup,
-                     ("yes" if goal else "NO") + (" (<= 2x)" if kind == "batch" else " (<= 20 us)")])
-        print(f"  {label}: C++ {duration(cpp)}, Python {duration(py)}", file=sys.stderr, flush=True)
+        reference = f"{reference_ms:g} ms" if reference_ms else ""
+        if cpp is None:
+            rows.append([label, "", duration(py), "", "", reference, speedup, "(no C++ benchmark)"])
+        else:
+            ratio, extra = py / cpp, py - cpp
+            goal = ratio <= 2.0 if kind == "batch" else extra <= 20e-6
+            rows.append([label, duration(cpp), duration(py), f"{ratio:.2f}", duration(extra) if extra >= 0
+                         else "-" + duration(-extra), reference, speedup,
+                         ("yes" if goal else "NO") + (" (<= 2x)" if kind == "batch" else " (<= 20 us)")])
+        print(f"  {label}: C++ {duration(cpp) if cpp else '-'}, Python {duration(py)}", file=sys.stderr,
+              flush=True)
     load_after = os.getloadavg()
 
     print(f"CPU: {cpu_model()}, {os.cpu_count()} logical CPUs; Python {platform.python_version()}, "
