@@ -1,6 +1,7 @@
 // riemlab figures [--out DIR] [--only NAME ...] [--size WxH] [--scale F] [--svg] [--scenes DIR] [--list]
 //
-// Regenerates the paper's figures headlessly (OSMesa): for each figure NAME, its configuration
+// Regenerates the paper's figures headlessly (OSMesa or EGL, chosen at run time:
+// render/headless_context.hpp; NAME.json records which drew it): for each figure NAME, its configuration
 // SCENES/NAME.json (default: figures/ in riemlab's assets, engine/io/assets.hpp) is read and
 // checked, the figure is built by its pure function (app/figures/), drawn, and written as
 // OUT/NAME.png with OUT/NAME.json beside it (the numbers the picture shows). The outputs are
@@ -42,6 +43,7 @@
 #include "app/figures/figures.hpp"
 #include "engine/io/assets.hpp"
 #include "engine/io/output_file.hpp"
+#include "render/headless_context.hpp"
 #include "render/scene.hpp"
 
 namespace riemlab::app {
@@ -102,8 +104,8 @@ void print_usage(std::FILE* out) {
                "  --svg          also write NAME.svg: charts, labels and colour bars as vectors\n"
                "  --scenes DIR   folder of the figure scene files NAME.json (default: %s)\n"
                "  --list         list the figures and exit\n"
-               "  --quiet        do not print each file written\n\n%s",
-               scenes.c_str(), io::describe_asset_search().c_str());
+               "  --quiet        do not print each file written\n\n%s\n%s",
+               scenes.c_str(), io::describe_asset_search().c_str(), render::describe_headless_choice().c_str());
 }
 
 Options parse(Args all) {
@@ -265,7 +267,10 @@ int run_figures(Args args) {
   // 2. Build (on the builder's thread), draw (here) and encode (on the writer's workers); no file
   //    is written until every figure has been built and drawn.
   FigureBuilder builder(chosen, scenes);
-  std::vector<figures::Figure> convergence;  // outlives the writer, whose jobs refer to it
+  std::vector<figures::Figure> convergence;
+  // The figures as written: their numbers with what drew them. It outlives the writer, whose jobs
+  // refer to its elements (a deque: they stay in place as it grows).
+  std::deque<figures::Figure> drawn;
   std::promise<void> may_write;
   figures::FigureWriterQueue writer(o.out, kFiguresEncoding, may_write.get_future().share(),
                                     [&](const fs::path& written) {
@@ -275,7 +280,10 @@ int run_figures(Args args) {
   std::size_t count = 0;
   try {
     figures::FigureRenderer renderer;
-    const auto draw = [&](const figures::Figure& fig) {
+    const json::Value drawn_by = renderer.renderer_numbers();
+    const auto draw = [&](const figures::Figure& built) {
+      figures::Figure& fig = drawn.emplace_back(built);
+      fig.numbers.set("renderer", drawn_by);
       const auto [width, height] = picture_size(o, fig);
       writer.submit(fig, renderer.draw(fig, width, height));
       if (o.svg) svgs.emplace_back(fig.name, renderer.draw_svg(fig, width, height));

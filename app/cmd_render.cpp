@@ -1,9 +1,11 @@
 // `riemlab render SCENE.json -o OUT.png [--size WxH] [--bench N]`: draws a scene file offscreen
-// (OSMesa, no display needed) into a 4x multisampled framebuffer and writes a PNG.
+// (OSMesa or EGL, no display needed: render/headless_context.hpp) into a 4x multisampled
+// framebuffer and writes a PNG.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +16,7 @@
 #include "engine/io/output_file.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"
-#include "render/osmesa_context.hpp"
+#include "render/headless_context.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
 
@@ -113,6 +115,7 @@ int run_render(Args args) {
   const std::optional<Options> options = parse(args);
   if (!options) {
     std::fputs(kUsage, stdout);
+    std::fputs(("\n" + render::describe_headless_choice()).c_str(), stdout);
     return 0;
   }
   io::check_outputs({{options->output, "-o"}}, {{options->scene, "the scene file"}});
@@ -120,7 +123,8 @@ int run_render(Args args) {
   const double t_scene = ms_since(start);
   const render::Viewport viewport = options->size.value_or(file.size);
 
-  render::OsmesaContext context;
+  const std::unique_ptr<render::GlContext> made = render::make_headless_context();
+  render::GlContext& context = *made;
   const double t_context = ms_since(start);
   render::Renderer renderer(context.gl());
   render::OffscreenTarget target(context.gl(), {viewport.width, viewport.height, 4});

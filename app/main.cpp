@@ -8,6 +8,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
+#include "render/headless_context.hpp"
 
 namespace {
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
   const std::string_view name = argv[1];
   if (name == "help" || name == "--help" || name == "-h") {
     print_usage(stdout);
+    std::printf("\n%s", riemlab::render::describe_headless_choice().c_str());
     return 0;
   }
   std::vector<std::string_view> args(argv + 2, argv + argc);

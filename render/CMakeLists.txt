@@ -1,8 +1,46 @@
-# The renderer: OpenGL 3.3 core, drawn into whatever context is current (OSMesa offscreen or a GLFW
-# window). Depends on Eigen, GL headers, OSMesa, Dear ImGui and stb; on the engine only for its
-# file writer (riemlab_files, for PNG files) and for baking a heatmap's field with its vectorised
-# S^2 kernels and thread pool (field_grid.cpp).
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The renderer: OpenGL 3.3 core, drawn into whatever context is current (offscreen: OSMesa or EGL;
+# or a GLFW window). Depends on Eigen, GL headers, Dear ImGui and stb, and on OSMesa or EGL or both;
+# on the engine only for its file writer (riemlab_files, for PNG files) and for baking a heatmap's
+# field with its vectorised S^2 kernels and thread pool (field_grid.cpp).
+#
+# Headless rendering: each of OSMesa (libosmesa6-dev) and EGL (libegl-dev) is built in when found,
+# and chosen at run time (headless_context.hpp). Mesa removed OSMesa in 25.1: without it, EGL's
+# surfaceless platform draws the same pictures. RIEMLAB_OSMESA / RIEMLAB_EGL=OFF leave one out
+# even where it is installed (to build and test as a machine without it would).
+option(RIEMLAB_OSMESA "Build the OSMesa headless backend when libosmesa6-dev is installed" ON)
+option(RIEMLAB_EGL "Build the EGL headless backend when libegl-dev is installed" ON)
+set(riemlab_have_osmesa OFF)
+set(riemlab_have_egl OFF)
+if(RIEMLAB_OSMESA)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  set(riemlab_have_osmesa ${OSMESA_FOUND})
+endif()
+if(RIEMLAB_EGL)
+  pkg_check_modules(EGL IMPORTED_TARGET egl)
+  set(riemlab_have_egl ${EGL_FOUND})
+endif()
+if(NOT riemlab_have_osmesa AND NOT riemlab_have_egl)
+  message(FATAL_ERROR "riemlab: headless rendering needs OSMesa (libosmesa6-dev) or EGL (libegl-dev); "
+                      "scripts/install-deps.sh installs both")
+endif()
+set(riemlab_headless_sources headless_context.cpp osmesa_context.cpp egl_context.cpp)
+set(riemlab_headless_libraries "")
+if(riemlab_have_osmesa)
+  list(APPEND riemlab_headless_sources osmesa_api.cpp)
+  list(APPEND riemlab_headless_libraries PkgConfig::OSMESA)
+else()
+  list(APPEND riemlab_headless_sources osmesa_api_absent.cpp)
+endif()
+if(riemlab_have_egl)
+  list(APPEND riemlab_headless_sources egl_api.cpp)
+  list(APPEND riemlab_headless_libraries PkgConfig::EGL)
+else()
+  list(APPEND riemlab_headless_sources egl_api_absent.cpp)
+endif()
+message(STATUS "riemlab: headless backends: OSMesa ${riemlab_have_osmesa}, EGL ${riemlab_have_egl}")
+# For the tests, which run the offscreen ones once more under EGL when it is built in.
+set(RIEMLAB_HEADLESS_OSMESA ${riemlab_have_osmesa} PARENT_SCOPE)
+set(RIEMLAB_HEADLESS_EGL ${riemlab_have_egl} PARENT_SCOPE)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -48,8 +86,7 @@ add_library(riemlab_render STATIC
   image.cpp
   label_layout.cpp
   offscreen_target.cpp
-  osmesa_api.cpp
-  osmesa_context.cpp
+  ${riemlab_headless_sources}
   overlay.cpp
   flat_batch.cpp
   png_encoder.cpp
@@ -61,10 +98,11 @@ add_library(riemlab_render STATIC
 )
 target_include_directories(riemlab_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(riemlab_render SYSTEM PUBLIC /usr/include/imgui)
-# Link order matters: OSMesa must come before any libGL (none is linked here at all).
+# Link order matters: OSMesa must come before any libGL (none is linked here at all; libEGL, from
+# glvnd, exports no GL function, and every GL call goes through the loaded table).
 target_link_libraries(riemlab_render
   PUBLIC Eigen3::Eigen riemlab_engine riemlab_sphere_mesh riemlab_imgui_gl3 PkgConfig::IMGUI
-         PkgConfig::OSMESA PkgConfig::STB riemlab_files
+         ${riemlab_headless_libraries} PkgConfig::STB riemlab_files
   PRIVATE PkgConfig::PNG riemlab_warnings)
 riemlab_use_pch(riemlab_render eigen)
 

@@ -5,6 +5,8 @@
 
 namespace riemlab::render::osmesa {
 
+bool available() { return true; }
+
 Handle* create_core_context() {
   const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,   24,

@@ -1,8 +1,12 @@
 // The few OSMesa calls riemlab makes, behind plain types: GL/osmesa.h includes GL/gl.h, which
-// cannot share a translation unit with GL/glcorearb.h, so it is included by osmesa_api.cpp only.
+// cannot share a translation unit with GL/glcorearb.h, so it is included by osmesa_api.cpp only
+// (osmesa_api_absent.cpp stands in when riemlab is built without OSMesa: render/CMakeLists.txt).
 #pragma once
 
 namespace riemlab::render::osmesa {
+
+// Whether riemlab was built with OSMesa.
+bool available();
 
 struct Handle;  // an OSMesaContext
 

@@ -15,6 +15,10 @@ struct OsmesaContext::Impl {
 };
 
 OsmesaContext::OsmesaContext() : impl_(std::make_unique<Impl>()) {
+  if (!osmesa::available()) {
+    throw std::runtime_error(
+        "riemlab was built without OSMesa (libosmesa6-dev was not found when it was configured)");
+  }
   impl_->context = osmesa::create_core_context();
   if (impl_->context == nullptr) {
     throw std::runtime_error("OSMesa: could not create a 3.3 core profile context");

@@ -1,5 +1,6 @@
-// The offscreen provider: an OSMesa 3.3 core context (llvmpipe). Needs no display. Draw into an
-// OffscreenTarget; the context's own small buffer is never read.
+// An offscreen provider: an OSMesa 3.3 core context (llvmpipe). Needs no display. Draw into an
+// OffscreenTarget; the context's own small buffer is never read. The other one is EglContext;
+// make_headless_context (headless_context.hpp) chooses between them.
 #pragma once
 
 #include <memory>
@@ -10,7 +11,8 @@ namespace riemlab::render {
 
 class OsmesaContext final : public GlContext {
  public:
-  // Creates the context and makes it current. Throws std::runtime_error if OSMesa cannot.
+  // Creates the context and makes it current. Throws std::runtime_error if OSMesa cannot, or if
+  // riemlab was built without it.
   OsmesaContext();
   ~OsmesaContext() override;
   OsmesaContext(const OsmesaContext&) = delete;

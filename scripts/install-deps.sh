@@ -7,7 +7,8 @@ packages=(
   build-essential cmake pkg-config     # toolchain
   ccache time                          # compiler cache (used when installed), build-times.sh
   libeigen3-dev nlohmann-json3-dev     # engine (nlohmann-json: the JSON reader and writer)
-  libglfw3-dev libosmesa6-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
+  libglfw3-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
+  libosmesa6-dev libegl-dev libegl-mesa0  # headless rendering: OSMesa, and EGL where Mesa has no OSMesa
   libpng-dev                           # PNG encoding (render/png_encoder.cpp)
   catch2 libbenchmark-dev              # tests, benchmarks
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)

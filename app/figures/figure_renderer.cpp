@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/figures/panel.hpp"
+#include "render/headless_context.hpp"
 #include "render/svg_writer.hpp"
 
 namespace riemlab::figures {
@@ -41,7 +42,7 @@ render::Scene fitted_for(const render::Scene& scene, const render::Viewport& vie
   return out;
 }
 
-FigureRenderer::FigureRenderer() : renderer_(context_.gl()) {}
+FigureRenderer::FigureRenderer() : context_(render::make_headless_context()), renderer_(context_->gl()) {}
 FigureRenderer::~FigureRenderer() = default;
 
 render::OffscreenTarget& FigureRenderer::target(int width, int height, render::TargetFormat format) {
@@ -53,7 +54,7 @@ render::OffscreenTarget& FigureRenderer::target(int width, int height, render::T
     spec.height = height;
     spec.format = format;
     spec.samples = format == render::TargetFormat::rgba8 ? 4 : 1;
-    it = targets_.emplace(key, std::make_unique<render::OffscreenTarget>(context_.gl(), spec)).first;
+    it = targets_.emplace(key, std::make_unique<render::OffscreenTarget>(context_->gl(), spec)).first;
   }
   return *it->second;
 }
@@ -116,6 +117,19 @@ render::Image FigureRenderer::draw_scene(const render::Scene& scene, int width, 
   t.bind();
   renderer_.draw(scene, scene.camera, {width, height});
   return t.read_rgba();
+}
+
+json::Value FigureRenderer::renderer_numbers() const {
+  const auto text = [this](GLenum what) {
+    const auto* s = reinterpret_cast<const char*>(context_->gl().GetString(what));
+    return std::string(s != nullptr ? s : "?");
+  };
+  json::Value out;
+  out.set("backend", context_->provider());
+  out.set("gl_renderer", text(GL_RENDERER));
+  out.set("gl_version", text(GL_VERSION));
+  out.set("chosen_by", "RIEMLAB_HEADLESS=osmesa|egl, unset: OSMesa where present, else EGL");
+  return out;
 }
 
 render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel, int width,

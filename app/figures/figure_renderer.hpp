@@ -1,5 +1,5 @@
-// Draws a Figure into one image, headlessly: one OSMesa context and one Renderer for the whole
-// run, each panel rendered into its own share of the width (panels side by side, left to right)
+// Draws a Figure into one image, headlessly: one offscreen GL context (OSMesa or EGL, chosen at run
+// time: render/headless_context.hpp) and one Renderer for the whole run, each panel rendered into its own share of the width (panels side by side, left to right)
 // and copied into the picture. Sizes in pixels in the scenes (widths, markers, fonts) are designed
 // for an image 1024 pixels high and scaled to the actual height.
 #pragma once
@@ -13,7 +13,7 @@
 #include "render/camera.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"
-#include "render/osmesa_context.hpp"
+#include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 
 namespace riemlab::figures {
@@ -34,7 +34,9 @@ render::Scene fitted_for(const render::Scene& scene, const render::Viewport& vie
 
 class FigureRenderer {
  public:
-  FigureRenderer();  // creates the OSMesa context; throws std::runtime_error if it cannot
+  // Creates the headless context (render::make_headless_context); throws std::runtime_error if
+  // no backend can make one, std::invalid_argument for a bad RIEMLAB_HEADLESS.
+  FigureRenderer();
   ~FigureRenderer();
   FigureRenderer(const FigureRenderer&) = delete;
   FigureRenderer& operator=(const FigureRenderer&) = delete;
@@ -54,10 +56,14 @@ class FigureRenderer {
   // sphere), for tests of what the colours mean.
   render::FloatImage field_values(const Figure& figure, int panel, int width, int height);
 
+  // What draws: {"backend": "OSMesa" or "EGL surfaceless" ..., "gl_renderer", "gl_version"},
+  // for the figures' JSON.
+  json::Value renderer_numbers() const;
+
  private:
   render::OffscreenTarget& target(int width, int height, render::TargetFormat format);
 
-  render::OsmesaContext context_;
+  std::unique_ptr<render::GlContext> context_;
   render::Renderer renderer_;
   std::map<std::tuple<int, int, int>, std::unique_ptr<render::OffscreenTarget>> targets_;
 };

@@ -1,8 +1,11 @@
-# Image tests of the paper's figures: OSMesa only, no display needed. Goldens in golden/,
-# re-blessed with scripts/bless-goldens.sh (see test_figure_goldens.cpp).
+# Image tests of the paper's figures: offscreen, no display needed. Goldens in golden/, blessed
+# under the default backend (OSMesa) with scripts/bless-goldens.sh (see test_figure_goldens.cpp);
+# the golden test runs once more under EGL (riemlab_test_under_egl, tests/render/CMakeLists.txt):
+# EGL's pictures must match the same goldens within the same tolerance.
 riemlab_add_test(figures_caption_test test_figure_captions.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_golden_test test_figure_goldens.cpp LIBS riemlab_figures
                  LABELS figures)
+riemlab_test_under_egl(figures_golden_test figures)
 riemlab_add_test(figures_cli_test test_figures_cli.cpp LIBS riemlab_figures LABELS figures)
 target_compile_definitions(figures_cli_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(figures_cli_test riemlab)

@@ -1,7 +1,35 @@
-# Renderer tests: OSMesa only, no display needed.
+# Renderer tests: offscreen, no display needed, by the default headless backend (OSMesa here);
+# those that draw run a second time with RIEMLAB_HEADLESS=egl when EGL is built in
+# (riemlab_test_under_egl), so both backends are tested on a machine that has both.
+#
+# riemlab_test_under_egl(TARGET [AREA]): TARGET's test cases registered once more as
+# "TARGET (EGL): ...", run with RIEMLAB_HEADLESS=egl, labelled AREA-egl (default render-egl: one
+# label, which both `ctest -L render` and `ctest -L egl` select). (A function, so that
+# tests/figures uses it too.)
+function(riemlab_test_under_egl target)
+  if(NOT RIEMLAB_HEADLESS_EGL)
+    return()
+  endif()
+  set(area render)
+  if(ARGC GREATER 1)
+    set(area ${ARGV1})
+  endif()
+  set(labels ${area}-egl)
+  # --name egl only makes the discovery's arguments, and so its generated file, differ from the
+  # first registration's.
+  catch_discover_tests(${target} TEST_PREFIX "${target} (EGL): " EXTRA_ARGS --warn NoTests --name egl
+                       TEST_LIST ${target}_EGL_TESTS
+                       PROPERTIES ENVIRONMENT RIEMLAB_HEADLESS=egl LABELS "${labels}")
+endfunction()
+
+riemlab_add_test(render_headless_test test_headless.cpp LIBS riemlab_render LABELS render)
+riemlab_test_under_egl(render_headless_test)
 riemlab_add_test(render_offscreen_test test_offscreen.cpp LIBS riemlab_render LABELS render)
+riemlab_test_under_egl(render_offscreen_test)
 riemlab_add_test(render_geodesic_test test_geodesic_pixels.cpp LIBS riemlab_scenes LABELS render)
+riemlab_test_under_egl(render_geodesic_test)
 riemlab_add_test(render_heatmap_test test_heatmap_values.cpp LIBS riemlab_scenes LABELS render)
+riemlab_test_under_egl(render_heatmap_test)
 riemlab_add_test(render_shader_test test_shader_errors.cpp LIBS riemlab_render LABELS render)
 riemlab_add_test(render_scene_file_test test_scene_file.cpp LIBS riemlab_scenes LABELS render)
 riemlab_add_test(render_geometry_test test_camera_mesh_png.cpp LIBS riemlab_render LABELS render)

@@ -1,19 +1,21 @@
-// One OSMesa context per test process (made on first use), and small pixel helpers.
+// One headless context per test process (made on first use, by the backend RIEMLAB_HEADLESS asks
+// for or the default one: render/headless_context.hpp), and small pixel helpers.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <Eigen/Core>
 
+#include "render/headless_context.hpp"
 #include "render/image.hpp"
-#include "render/osmesa_context.hpp"
 
 namespace riemlab::test {
 
-inline render::OsmesaContext& gl_context() {
-  static render::OsmesaContext context;
-  context.make_current();
-  return context;
+inline render::GlContext& gl_context() {
+  static const std::unique_ptr<render::GlContext> context = render::make_headless_context();
+  context->make_current();
+  return *context;
 }
 
 inline Eigen::Vector3i rgb_at(const render::Image& image, int x, int y) {

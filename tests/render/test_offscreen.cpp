@@ -10,10 +10,10 @@
 using namespace riemlab;
 using render::rgba;
 
-TEST_CASE("an OSMesa context is a llvmpipe 3.3+ core context") {
+TEST_CASE("the headless context is a llvmpipe 3.3+ core context") {
   auto& context = test::gl_context();
   const std::string description = context.description();
-  INFO(description);
+  INFO(context.provider() << ": " << description);
   CHECK(description.find("llvmpipe") != std::string::npos);
   GLint major = 0;
   context.gl().GetIntegerv(GL_MAJOR_VERSION, &major);
