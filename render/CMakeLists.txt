@@ -79,6 +79,7 @@ target_link_libraries(riemlab_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 
 add_library(riemlab_render STATIC
   camera.cpp
+  colorbar_layout.cpp
   colormap.cpp
   field_grid.cpp
   gl_context.cpp
@@ -94,6 +95,7 @@ add_library(riemlab_render STATIC
   shader.cpp
   svg_writer.cpp
   text_metrics.cpp
+  ticks.cpp
   ${RIEMLAB_EMBEDDED_SHADERS}
 )
 target_include_directories(riemlab_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/colorbar_layout.hpp"
 #include "render/colormap.hpp"
 #include "render/label_layout.hpp"
 #include "render/text_metrics.hpp"
@@ -233,9 +234,7 @@ const ImDrawData& Overlay::draw_lists(const Scene& scene, const Camera& camera,
   ImGui::NewFrame();
   ImDrawList& list = *ImGui::GetForegroundDrawList();
   for (const Chart& chart : scene.charts) draw_chart(list, chart);
-  if (scene.sphere.visible && scene.sphere.heatmap && scene.sphere.heatmap->colorbar) {
-    draw_colorbar(list, *scene.sphere.heatmap, viewport);
-  }
+  draw_colorbar(list, scene, viewport);
   const std::vector<PlacedLabel> placed = layout_labels(scene, camera, viewport);
   for (std::size_t i = 0; i < scene.labels.size(); ++i) draw_label(list, scene.labels[i], placed[i]);
   ImGui::Render();
@@ -267,48 +266,28 @@ void Overlay::draw_label(ImDrawList& list, const Label& label, const PlacedLabel
   }
 }
 
-void Overlay::draw_colorbar(ImDrawList& list, const Heatmap& heatmap,
-                            const Viewport& viewport) const {
-  const float h = static_cast<float>(viewport.height), w = static_cast<float>(viewport.width);
-  const float font = std::clamp(h / 48.0f, 12.0f, 28.0f);
-  const float bar_w = std::max(12.0f, font * 1.1f);
-  const float top = 0.18f * h, bottom = 0.82f * h;
-  const bool ranged = drawable_range(heatmap.low, heatmap.high);
-  const int ticks = 5;
-  std::string labels[ticks];
-  float widest = 0.0f;
-  for (int i = 0; i < ticks && ranged; ++i) {
-    const float t = static_cast<float>(i) / (ticks - 1);
-    labels[i] = format_value(heatmap.low + t * (static_cast<double>(heatmap.high) - heatmap.low));
-    widest = std::max(widest, text_width(font, labels[i].c_str()));
-  }
-  // Room on the right for the widest tick label, so that none is cut at the image's edge.
-  const float right_margin = std::max(font * 4.5f, widest + font * 0.9f);
-  const float x0 = w - right_margin - bar_w, x1 = w - right_margin;
+void Overlay::draw_colorbar(ImDrawList& list, const Scene& scene, const Viewport& viewport) const {
+  const std::optional<ColorbarLayout> c = colorbar_layout(scene, viewport);
+  if (!c) return;
+  const Heatmap& heatmap = *scene.sphere.heatmap;
   const int strips = 64;
   for (int i = 0; i < strips; ++i) {
     const float t_top = 1.0f - static_cast<float>(i) / strips;
     const float t_bottom = 1.0f - static_cast<float>(i + 1) / strips;
-    const float y0 = top + (bottom - top) * i / strips, y1 = top + (bottom - top) * (i + 1) / strips;
+    const float y0 = c->top + (c->bottom - c->top) * i / strips, y1 = c->top + (c->bottom - c->top) * (i + 1) / strips;
     const ImU32 c_top = to_u32(colormap(heatmap.colormap, t_top));
     const ImU32 c_bottom = to_u32(colormap(heatmap.colormap, t_bottom));
-    list.AddRectFilledMultiColor(ImVec2(x0, y0), ImVec2(x1, y1 + 0.5f), c_top, c_top, c_bottom,
+    list.AddRectFilledMultiColor(ImVec2(c->x0, y0), ImVec2(c->x1, y1 + 0.5f), c_top, c_top, c_bottom,
                                  c_bottom);
   }
   const Color ink = rgba(0.1f, 0.1f, 0.1f);
-  list.AddRect(ImVec2(x0, top), ImVec2(x1, bottom), to_u32(ink), 0.0f, 0, 1.0f);
-  for (int i = 0; i < ticks && ranged; ++i) {
-    const float t = static_cast<float>(i) / (ticks - 1);
-    const float y = bottom - t * (bottom - top);
-    list.AddLine(ImVec2(x1, y), ImVec2(x1 + font * 0.35f, y), to_u32(ink), 1.0f);
-    text(list, font, x1 + font * 0.5f, y, ink, labels[i].c_str(), 0.0f, 0.5f);
+  list.AddRect(ImVec2(c->x0, c->top), ImVec2(c->x1, c->bottom), to_u32(ink), 0.0f, 0, 1.0f);
+  for (const ColorbarTick& tick : c->ticks) {
+    list.AddLine(ImVec2(c->x1, tick.y), ImVec2(c->x1 + c->font * 0.35f, tick.y), to_u32(ink), 1.0f);
+    text(list, c->font, c->x1 + c->font * 0.5f, tick.y, ink, tick.text.c_str(), 0.0f, 0.5f);
   }
-  if (!heatmap.colorbar_label.empty()) {
-    // Centred over the bar, but kept inside the image.
-    const float half = 0.5f * text_width(font, heatmap.colorbar_label.c_str());
-    const float centre = std::min(0.5f * (x0 + x1), w - half - 2.0f);
-    text(list, font, centre, top - font * 0.6f, ink, heatmap.colorbar_label.c_str(), 0.5f, 1.0f);
-  }
+  if (!heatmap.colorbar_label.empty())
+    text(list, c->font, c->title_x, c->title_bottom, ink, heatmap.colorbar_label.c_str(), 0.5f, 1.0f);
 }
 
 void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {

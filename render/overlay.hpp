@@ -43,7 +43,7 @@ class Overlay {
   ImFont* font_for(float size) const;
   float text_width(float size, const char* text) const;
   void draw_label(ImDrawList& list, const Label& label, const PlacedLabel& placed) const;
-  void draw_colorbar(ImDrawList& list, const Heatmap& heatmap, const Viewport& viewport) const;
+  void draw_colorbar(ImDrawList& list, const Scene& scene, const Viewport& viewport) const;
   void draw_chart(ImDrawList& list, const Chart& chart) const;
   void draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& matrix) const;
   void text(ImDrawList& list, float size, float x, float y, const Color& color,

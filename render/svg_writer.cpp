@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "render/colorbar_layout.hpp"
 #include "render/colormap.hpp"
 #include "render/label_layout.hpp"
 #include "render/text_metrics.hpp"
@@ -50,12 +51,6 @@ double pixels_per_unit(const Camera& camera, const Viewport& viewport, const Eig
   if (camera.orthographic) return viewport.height / camera.ortho_height;
   const double depth = std::max((at - camera.eye()).dot(camera.forward()), 1e-6);
   return viewport.height / (2.0 * depth * std::tan(camera.fov_deg * std::numbers::pi / 360.0));
-}
-
-std::string format_value(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
 }
 
 }  // namespace
@@ -235,30 +230,26 @@ void SvgWriter::overlay(const Scene& scene, const Camera& camera, const Viewport
              escaped(s) + "</text>\n";
   };
   // The colour bar, as Overlay::draw_colorbar draws it.
-  if (scene.sphere.visible && scene.sphere.heatmap && scene.sphere.heatmap->colorbar) {
+  if (const std::optional<ColorbarLayout> c = colorbar_layout(scene, viewport, metrics)) {
     const Heatmap& h = *scene.sphere.heatmap;
-    const float vh = static_cast<float>(viewport.height), vw = static_cast<float>(viewport.width);
-    const float fs = std::clamp(vh / 48.0f, 12.0f, 28.0f);
-    const float bar_w = std::max(12.0f, fs * 1.1f);
-    const float top = 0.18f * vh, bottom = 0.82f * vh;
-    const float x0 = x_offset + vw - fs * 4.5f - bar_w, x1 = x0 + bar_w;
+    const float fs = c->font, bar_w = c->x1 - c->x0, top = c->top, bottom = c->bottom;
+    const float x0 = x_offset + c->x0, x1 = x_offset + c->x1;
     constexpr int strips = 64;
     for (int i = 0; i < strips; ++i) {
-      const Eigen::Vector3f c = colormap(h.colormap, 1.0f - (i + 0.5f) / strips);
+      const Eigen::Vector3f col = colormap(h.colormap, 1.0f - (i + 0.5f) / strips);
       const float y0 = top + (bottom - top) * i / strips, y1 = top + (bottom - top) * (i + 1) / strips;
       body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(y0) + "\" width=\"" + number(bar_w) + "\" height=\"" +
-               number(y1 - y0 + 0.5) + "\" fill=\"" + colour(rgba(c.x(), c.y(), c.z())) + "\"/>\n";
+               number(y1 - y0 + 0.5) + "\" fill=\"" + colour(rgba(col.x(), col.y(), col.z())) + "\"/>\n";
     }
     const Color ink = rgba(0.1f, 0.1f, 0.1f);
     body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(top) + "\" width=\"" + number(bar_w) + "\" height=\"" +
              number(bottom - top) + "\" fill=\"none\" stroke=\"" + colour(ink) + "\" stroke-width=\"1\"/>\n";
-    for (int i = 0; i < 5; ++i) {
-      const float t = i / 4.0f, y = bottom - t * (bottom - top);
-      body_ += "<line x1=\"" + number(x1) + "\" y1=\"" + number(y) + "\" x2=\"" + number(x1 + fs * 0.35f) + "\" y2=\"" +
-               number(y) + "\" stroke=\"" + colour(ink) + "\" stroke-width=\"1\"/>\n";
-      text(format_value(h.low + t * (static_cast<double>(h.high) - h.low)), x1 + fs * 0.5f, y - 0.5f * fs, fs, ink);
+    for (const ColorbarTick& tick : c->ticks) {
+      body_ += "<line x1=\"" + number(x1) + "\" y1=\"" + number(tick.y) + "\" x2=\"" + number(x1 + fs * 0.35f) +
+               "\" y2=\"" + number(tick.y) + "\" stroke=\"" + colour(ink) + "\" stroke-width=\"1\"/>\n";
+      text(tick.text, x1 + fs * 0.5f, tick.y - 0.5f * fs, fs, ink);
     }
-    if (!h.colorbar_label.empty()) text(h.colorbar_label, 0.5f * (x0 + x1), top - fs * 0.6f - fs, fs, ink, "middle");
+    if (!h.colorbar_label.empty()) text(h.colorbar_label, x_offset + c->title_x, c->title_bottom - fs, fs, ink, "middle");
   }
   const std::vector<PlacedLabel> placed = layout_labels(scene, camera, viewport, metrics);
   for (std::size_t i = 0; i < placed.size(); ++i) {
