@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "render/colorbar_layout.hpp"
+
 namespace riemlab::render {
 namespace {
 
@@ -227,6 +229,15 @@ std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camer
   for (const Frame& f : scene.frames)
     for (int k = 0; k < 3; ++k)
       span(f.origin.cast<double>(), (f.origin + f.axes.col(k)).cast<double>(), f.width, false);
+  // A tangent plane's outline (its fill is translucent: text over it reads).
+  for (const TangentPlane& p : scene.tangent_planes) {
+    if (!(p.border.w() > 0.0f)) continue;
+    Eigen::Vector3d corners[4];
+    const float signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; ++k)
+      corners[k] = (p.center + p.half_size * (signs[k][0] * p.basis.col(0) + signs[k][1] * p.basis.col(1))).cast<double>();
+    for (int k = 0; k < 4; ++k) span(corners[k], corners[(k + 1) % 4], p.border_width, false);
+  }
 
   const double step = pieces > kMaxInkPieces ? max_length * pieces / kMaxInkPieces : max_length;
   std::vector<InkSegment> out;
@@ -247,14 +258,33 @@ std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camer
   return out;
 }
 
+std::vector<InkSegment> sphere_outline(const Scene& scene, const Camera& camera, const Viewport& viewport) {
+  std::vector<InkSegment> out;
+  if (!scene.sphere.visible || scene.sphere.color.w() < 0.99f) return out;
+  const CameraView view(camera, viewport);
+  const Eigen::Vector3d eye = camera.eye(), right = camera.right();
+  const double d = eye.norm();
+  if (!camera.orthographic && d <= 1.0) return out;  // inside the sphere
+  const Eigen::Vector3d axis = camera.orthographic ? Eigen::Vector3d(-camera.forward()) : Eigen::Vector3d(eye / d);
+  const Eigen::Vector3d centre = camera.orthographic ? Eigen::Vector3d::Zero() : Eigen::Vector3d(eye / (d * d));
+  const double radius = camera.orthographic ? 1.0 : std::sqrt(1.0 - 1.0 / (d * d));
+  const Eigen::Vector3d u = (right - right.dot(axis) * axis).normalized(), v = axis.cross(u);
+  const float width = static_cast<float>(viewport.height) / 512.0f;  // 2 pixels at 1024 high
+  constexpr int kPoints = 256;
+  std::optional<Eigen::Vector2d> previous;
+  for (int k = 0; k <= kPoints; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kPoints;
+    const auto p = view.project(centre + radius * (std::cos(a) * u + std::sin(a) * v));
+    if (p && previous) out.push_back({to_vec2(*previous), to_vec2(*p), width});
+    previous = p;
+  }
+  return out;
+}
+
 std::optional<Box> colorbar_box(const Scene& scene, const Viewport& viewport) {
-  if (!(scene.sphere.visible && scene.sphere.heatmap && scene.sphere.heatmap->colorbar)) return std::nullopt;
-  // As Overlay::draw_colorbar lays it out: the bar, its tick values at the right, its title above.
-  const float h = static_cast<float>(viewport.height), w = static_cast<float>(viewport.width);
-  const float font = std::clamp(h / 48.0f, 12.0f, 28.0f);
-  const float bar_w = std::max(12.0f, font * 1.1f);
-  const float x0 = w - font * 4.5f - bar_w;
-  return Box(Vec2(x0 - 3.0f * font, 0.18f * h - 1.8f * font), Vec2(w, 0.82f * h + 0.6f * font));
+  const std::optional<ColorbarLayout> c = colorbar_layout(scene, viewport);
+  if (!c) return std::nullopt;
+  return c->box;
 }
 
 std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera, const Viewport& viewport,
@@ -291,8 +321,12 @@ std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
   const float step = std::max(0.5f, static_cast<float>(viewport.height) / 400.0f);
   const std::vector<MarkerDisc> markers = visible_markers(scene, camera, viewport);
   InkGrid ink(visible_segments(scene, camera, viewport, step), viewport);
+  // The opaque sphere's outline: a label is inside it or outside it, not across it.
+  for (const InkSegment& s : sphere_outline(scene, camera, viewport)) ink.add(s);
   const std::optional<Box> colorbar = colorbar_box(scene, viewport);
-  const Box frame(Vec2::Constant(2.0f), Vec2(viewport.width - 2.0f, viewport.height - 2.0f));
+  // Inside the picture, a little away from its edges (8 pixels at 1024 high).
+  const float edge = std::max(2.0f, static_cast<float>(viewport.height) / 128.0f);
+  const Box frame(Vec2::Constant(edge), Vec2(viewport.width - edge, viewport.height - edge));
 
   // Leaders of the labels placed so far: obstacles for the others.
   std::vector<std::optional<InkSegment>> leaders(count);
@@ -354,10 +388,12 @@ std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
     if (best_ring >= kRingsWithoutLeader) {
       const Vec2 nearest = anchors[i].cwiseMax(p.box.min()).cwiseMin(p.box.max());
       const Vec2 along = nearest - anchors[i];
-      if (along.norm() > r0 + 2.0f) {
+      const float gap = kLeaderGap * size;
+      if (along.norm() > r0 + gap + 2.0f) {
         const Vec2 from = anchors[i] + along.normalized() * (r0 + 1.0f);
-        p.leader = std::make_pair(from, nearest);
-        leaders[i] = InkSegment{from, nearest, 1.0f};
+        const Vec2 to = nearest - along.normalized() * gap;
+        p.leader = std::make_pair(from, to);
+        leaders[i] = InkSegment{from, to, 1.0f};
       }
     }
   };

@@ -2,9 +2,10 @@
 // tests to check. A fixed label is where its anchor and offset put it. An automatic one
 // (LabelPlacement::automatic) is tried at 16 directions and 8 distances around its projected
 // anchor, and goes where its box (with a margin) covers the least of: the other labels' boxes,
-// the visible markers' discs, the visible lines' ink (polylines and frame axes, by width), the
-// heatmap's colour bar; inside the viewport; nearer and to the upper right being preferred. A
-// label placed beyond the first ring of distances gets a thin leader line to its anchor. Labels
+// the visible markers' discs, the visible lines' ink (polylines, frame axes and the outlines of
+// tangent planes, by width), the opaque sphere's outline, the heatmap's colour bar; inside the viewport; nearer and to the
+// upper right being preferred. A label placed beyond the first two rings of distances gets a thin
+// leader line from its anchor, which stops kLeaderGap of its size short of its box. Labels
 // are placed in the scene's order, twice (the second pass moves each with all others known).
 // Everything is in the viewport's pixels, so the layout scales with the picture: the same scene
 // fitted to another size (figure_renderer.hpp) lays out the same way.
@@ -21,6 +22,9 @@
 #include "render/text_metrics.hpp"
 
 namespace riemlab::render {
+
+// The gap between a leader's end and its label's box, of the label's size.
+inline constexpr float kLeaderGap = 0.3f;
 
 struct PlacedLabel {
   bool shown = false;          // false: behind the sphere, or its anchor behind the eye
@@ -53,10 +57,15 @@ struct InkSegment {
   Eigen::Vector2f a, b;
   float width = 0.0f;  // pixels
 };
-// The visible parts of the scene's polylines and frame axes, as pixel segments about
+// The visible parts of the scene's polylines, frame axes and tangent planes' outlines, as pixel
+// segments about
 // `max_length` pixels long or shorter (a line going behind the sphere is cut there).
 std::vector<InkSegment> visible_segments(const Scene& scene, const Camera& camera,
                                          const Viewport& viewport, float max_length = 3.0f);
+
+// The outline of the scene's opaque sphere (none if it is hidden, translucent or around the eye),
+// as pixel segments: the layout keeps labels off it as off a line.
+std::vector<InkSegment> sphere_outline(const Scene& scene, const Camera& camera, const Viewport& viewport);
 
 // The box the overlay's colour bar (ticks and title included) occupies, if the scene has one.
 std::optional<Eigen::AlignedBox2f> colorbar_box(const Scene& scene, const Viewport& viewport);
