@@ -77,9 +77,11 @@ double parse_scale(std::string_view option, std::string_view text) {
   return value;
 }
 
-// The picture's size: --size (or the figure's default, 1024 high at its aspect), times --scale.
+// The picture's size: --size (or the figure's default, design_height high at its aspect), times
+// --scale.
 std::pair<int, int> picture_size(const Options& o, const figures::Figure& fig) {
-  const double w = o.size_given ? o.width : 1024.0 * fig.aspect, h = o.size_given ? o.height : 1024.0;
+  const double w = o.size_given ? o.width : fig.design_height * fig.aspect;
+  const double h = o.size_given ? o.height : fig.design_height;
   const int width = static_cast<int>(std::lround(w * o.scale)), height = static_cast<int>(std::lround(h * o.scale));
   if (width > kMaxSide || height > kMaxSide || width < 16 || height < 16 ||
       static_cast<long long>(width) * height > render::kMaxImagePixels)

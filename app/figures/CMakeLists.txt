@@ -8,6 +8,8 @@ add_library(riemlab_figures STATIC
   figure_writer.cpp
   numbers_json.cpp
   canvas.cpp
+  figure_style.cpp
+  framing.cpp
   convergence.cpp
   panel.cpp
   registry.cpp

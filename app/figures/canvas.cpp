@@ -7,7 +7,7 @@
 
 namespace riemlab::figures {
 
-Canvas::Canvas(double width) {
+Canvas::Canvas(double width, double height) {
   scene_.background = palette::white;
   scene_.sphere.visible = false;
   render::Camera& c = scene_.camera;
@@ -15,8 +15,8 @@ Canvas::Canvas(double width) {
   c.azimuth_deg = -90.0;  // looking along +y: right is +x, up is +z
   c.elevation_deg = 0.0;
   c.distance = 4.0;
-  c.target = Eigen::Vector3d(0.5 * width / kSize, 0.0, 0.5);
-  c.ortho_height = 1.0;
+  c.target = Eigen::Vector3d(0.5 * width / kSize, 0.0, 1.0 - 0.5 * height / kSize);
+  c.ortho_height = height / kSize;
 }
 
 Eigen::Vector3d Canvas::at(double x, double y, int layer) const {

@@ -21,8 +21,9 @@ class Canvas {
   static constexpr double kSize = 1024.0;
 
   // A white scene, sphere hidden, the camera described above, for a panel `width` design pixels
-  // wide (1024 high): its aspect is width / 1024.
-  explicit Canvas(double width = kSize);
+  // wide and `height` high (more than 1024 for a chart that grows with its content, whose Figure's
+  // design_height is then `height`): its aspect is width / height.
+  explicit Canvas(double width = kSize, double height = kSize);
   render::Scene& scene() { return scene_; }
   render::Scene take() { return std::move(scene_); }
 

@@ -8,38 +8,11 @@
 #include <vector>
 
 #include "app/figures/canvas.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
 
 namespace riemlab::figures {
-namespace {
-
-// Splits `text` into lines of at most about `width` design pixels at `size`.
-std::vector<std::string> wrapped(const std::string& text, double width, double size) {
-  std::vector<std::string> lines;
-  std::string line, word;
-  const auto flush_word = [&]() {
-    if (word.empty()) return;
-    const std::string candidate = line.empty() ? word : line + " " + word;
-    if (!line.empty() && text_width(candidate, size) > width) {
-      lines.push_back(line);
-      line = word;
-    } else {
-      line = candidate;
-    }
-    word.clear();
-  };
-  for (char c : text) {
-    if (c == ' ') flush_word();
-    else word += c;
-  }
-  flush_word();
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
-
-}  // namespace
-
 namespace {
 struct Counts {
   int least = 0, most = 0, within = 0;
@@ -130,12 +103,15 @@ Figure convergence_figure(std::span<const Figure> figures) {
     std::string figure;
     const ConvergenceRecord* record;
     IterationSummary summary;
+    std::vector<std::string> what;  // the description, wrapped
+    std::string mark;               // its footnote's mark, "" without one
+    double y = 0.0, height = 0.0;
   };
   std::vector<Row> rows;
   int top = 10;
   for (const Figure& f : figures)
     for (const ConvergenceRecord& r : f.convergence) {
-      rows.push_back({f.name, &r, summarize(r)});
+      rows.push_back({f.name, &r, summarize(r), {}, "", 0.0, 0.0});
       top = std::max(top, rows.back().summary.most);
     }
   // A logarithmic axis from 1 to a round number above the most iterations.
@@ -147,29 +123,55 @@ Figure convergence_figure(std::span<const Figure> figures) {
     }
 
   constexpr double width = 1600.0;
-  Canvas canvas(width);
-  const render::Color ink = palette::black, gray = palette::gray;
-  canvas.text("The convergence of the figures' iterative operations (Sec. II-B: \"typically 2-5 iterations\")",
-              24, 42, 28.0f, ink, 0.0, 1.0);
-  canvas.text("Gauss-Newton iterations to |Δ| < 1e-10 (the confirming last step counted; EM: M steps); shaded: 2-5; "
-              "last column: iterations to |Δ| < 1e-6",
-              24, 76, 19.0f, gray, 0.0, 1.0);
-
+  constexpr float kText = 20.0f, kFootnote = 22.0f;
+  const render::Color ink = palette::black, gray = style::kSecondaryInk;
   // Columns.
-  constexpr double c_figure = 24, c_operation = 110, c_what = 250, c_runs = 830, c_axis0 = 920, c_axis1 = 1300,
-                   c_within = 1320, c_loose = 1480;
-  const double y0 = 130, row_h = std::min(44.0, 600.0 / std::max<std::size_t>(rows.size(), 1));
+  constexpr double c_figure = 24, c_operation = 104, c_what = 244, c_runs = 880, c_axis0 = 930, c_axis1 = 1290,
+                   c_within = 1312, c_loose = 1440, c_note = 1548;
+  const double what_width = c_runs - 50 - c_what;
+  // The footnotes: one per distinct note, marked a, b, c, ... in the rows' order.
+  std::vector<std::string> notes;
+  for (Row& r : rows) {
+    r.what = style::wrap(r.record->what, what_width, kText);
+    if (r.record->note.empty()) continue;
+    auto same = std::find(notes.begin(), notes.end(), r.record->note);
+    if (same == notes.end()) same = notes.insert(notes.end(), r.record->note);
+    r.mark = std::string(1, static_cast<char>('a' + std::min<std::ptrdiff_t>(same - notes.begin(), 25)));
+  }
+  const double y0 = style::kTitleBottom + style::kHeadingPitch + 56;  // the column names' bottom
+  const double body_top = y0 + 14;
+  double y = body_top;
+  for (Row& r : rows) {
+    r.height = 44.0 + 26.0 * static_cast<double>(std::max<std::size_t>(r.what.size(), 1) - 1);
+    r.y = y + 0.5 * r.height;
+    y += r.height;
+  }
+  const double body_bottom = y;
+  // The footnotes under the axis, wrapped; the picture as tall as they need (at least 1024).
+  std::vector<std::vector<std::string>> footnote_lines;
+  for (const std::string& note : notes) footnote_lines.push_back(style::wrap(note, width - 2 * 24 - 40, kFootnote));
+  double footnotes_height = 0.0;
+  for (const auto& lines : footnote_lines) footnotes_height += 29.0 * static_cast<double>(lines.size()) + 8.0;
+  const double footnotes_top = body_bottom + 76;
+  const double height = std::max(Canvas::kSize, std::ceil(footnotes_top + footnotes_height + 24.0));
+
+  Canvas canvas(width, height);
+  render::Scene& scene = canvas.scene();
+  style::add_title(scene, std::string("The convergence of the figures' iterative operations (Sec. II-B: \u201ctypically ") +
+                              style::range(2, 5) + " iterations\u201d)");
+  style::add_heading(scene, "Gauss-Newton iterations to |Δ| < 10⁻¹⁰ (the confirming last step counted; EM: M steps); "
+                            "shaded: " + style::range(2, 5) + "; the column “to 10⁻⁶”: iterations to |Δ| < 10⁻⁶");
   const auto ax = [&](double i) {
     return c_axis0 + std::log(std::max(i, 1.0)) / std::log(static_cast<double>(axis_top)) * (c_axis1 - c_axis0);
   };
-  canvas.text("figure", c_figure, y0, 19.0f, gray, 0.0, 1.0);
-  canvas.text("operation", c_operation, y0, 19.0f, gray, 0.0, 1.0);
-  canvas.text("what", c_what, y0, 19.0f, gray, 0.0, 1.0);
-  canvas.text("runs", c_runs + 60, y0, 19.0f, gray, 1.0, 1.0);
-  canvas.text("iterations: least, median (dot), most", 0.5 * (c_axis0 + c_axis1), y0, 19.0f, gray, 0.5, 1.0);
-  canvas.text("in 2-5", c_within, y0, 19.0f, gray, 0.0, 1.0);
-  canvas.text("to 1e-6", c_loose, y0, 19.0f, gray, 0.0, 1.0);
-  const double body_top = y0 + 14, body_bottom = body_top + row_h * static_cast<double>(rows.size());
+  canvas.text("figure", c_figure, y0, kText, gray, 0.0, 1.0);
+  canvas.text("operation", c_operation, y0, kText, gray, 0.0, 1.0);
+  canvas.text("what", c_what, y0, kText, gray, 0.0, 1.0);
+  canvas.text("runs", c_runs, y0, kText, gray, 1.0, 1.0);
+  canvas.text("iterations: least, median (dot), most", 0.5 * (c_axis0 + c_axis1), y0, kText, gray, 0.5, 1.0);
+  canvas.text("in " + style::range(2, 5), c_within, y0, kText, gray, 0.0, 1.0);
+  canvas.text("to 10⁻⁶", c_loose, y0, kText, gray, 0.0, 1.0);
+  canvas.text("note", c_note, y0, kText, gray, 0.5, 1.0);
   canvas.rectangle(ax(kPaperLowIterations), body_top, ax(kPaperHighIterations), body_bottom,
                    render::rgba(0.85f, 0.93f, 0.85f));
   for (int decade = 1; decade <= axis_top; decade *= 10)
@@ -177,64 +179,61 @@ Figure convergence_figure(std::span<const Figure> figures) {
       const int i = decade * m;
       if (i > axis_top) break;
       canvas.line({{ax(i), body_top}, {ax(i), body_bottom}}, palette::light_gray, 1.0f, 1);
-      canvas.text(std::to_string(i), ax(i), body_bottom + 8, 17.0f, gray, 0.5, 0.0);
+      canvas.text(std::to_string(i), ax(i), body_bottom + 8, style::kSmallestText, gray, 0.5, 0.0);
     }
-  canvas.text("(logarithmic)", c_axis1, body_bottom + 30, 15.0f, gray, 1.0, 0.0);
-  std::vector<std::string> notes;
+  canvas.text("(logarithmic)", c_axis1, body_bottom + 34, style::kSmallestText, gray, 1.0, 0.0);
+  json::Value row_layout;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    const double y = body_top + row_h * (static_cast<double>(k) + 0.5);
+    const double y = r.y;
     if (k % 2 == 1)
-      canvas.rectangle(c_figure - 8, y - 0.5 * row_h, c_axis0 - 10, y + 0.5 * row_h, render::rgba(0.96f, 0.96f, 0.97f));
-    canvas.text(r.figure, c_figure, y, 19.0f, ink);
-    canvas.text(r.record->operation, c_operation, y, 19.0f, ink);
-    std::string what = r.record->what;
-    if (text_width(what, 17.0) > c_runs - c_what - 20) {
-      while (!what.empty() && text_width(what + "…", 17.0) > c_runs - c_what - 20) what.pop_back();
-      what += "…";
-    }
-    canvas.text(what, c_what, y, 17.0f, ink);
-    canvas.text(std::to_string(r.summary.runs), c_runs + 60, y, 19.0f, ink, 1.0, 0.5);
+      canvas.rectangle(c_figure - 8, y - 0.5 * r.height, c_axis0 - 10, y + 0.5 * r.height, render::rgba(0.96f, 0.96f, 0.97f));
+    canvas.text(r.figure, c_figure, y, kText, ink);
+    canvas.text(r.record->operation, c_operation, y, kText, ink);
+    const double first_line = y - 13.0 * static_cast<double>(r.what.size() - 1);
+    for (std::size_t l = 0; l < r.what.size(); ++l)
+      canvas.text(r.what[l], c_what, first_line + 26.0 * static_cast<double>(l), kText, ink);
+    canvas.text(std::to_string(r.summary.runs), c_runs, y, kText, ink, 1.0, 0.5);
     if (r.summary.runs > 0) {
       const bool all_within = r.summary.within == r.summary.runs;
       const render::Color c = all_within ? palette::green : palette::red;
       canvas.line({{ax(r.summary.least), y}, {ax(r.summary.most), y}}, c, 5.0f, 2);
       canvas.marker(ax(r.summary.median), y, c, 13.0f, render::MarkerShape::disc, 3);
       std::string within = std::to_string(r.summary.within) + "/" + std::to_string(r.summary.runs);
-      if (!r.record->note.empty()) {
-        auto same = std::find(notes.begin(), notes.end(), r.record->note);
-        if (same == notes.end()) same = notes.insert(notes.end(), r.record->note);
-        within += " (";
-        within += std::to_string(same - notes.begin() + 1);
-        within += ")";
-      }
       if (r.summary.converged < r.summary.runs)
         within += ", " + std::to_string(r.summary.runs - r.summary.converged) + " not converged";
-      canvas.text(within, c_within, y, 18.0f, all_within ? ink : palette::red);
+      canvas.text(within, c_within, y, kText, all_within ? ink : palette::red);
       if (r.summary.loose_runs > 0) {
-        std::string loose = std::to_string(r.summary.loose_least);
-        if (r.summary.loose_most != r.summary.loose_least) {
-          loose += "-";
-          loose += std::to_string(r.summary.loose_most);
-        }
-        canvas.text(loose, c_loose, y, 18.0f, r.summary.loose_within == r.summary.loose_runs ? ink : palette::red);
+        const std::string loose = r.summary.loose_most != r.summary.loose_least
+                                      ? style::range(r.summary.loose_least, r.summary.loose_most)
+                                      : std::to_string(r.summary.loose_least);
+        canvas.text(loose, c_loose, y, kText, r.summary.loose_within == r.summary.loose_runs ? ink : palette::red);
       }
     }
+    if (!r.mark.empty()) canvas.text(r.mark, c_note, y, kText, ink, 0.5, 0.5);
+    json::Value e;
+    e.set("figure", r.figure);
+    e.set("operation", r.record->operation);
+    e.set("mark", r.mark);
+    e.set("centre_y", y);
+    row_layout.push_back(std::move(e));
   }
-  if (rows.empty()) canvas.text("(no iterative operation in these figures)", c_what, body_top + 20, 19.0f, gray);
-  double ny = body_bottom + 60;
+  if (rows.empty()) canvas.text("(no iterative operation in these figures)", c_what, body_top + 20, kText, gray);
+  // The footnotes: the mark, then the text, its lines aligned.
+  double ny = footnotes_top;
+  json::Value footnotes;
   for (std::size_t i = 0; i < notes.size(); ++i) {
-    std::string note = "(";
-    note += std::to_string(i + 1);
-    note += ") ";
-    note += notes[i];
-    const std::vector<std::string> lines = wrapped(note, width - 60, 17.0);
-    for (const std::string& line : lines) {
-      if (ny > 1000) break;
-      canvas.text(line, 24, ny, 17.0f, gray);
-      ny += 24;
+    const std::string mark(1, static_cast<char>('a' + std::min<std::size_t>(i, 25)));
+    canvas.text(mark, 24, ny, kFootnote, ink, 0.0, 0.0);
+    for (const std::string& line : footnote_lines[i]) {
+      canvas.text(line, 64, ny, kFootnote, gray, 0.0, 0.0);
+      ny += 29;
     }
-    ny += 4;
+    ny += 8;
+    json::Value f;
+    f.set("mark", mark);
+    f.set("text", notes[i]);
+    footnotes.push_back(std::move(f));
   }
 
   json::Value config;
@@ -242,9 +241,16 @@ Figure convergence_figure(std::span<const Figure> figures) {
   Figure fig = make_figure(config, canvas.take(),
                            "The iterations of every iterative operation of the figures, against the "
                            "paper's \"typically 2-5 iterations\" (Sec. II-B).");
-  fig.aspect = width / Canvas::kSize;
+  fig.design_height = height;
+  fig.aspect = width / height;
   json::Value numbers = convergence_json(figures);
   for (const auto& [key, value] : numbers.as_object()) fig.numbers.set(key, value);
+  json::Value layout;
+  layout.set("width", width);
+  layout.set("height", height);
+  layout.set("rows", row_layout.is_null() ? json::Value(json::Value::Array{}) : std::move(row_layout));
+  layout.set("footnotes", footnotes.is_null() ? json::Value(json::Value::Array{}) : std::move(footnotes));
+  fig.numbers.set("layout_design_pixels", std::move(layout));
   return fig;
 }
 

@@ -36,8 +36,8 @@ Estimate<bimanual::Bimanual> fit_bimanual_model(const std::vector<bimanual::Demo
 
 // Why the MLE on B takes more than 2-5 Gauss-Newton iterations (the convergence table's note).
 inline constexpr const char* kBimanualMleNote =
-    "the MLE on B is the fixed-point iteration of the weighted mean (Table II row 1): it converges linearly, "
-    "the poses being spread over the locations and along the hands' motion, so 6-7 steps to 1e-10, 4-5 to 1e-6";
+    "the MLE on ℬ is the fixed-point iteration of the weighted mean (Table II row 1): it converges linearly, "
+    "the poses being spread over the locations and along the hands' motion, so 6–7 steps to 10⁻¹⁰, 4–5 to 10⁻⁶";
 
 // Fig. 7 drawn from a cross-validation already run on the data at `data_path`.
 Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult& result,

@@ -25,7 +25,9 @@
 
 #include "app/figures/config_reader.hpp"
 #include "app/figures/fig_bimanual.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -50,12 +52,18 @@ double number_or(const json::Value& p, const char* key, double fallback, double 
   return v ? read_number_in(*v, low, high) : fallback;
 }
 
+// The smallest semi-axis a tip's ellipse is drawn with (metres, a few pixels at the design size):
+// the left hand's x2 and x3 tips move along one line only (its rotations about x2 and x3 hardly
+// vary, Sec. IV), and a line drawn across the axis's end would read as a "T", not as an ellipse.
+constexpr double kMinDrawnSemiAxis = 0.004;
+
 // The points tip + sqrt(l1) cos(a) v1 + sqrt(l2) sin(a) v2 of the two largest principal axes of
-// a (rank-2) 3x3 covariance: its one-standard-deviation ellipse.
+// a (rank-2) 3x3 covariance: its one-standard-deviation ellipse, each semi-axis at least
+// kMinDrawnSemiAxis.
 std::vector<Eigen::Vector3f> covariance_ellipse(const Vec3& centre, const Mat3& covariance) {
   const SymmetricEigen<3> eig = symmetric_eigen<3>(covariance);
-  const Vec3 a = std::sqrt(std::max(eig.values[2], 0.0)) * eig.vectors.col(2);
-  const Vec3 b = std::sqrt(std::max(eig.values[1], 0.0)) * eig.vectors.col(1);
+  const Vec3 a = std::max(std::sqrt(std::max(eig.values[2], 0.0)), kMinDrawnSemiAxis) * eig.vectors.col(2);
+  const Vec3 b = std::max(std::sqrt(std::max(eig.values[1], 0.0)), kMinDrawnSemiAxis) * eig.vectors.col(1);
   std::vector<Eigen::Vector3f> points;
   constexpr int kSegments = 48;
   for (int i = 0; i < kSegments; ++i) {
@@ -106,10 +114,8 @@ void draw_hand(render::Scene& scene, const HandSummary& h, double length, double
     scene.polylines.push_back(polyline(covariance_ellipse(tip, covariance), frame.colors[k], 3.0f, false, true));
   }
   scene.markers.push_back(marker(h.mean_position, palette::black, 9.0f));
-  // The name beyond the ellipsoid's outer end (the left hand's +y end, the right hand's -y end).
-  const double side = h.mean_position.y() >= 0 ? 1.0 : -1.0;
-  const Vec3 end = h.mean_position + Vec3(0, side * (sigma * std::sqrt(h.position_covariance(1, 1)) + 0.03), 0);
-  scene.labels.push_back(label(name, end, 26.0f, palette::black));
+  // The name at the mean position (the black disc), placed beside it by the label layout.
+  scene.labels.push_back(label(name, h.mean_position, style::kLabelSize, palette::black));
 }
 
 json::Value hand_numbers(const HandSummary& h, double length, double sigma) {
@@ -202,48 +208,64 @@ struct Snapshot {
   bool name_hands = false;  // label the hands L and R
 };
 
-// Columns of snapshots side by side in one panel, each column stacked down the screen `spacing`
-// metres apart, with a heading over each column; the camera (its viewing direction from the
-// scene file) is centred on them and sized to hold them. Returns the drawn hand positions per
-// column and snapshot.
+// Columns of snapshots side by side in one panel, each column stacked down the screen, with a
+// heading over each column; the camera (its viewing direction from the scene file) is centred on
+// them and sized to hold them between `top` and `bottom` (design pixels of the panel, 1024 high:
+// under the headings, above the notes). The snapshots are at least `spacing` metres apart, more
+// when the columns' width leaves height to spare, so that the stacks fill the height. Returns the
+// drawn hand positions per column and snapshot.
 using Origins = std::vector<std::vector<std::pair<Vec3, Vec3>>>;
 Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapshot>>& columns,
-                     const std::vector<std::vector<std::string>>& headings, double length, double spacing,
-                     double aspect) {
+                     const std::vector<std::string>& headings, double length, double spacing, double aspect,
+                     double top, double bottom) {
   render::Camera& cam = scene.camera;
   const Vec3 right = cam.right(), up = cam.up(), forward = cam.forward();
   const auto screen = [&](const Vec3& x) { return Eigen::Vector2d(x.dot(right), x.dot(up)); };
-  // The bounds of each column on the screen (hands and frames), stacked but not moved sideways;
-  // the columns may be at different places of the workspace (the new location).
+  // The bounds of each column on the screen (hands and frames), stacked `step` apart but not moved
+  // sideways; the columns may be at different places of the workspace (the new location).
   const std::size_t n_columns = columns.size();
-  std::vector<Eigen::Vector2d> lo(n_columns, Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity())),
-      hi(n_columns, -Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()));
+  std::vector<Eigen::Vector2d> lo(n_columns), hi(n_columns);
   double depth = 0.0;
-  int count = 0;
-  for (std::size_t j = 0; j < n_columns; ++j)
-    for (std::size_t k = 0; k < columns[j].size(); ++k)
-      for (const Vec3& x : {left_position(columns[j][k].pose), right_position(columns[j][k].pose)}) {
-        const Eigen::Vector2d c = screen(x) - Eigen::Vector2d(0, static_cast<double>(k) * spacing);
-        lo[j] = lo[j].cwiseMin(c - Eigen::Vector2d::Constant(length));
-        hi[j] = hi[j].cwiseMax(c + Eigen::Vector2d::Constant(length));
-        depth += x.dot(forward);
-        ++count;
-      }
-  depth /= std::max(count, 1);
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();
-  for (std::size_t j = 0; j < n_columns; ++j) size = size.cwiseMax(hi[j] - lo[j]);
-  // Sizes in units of the view's height V (the panel is aspect V wide; pixel sizes are designed
-  // for a panel 1024 high): room for the notes (0.17 V) left of each column, 0.15 V at the top for
-  // the headings, margins. V is the least that holds the columns; spare width spreads them.
+  std::size_t rows = 0;
+  const auto bounds = [&](double step) {
+    depth = 0.0;
+    int count = 0;
+    for (std::size_t j = 0; j < n_columns; ++j) {
+      lo[j] = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+      hi[j] = -lo[j];
+      rows = std::max(rows, columns[j].size());
+      for (std::size_t k = 0; k < columns[j].size(); ++k)
+        for (const Vec3& x : {left_position(columns[j][k].pose), right_position(columns[j][k].pose)}) {
+          const Eigen::Vector2d c = screen(x) - Eigen::Vector2d(0, static_cast<double>(k) * step);
+          lo[j] = lo[j].cwiseMin(c - Eigen::Vector2d::Constant(length));
+          hi[j] = hi[j].cwiseMax(c + Eigen::Vector2d::Constant(length));
+          depth += x.dot(forward);
+          ++count;
+        }
+    }
+    depth /= std::max(count, 1);
+    Eigen::Vector2d size = Eigen::Vector2d::Zero();
+    for (std::size_t j = 0; j < n_columns; ++j) size = size.cwiseMax(hi[j] - lo[j]);
+    return size;
+  };
+  Eigen::Vector2d size = bounds(spacing);
+  // Sizes in units of the view's height V (the panel is aspect V wide): room for the notes (0.17 V)
+  // left of each column, margins; the stacks between top and bottom. V is the least that holds
+  // the columns; spare width spreads them, spare height the snapshots.
   const double n = static_cast<double>(n_columns);
-  const double view = std::max(n * size.x() / std::max(aspect - 0.17 * n - 0.06, 0.1), size.y() / 0.81);
+  const double band = (bottom - top) / 1024.0;
+  const double view = std::max(n * size.x() / std::max(aspect - 0.17 * n - 0.06, 0.1), size.y() / band);
+  if (rows > 1 && size.y() < band * view) {
+    spacing += (band * view - size.y()) / static_cast<double>(rows - 1);
+    size = bounds(spacing);
+  }
   const double column_step = (aspect * view - 0.06 * view) / n;
   const auto world = [&](double r, double u) { return Vec3(r * right + u * up + depth * forward); };
   // The picture's frame in screen coordinates: [0, aspect V] x [-V, 0], the top at 0.
   cam.target = world(0.5 * aspect * view, -0.5 * view);
   if (cam.orthographic) cam.ortho_height = view;
   else cam.distance = 0.5 * view / std::tan(cam.fov_deg * std::numbers::pi / 360.0);
-  const double content_top = -0.15 * view;
+  const double content_top = -top / 1024.0 * view;
 
   Origins origins(columns.size());
   for (std::size_t j = 0; j < columns.size(); ++j) {
@@ -251,13 +273,8 @@ Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapsho
     const double slot = 0.02 * view + static_cast<double>(j) * column_step;
     const double column_left = slot + 0.17 * view + 0.5 * (column_step - 0.17 * view - (hi[j].x() - lo[j].x()));
     const Vec3 place = (column_left - lo[j].x()) * right + (content_top - hi[j].y()) * up;
-    for (std::size_t l = 0; l < headings[j].size(); ++l) {
-      render::Label h = label(headings[j][l], world(slot, -0.01 * view),
-                              l == 0 ? 28.0f : 17.0f, l == 0 ? palette::black : palette::gray);
-      h.offset = Eigen::Vector2f(0.0f, l == 0 ? 30.0f : 30.0f + 26.0f * static_cast<float>(l));
-      h.placement = render::LabelPlacement::fixed;
-      scene.labels.push_back(h);
-    }
+    if (j < headings.size())
+      style::add_heading_at(scene, headings[j], static_cast<float>(std::max(slot / view * 1024.0, double{style::kMargin})));
     for (std::size_t k = 0; k < columns[j].size(); ++k) {
       const Snapshot& shot = columns[j][k];
       const Vec3 shift = place - static_cast<double>(k) * spacing * up;
@@ -275,8 +292,8 @@ Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapsho
       scene.markers.push_back(marker(xl, palette::black, 8.0f));
       scene.markers.push_back(marker(xr, palette::black, 8.0f));
       if (shot.name_hands) {
-        scene.labels.push_back(label("L", xl, 24.0f));
-        scene.labels.push_back(label("R", xr, 24.0f));
+        scene.labels.push_back(label("L", xl, style::kLabelSize));
+        scene.labels.push_back(label("R", xr, style::kLabelSize));
       }
       const double row = 0.5 * (screen(xl).y() + screen(xr).y());
       render::Label note = label(shot.note, world(column_left - 0.015 * view, row), shot.note_size,
@@ -315,8 +332,11 @@ Figure build_fig8a(const json::Value& config) {
   }
   draw_hand(scene, s.left, length, sigma, "left hand (L)");
   draw_hand(scene, s.right, length, sigma, "right hand (R)");
-  add_note(scene, "gray: 1 σ ellipsoids of the positions x_L, x_R about their means; frames: the mean orientations, "
-                  "x_1 red, x_2 green, x_3 blue; ellipses: 1 σ of the axis tips");
+  style::add_notes(scene, {"thin gray: the hands' paths in the " + std::to_string(data.demonstrations.size()) +
+                               " demonstrations; gray ellipsoids: 1 σ of the positions x_L, x_R about their means",
+                           "frames: the mean orientations, x_1 red, x_2 green, x_3 blue; coloured ellipses: 1 σ of "
+                           "the axis tips (the left hand's x_2, x_3 tips move along one line: their ellipses are flat)"},
+                   2048.0);
 
   Figure fig = make_figure(config, std::move(scene),
                            "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
@@ -326,13 +346,15 @@ Figure build_fig8a(const json::Value& config) {
   fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
   fig.numbers.set("axis_length_m", length);
   fig.numbers.set("ellipsoid_sigma", sigma);
+  fig.numbers.set("tip_ellipse_smallest_drawn_semi_axis_m", kMinDrawnSemiAxis);
   fig.numbers.set("axis_colours", "x1 red, x2 green, x3 blue (the paper's text names both this "
                                   "and x2 blue, x3 green)");
   fig.numbers.set("summary", bimanual::to_json(s));
   fig.numbers.set("left_drawn", hand_numbers(s.left, length, sigma));
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
   fig.aspect = 2.0;
-  record_convergence(fig, "MLE", "the Gaussian on B of all 1,800 poses", {fit.report},
+  frame_panels(fig, {0});
+  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {fit.report},
                      kBimanualMleNote);
   return fig;
 }
@@ -391,7 +413,7 @@ Figure build_fig6(const json::Value& config) {
     char note[48];
     std::snprintf(note, sizeof note, "error %.3f rad", reproduction.rotation_error[i]);
     b.note = note;
-    b.note_size = 16.0f;
+    b.note_size = style::kSmallestText + 2.0f;
     reproduced.push_back(b);
   }
   std::vector<Snapshot> outside_shots;
@@ -403,28 +425,37 @@ Figure build_fig6(const json::Value& config) {
     char note[48];
     std::snprintf(note, sizeof note, "error %.3f rad", far.rotation_error[std::min(i, far.rotation_error.size() - 1)]);
     c.note = note;
-    c.note_size = 16.0f;
+    c.note_size = style::kSmallestText + 2.0f;
     outside_shots.push_back(c);
   }
   shown.front().name_hands = reproduced.front().name_hands = outside_shots.front().name_hands = true;
-  render::Scene scene = make_panel(config, "");
+  render::Scene scene = make_panel(config, figure_title(config, "a demonstration, its reproduction, and a "
+                                                                   "reproduction at a new location"));
   scene.sphere.visible = false;
   if (!config.contains("camera")) {
     scene.camera = default_pose_camera(Vec3::Zero());
     scene.camera.orthographic = true;
   }
-  char where[96], errors[96];
-  std::snprintf(where, sizeof where, "at (%.2f, %.2f) m, %.0f cm outside the demonstrated area", outside.x(),
-                outside.y(), 100.0 * beyond);
-  std::snprintf(errors, sizeof errors, "mean error %.3f rad (%.3f inside)", far_error, inside_error);
-  const std::vector<std::vector<std::string>> headings = {
-      {"Fig. 6: demonstration", "demo " + std::to_string(demo.id) + ", location " + std::to_string(demo.location),
-       "L: left hand (bowl), R: right hand (bottle)"},
-      {"reproduction", "q_R = mean of P(q_R | x_R, q_L, x_L)",
-       offsets.any() ? "inputs moved; gray: demonstrated q_R" : "gray: the demonstrated q_R"},
-      {"at a new location", where, errors}};
+  const std::string where = "at a new location, (" + style::number(outside.x(), 2) + ", " +
+                            style::number(outside.y(), 2) + ") m, " + style::number(100.0 * beyond, 0) +
+                            " cm outside the demonstrated area: the Gaussian of all the demonstrations; thin gray: "
+                            "the q_R the data's generator gives there; mean rotation error there " +
+                            style::number(far_error, 3) + " rad, over the demonstrated area " +
+                            style::number(inside_error, 3) + " rad";
+  const std::vector<std::string> headings = {
+      "demonstration " + std::to_string(demo.id) + " (location " + std::to_string(demo.location) + ")",
+      "reproduction", "at a new location"};
+  const std::string fitted_to = leave_out ? "the Gaussian of the other demonstrations" : "the Gaussian of all the demonstrations";
+  const std::vector<std::string> notes = {
+      "L: left hand (bowl), R: right hand (bottle); frames: x_1 red, x_2 green, x_3 blue; dashed: between the hands",
+      "reproduction: q_R replaced by the mean of P(q_R | x_R, q_L, x_L) (" + style::eqs(16, 18) + "), " + fitted_to +
+          (offsets.any() ? ", the inputs moved" : "") + "; thin gray: the demonstrated q_R",
+      where};
   constexpr double kAspect = 1.5;
-  const Origins drawn = draw_columns(scene, {shown, reproduced, outside_shots}, headings, length, spacing, kAspect);
+  const float notes_top = style::add_notes(scene, notes, 1024.0 * kAspect);
+  const double heading_bottom = style::kTitleBottom + style::kHeadingPitch + 16.0;
+  const Origins drawn = draw_columns(scene, {shown, reproduced, outside_shots}, headings, length, spacing, kAspect,
+                                     heading_bottom + 20.0, notes_top - 24.0);
   const auto& drawn_demo = drawn[0];
   const auto& drawn_repro = drawn[1];
   json::Value snapshots;
@@ -480,7 +511,7 @@ Figure build_fig6(const json::Value& config) {
   n.set("reproduction", bimanual::to_json(far));
   fig.numbers.set("new_location", std::move(n));
   fig.aspect = kAspect;
-  record_convergence(fig, "MLE", "the Gaussian on B of the other 17 demonstrations", {fit.report},
+  record_convergence(fig, "MLE", "the Gaussian on ℬ of the other 17 demonstrations", {fit.report},
                      kBimanualMleNote);
   record_convergence(fig, "conditioning", "P(q_R | x_R, q_L, x_L) at every sample of the reproduction",
                      reproduction.condition_reports);

@@ -2,7 +2,7 @@
 // 3), for t over a range, with and without parallel transport. Shown on the output manifold S^2:
 // the marginal N(x) in gray (its 1- and 2-sigma contours); the conditioned means without
 // transport (Lambda in place of Lambda||, as in previous work) in blue, which leave the geodesic
-// through their outer points (dotted blue); with transport (Lambda||) in yellow, which lie on a
+// through their outer points (dashed blue); with transport (Lambda||) in yellow, which lie on a
 // geodesic: with a Euclidean input the loop reaches Exp_muO(Sigma_OI Sigma_II^-1 (t - mu_t)).
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -24,6 +26,8 @@ namespace {
 
 using TimeSphere = Product<R1, S2>;
 using Vec3 = Eigen::Vector3d;
+
+const render::Color kYellowOutline = render::rgba(0.35f, 0.27f, 0.0f);
 
 Gaussian<TimeSphere> read_joint(const json::Value& j) {
   TimeSphere::Point mean;
@@ -49,7 +53,7 @@ std::vector<ConditionedMean> condition_over(const Gaussian<TimeSphere>& joint,
                                             const std::vector<double>& times, bool transport) {
   ConditionOptions options;
   options.parallel_transport = transport;
-  options.gauss_newton.throw_if_not_converged = transport;  // report, not hide (NOTES.md)
+  options.gauss_newton.throw_if_not_converged = transport;  // without: reported, not hidden
   const Conditioner<TimeSphere, 0> conditioner(joint, options);
   std::vector<ConditionedMean> out;
   for (double t : times) {
@@ -143,7 +147,7 @@ Figure build_fig9(const json::Value& config) {
     scene.polylines.push_back(polyline(sphere_ellipse(marginal_x, k), palette::gray,
                                        k == 1.0 ? 5.0f : 3.0f, false, true));
   scene.markers.push_back(marker(marginal_x.mean(), palette::gray, 14.0f));
-  scene.labels.push_back(label("N(x)", marginal_x.mean(), 26.0f, palette::dark_gray));
+  scene.labels.push_back(label("N(x)", marginal_x.mean(), style::kLabelSize, palette::dark_gray));
   if (blue.means.size() >= 2)
     scene.polylines.push_back(polyline(geodesic_arc(blue.means.front(), blue.means.back(), 128),
                                        palette::blue, 3.0f, true));
@@ -151,13 +155,18 @@ Figure build_fig9(const json::Value& config) {
   scene.polylines.push_back(polyline(through(yellow.means), palette::yellow, 6.0f));
   for (const Vec3& m : blue.means) scene.markers.push_back(marker(m, palette::blue, 13.0f));
   for (const Vec3& m : yellow.means) scene.markers.push_back(marker(m, palette::yellow, 13.0f));
-  if (!yellow.means.empty())
-    scene.labels.push_back(label("with transport, Λ∥", yellow.means.back(), 26.0f, render::rgba(0.55f, 0.42f, 0.0f)));
+  // Each series named in its own colour (the yellow outlined to read on the light sphere), the
+  // yellow at its first mean, where the sphere has room beside it, the blue at its last.
+  if (!yellow.means.empty()) {
+    scene.labels.push_back(label("with transport, Λ∥", yellow.means.front(), style::kLabelSize, palette::yellow));
+    scene.labels.back().halo = kYellowOutline;
+  }
   if (!blue.means.empty())
-    scene.labels.push_back(label("without transport, Λ", blue.means.back(), 26.0f, palette::blue));
-  add_note(scene, "gray: the marginal N(x), 1 and 2 σ; dotted blue: the geodesic through the outer blue means");
+    scene.labels.push_back(label("without transport, Λ", blue.means.back(), style::kLabelSize, palette::blue));
+  style::add_notes(scene, {"gray: the marginal N(x), 1 and 2 σ; yellow: the means with transport, on one geodesic; "
+                           "blue: without; dashed blue: the geodesic through the outer blue means"});
 
-  // The closed form with transport and a Euclidean input (NOTES.md).
+  // The closed form with transport and a Euclidean input, Exp_muO(Sigma_OI Sigma_II^-1 (t - mu_t)) (Sec. V).
   const Eigen::Matrix3d& sigma = joint.covariance();
   const Eigen::Vector2d slope = sigma.block<2, 1>(1, 0) / sigma(0, 0);
   double closed_form_error = 0;
@@ -180,12 +189,13 @@ Figure build_fig9(const json::Value& config) {
   for (const ConditionedMean& c : without)
     if (c.mean) without_reports.push_back(c.report);
   record_convergence(fig, "conditioning", "N(x | t) with transport (Λ∥), at every t", with_reports,
-                     "with transport and a Euclidean input the first step reaches the closed form (NOTES.md) and "
-                     "the second confirms it; at t = μ_t the first step is already 0: 1 iteration");
+                     "with transport and a Euclidean input the first step reaches the closed form and the second "
+                     "confirms it; at t = μ_t the first step is already 0: 1 iteration");
   record_convergence(fig, "conditioning", "N(x | t) without transport (Λ, previous work), at every t",
                      without_reports,
                      "without transport the fixed point is not the closed form and the loop converges linearly, the "
-                     "slower the further t is from μ_t (NOTES.md: it can fail to converge)");
+                     "slower the further t is from μ_t (it can fail to converge)");
+  frame_panels(fig, {0});
   return fig;
 }
 

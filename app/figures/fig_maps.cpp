@@ -2,12 +2,14 @@
 // and its tangent space at g: each point p on the sphere and its image Log_g(p) in T_g, at the
 // same distance from g (the maps preserve distance). (b) The action A_g^h(p_g) = R_e^h R_e^g^T p_g
 // moves p_g, a point given relative to g, to p_h with d(p_h, h) = d(p_g, g) (black lines); the
-// dotted lines are the geodesics along which g and p_g are moved.
+// dashed lines are the geodesics along which g and p_g are moved.
 #include <string>
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -58,9 +60,13 @@ Figure build_fig1a(const json::Value& config) {
     points.push_back(std::move(e));
   }
 
+  style::add_notes(scene, {"red: the geodesics from g to p_1, p_2 on S²; blue: their images Log_g(p_1), Log_g(p_2) "
+                           "in T_gℳ, of the same lengths; dashed: each point to its image (Exp_g and Log_g, " +
+                           style::eqs(1, 2) + ")"});
   Figure fig = make_figure(config, std::move(scene),
                            "Exp and Log between S^2 and its tangent space at g "
                            "(red: geodesics on the sphere, blue: their images in T_g).");
+  frame_panels(fig, {0});
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("tangent_basis_at_g", to_json(S2::tangent_basis(g)));
   fig.numbers.set("points", std::move(points));
@@ -87,11 +93,12 @@ Figure build_fig1b(const json::Value& config) {
   scene.labels.push_back(label("h", h, 28.0f));
   scene.labels.push_back(label("p_g", pg, 28.0f, palette::red));
   scene.labels.push_back(label("p_h = A_g^h(p_g)", ph, 28.0f, palette::blue));
-  add_note(scene, "dashed: the geodesics along which g and p_g move; black: d(g, p_g) = d(h, p_h)");
+  style::add_notes(scene, {"dashed: the geodesics along which g and p_g move; black: d(g, p_g) = d(h, p_h)"});
 
   Figure fig = make_figure(config, std::move(scene),
                            "The action A_g^h(p_g) moves p_g to p_h along a geodesic "
-                           "(dotted) so that d(p_h, h) = d(p_g, g) (black lines).");
+                           "(dashed) so that d(p_h, h) = d(p_g, g) (black lines).");
+  frame_panels(fig, {0});
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("p_g", to_json(pg));

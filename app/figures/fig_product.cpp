@@ -20,7 +20,9 @@
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_contours.hpp"
@@ -227,22 +229,20 @@ ProductFigure compute(const json::Value& p) {
           std::move(truth), std::move(sigma_contours)};
 }
 
-// The Gaussians as black ellipses on their tangent planes; a note for those on the far side of
-// the sphere, which the picture cannot show.
-void draw_gaussians(render::Scene& scene, const std::vector<Gaussian<S2>>& gs, double sigma) {
-  float note_y = 940.0f;
+// The Gaussians as black ellipses on their tangent planes. Returns a note for each one on the far
+// side of the sphere, which the picture cannot show.
+std::vector<std::string> draw_gaussians(render::Scene& scene, const std::vector<Gaussian<S2>>& gs, double sigma) {
+  std::vector<std::string> far_side;
   for (std::size_t i = 0; i < gs.size(); ++i) {
     const std::string name = "μ_" + std::to_string(i + 1);
     scene.polylines.push_back(polyline(tangent_ellipse(gs[i], sigma), palette::black, 4.0f,
                                        false, true));
     scene.markers.push_back(marker(gs[i].mean(), palette::black, 12.0f));
-    scene.labels.push_back(label(name, gs[i].mean(), 26.0f));
+    scene.labels.push_back(label(name, gs[i].mean(), style::kLabelSize));
     scene.labels.back().halo = palette::white;
-    if (gs[i].mean().dot(scene.camera.eye() - gs[i].mean()) < 0.0) {
-      scene.labels.push_back(pixel_label(name + " is on the far side", 24.0f, note_y, 22.0f));
-      note_y -= 30.0f;
-    }
+    if (gs[i].mean().dot(scene.camera.eye() - gs[i].mean()) < 0.0) far_side.push_back(name + " is on the far side");
   }
+  return far_side;
 }
 
 render::Heatmap heatmap(render::SphereField field, const Eigen::Vector2d& range) {
@@ -301,36 +301,35 @@ json::Value contour_departures(const ProductFigure& f) {
   return out;
 }
 
-// The two panels: true log-likelihood (left) and the approximation (right).
+// The two panels: true log-likelihood (left) and the approximation (right). `far_side` gets the
+// notes for Gaussians the picture cannot show.
 Figure product_panels(const json::Value& config, const ProductFigure& f, const std::string& title,
-                      const std::string& caption) {
+                      const std::string& caption, std::vector<std::string>& far_side) {
   const json::Value& p = config["parameters"];
   const double sigma = p.contains("ellipse_sigma") ? read_number_in(p["ellipse_sigma"], 0.1, 3.0) : 1.0;
   const Gaussian<S2>& mode = f.product.gaussian;
 
   std::vector<Vec3> focus{mode.mean()};
   render::Scene left = make_panel(config, figure_title(config, title), focus);
-  add_subtitle(left, "true log-likelihood, eq. (12)", 512.0f);
+  style::add_heading(left, "true log-likelihood, " + style::eq(12), 512.0f);
   render::SphereField truth;
   truth.combine = render::FieldCombine::sum;
   for (const Gaussian<S2>& g : f.gaussians) truth.terms.push_back(field_term(g, g.log_normalizer()));
   left.sphere.heatmap = heatmap(std::move(truth), f.range);
   left.sphere.heatmap->colorbar = false;
   draw_contours(left, f);
-  draw_gaussians(left, f.gaussians, sigma);
+  far_side = draw_gaussians(left, f.gaussians, sigma);
   left.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
 
   render::Scene right = make_panel(config, "", focus);
-  add_subtitle(right, "single-Gaussian approximation N(μ̃, Σ̃), eqs. (13)-(15)", 470.0f);
+  style::add_heading(right, "single-Gaussian approximation N(μ̃, Σ̃), " + style::eqs(13, 15), 512.0f);
   render::SphereField approx;
   approx.terms.push_back(field_term(mode, f.log_likelihood_at_product));
   right.sphere.heatmap = heatmap(std::move(approx), f.range);
-  // Room on the right for the colour bar: the sphere a little left of the panel's centre.
-  right.camera.target += 0.3 * right.camera.right();
   draw_contours(right, f);
   draw_gaussians(right, f.gaussians, sigma);
   right.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
-  right.labels.push_back(label("μ̃", mode.mean(), 26.0f));
+  right.labels.push_back(label("μ̃", mode.mean(), style::kLabelSize));
   right.labels.back().halo = palette::white;
 
   Figure fig = make_figure(config, {std::move(left), std::move(right)}, caption);
@@ -358,8 +357,8 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
                          "true log-likelihood's contours at the same levels (solid black)");
   contours.set("departures", contour_departures(f));
   fig.numbers.set("contours", std::move(contours));
-  record_convergence(fig, "product", "the product of the Gaussians from parameters.initial (eqs. 12-15)",
-                     {f.product.report});
+  record_convergence(fig, "product", "the product of the two Gaussians, from the scene's initial point (" +
+                     style::eqs(12, 15) + ")", {f.product.report});
   return fig;
 }
 
@@ -367,24 +366,28 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
 
 Figure build_fig3a(const json::Value& config) {
   const ProductFigure f = compute(config["parameters"]);
+  std::vector<std::string> notes;
   Figure fig = product_panels(config, f, "the product of two Gaussians on S², one mode",
                               "Log-likelihood of the product of two Gaussians on S^2: true (eq. 12, left) "
-                              "and single-Gaussian approximation (right); one mode.");
-  add_note(fig.panels[0], "contours at L(μ̃) − k²/2, k = 1, 2, …: solid the true log-likelihood, "
-                          "dashed the approximation (its k-σ ellipses)");
+                              "and single-Gaussian approximation (right); one mode.", notes);
+  notes.insert(notes.begin(), "contours at L(μ̃) − k²/2, k = 1, 2, …: solid the true log-likelihood, "
+                              "dashed the approximation (its k-σ ellipses)");
+  style::add_notes(fig.panels[0], notes);
   fig.convergence.back().note =
       "the product's Gauss-Newton converges linearly, not quadratically: its weights, the transported precisions, "
-      "are the curvature of eq. (12) only along the geodesics from the means, so each step leaves a fraction of the "
-      "error, and it takes a few more than 5 steps to |Δ| < 1e-6, more to 1e-10";
+      "are the curvature of " + style::eq(12) + " only along the geodesics from the means, so each step leaves a "
+      "fraction of the error, and it takes a few more than 5 steps to |Δ| < 10⁻⁶, more to 10⁻¹⁰";
+  frame_panels(fig, {0, 1});
   return fig;
 }
 
 Figure build_fig3b(const json::Value& config) {
   const json::Value& p = config["parameters"];
   const ProductFigure f = compute(p);
+  std::vector<std::string> far_side;
   Figure fig = product_panels(config, f, "the product of two Gaussians on S², two modes and a saddle",
                               "Log-likelihood of the product of two Gaussians on S^2 with several "
-                              "modes and a saddle point; Gauss-Newton from several starts.");
+                              "modes and a saddle point; Gauss-Newton from several starts.", far_side);
   json::Value starts;
   std::vector<ConvergenceReport> reports;
   std::vector<Vec3> saddles, modes;
@@ -473,16 +476,21 @@ Figure build_fig3b(const json::Value& config) {
   stationary.set("saddles", std::move(saddle_list));
   fig.numbers.set("true_stationary_points", std::move(stationary));
   const std::string why =
-      "the product's Gauss-Newton converges to the saddle of eq. (12), not to its modes: its weights (the "
-      "transported precisions) are the curvature of eq. (12) only along the geodesics from the means; across the "
-      "geodesic, beyond 90 degrees from μ_1, the true log-likelihood curves up and the weights do not see it. So off "
-      "the symmetry line each step removes only a small fraction of the error (linear convergence, rate near 1): "
-      "about 160 iterations; from starts on the line, 2";
+      "the product's Gauss-Newton converges to the saddle of " + style::eq(12) + ", not to its modes: its weights "
+      "(the transported precisions) are the curvature of " + style::eq(12) + " only along the geodesics from the "
+      "means; across the geodesic, beyond 90° from μ_1, the true log-likelihood curves up and the weights do not see "
+      "it. So off the symmetry line each step removes only a small fraction of the error (linear convergence, rate "
+      "near 1): about 160 iterations; from starts on the line, 2";
   fig.convergence.back().note = why;
-  record_convergence(fig, "product", "the product from each of parameters.starts", reports, why);
-  add_note(fig.panels[0], "rings: starts of the product's Gauss-Newton (eqs. 13-15); white: its paths, to the saddle", 1);
-  add_note(fig.panels[0], "discs: the modes of eq. (12); purple: the saddle and the contour through it");
-  add_note(fig.panels[1], "contours: solid the true log-likelihood, dashed the approximation");
+  record_convergence(fig, "product", "the product from each of the " + std::to_string(reports.size()) +
+                     " starts (the rings)", reports, why);
+  std::vector<std::string> left_notes = {
+      "rings: starts of the product's Gauss-Newton (" + style::eqs(13, 15) + "); white: its paths, to the saddle",
+      "discs: the modes of " + style::eq(12) + "; purple: the saddle and the contour through it"};
+  left_notes.insert(left_notes.end(), far_side.begin(), far_side.end());
+  style::add_notes(fig.panels[0], left_notes);
+  style::add_notes(fig.panels[1], {"contours: solid the true log-likelihood, dashed the approximation"});
+  frame_panels(fig, {0, 1});
   return fig;
 }
 

@@ -5,14 +5,17 @@
 // covariance transported from b to mu_A,b, which keeps its orientation relative to the frame. The
 // transport turns the covariance's coordinates by the misalignment of T_b and T_mu_A,b (the area
 // of the triangle e, b, mu_A,b: tens of degrees when b is far from e and A Log_e(mu) points across
-// the geodesic from e to b); without it (gray, dashed) the covariance would be turned by that much.
+// the geodesic from e to b); without it (dark gray, dashed) the covariance would be turned by that
+// much. The rotated Gaussian of (a) is drawn in (b) as in (a), blue.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -75,13 +78,15 @@ Figure build_fig4a(const json::Value& config) {
   draw_gaussian(scene, f.local, palette::gray, 4.0f, true);
   draw_gaussian(scene, rotated, palette::blue, 5.0f);
   scene.labels.push_back(label("e", S2::origin(), 28.0f));
-  scene.labels.push_back(label("N(μ, Σ)", f.local.mean(), 26.0f, palette::dark_gray));
-  scene.labels.push_back(label("N(μ_A, AΣAᵀ)", rotated.mean(), 26.0f, palette::blue));
-  add_note(scene, "gray: the frame at e and N(μ, Σ); red, green: the frame turned by A; blue: μ_A = Exp_e(A Log_e(μ))");
+  scene.labels.push_back(label("N(μ, Σ)", f.local.mean(), style::kLabelSize, palette::dark_gray));
+  scene.labels.push_back(label("N(μ_A, AΣAᵀ)", rotated.mean(), style::kLabelSize, palette::blue));
+  style::add_notes(scene, {"gray: the frame at e and N(μ, Σ); red, green: the frame turned by A; blue: "
+                           "μ_A = Exp_e(A Log_e(μ)) and AΣAᵀ (" + style::eqs(26, 27) + " with b = e)"});
 
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the rotation A in T_e (gray: the "
                            "Gaussian, blue: rotated by A).");
+  frame_panels(fig, {0});
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   for (auto& [k, v] : n.as_object()) fig.numbers.set(k, v);
@@ -101,7 +106,7 @@ Figure build_fig4b(const json::Value& config) {
   draw_frame(scene, f.b, f.a, 0.3);
   scene.polylines.push_back(polyline(geodesic_arc(S2::origin(), f.b), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(rotated.mean(), moved.mean()), palette::gray, 3.0f, true));
-  draw_gaussian(scene, rotated, palette::gray, 4.0f, true);
+  draw_gaussian(scene, rotated, palette::blue, 4.0f);
   // The ghost: A Sigma A^T used at mu_A,b without transport (its coordinates kept, misaligned).
   const Gaussian<S2> untransported(moved.mean(), rotated.covariance());
   scene.polylines.push_back(polyline(sphere_ellipse(untransported, 1.0), palette::dark_gray, 3.0f, true, true));
@@ -109,16 +114,18 @@ Figure build_fig4b(const json::Value& config) {
   draw_gaussian(scene, moved, palette::red, 5.0f);
   scene.labels.push_back(label("e", S2::origin(), 28.0f));
   scene.labels.push_back(label("b", f.b, 28.0f));
-  scene.labels.push_back(label("N(μ_{A,b}, Σ_{A,b})", moved.mean(), 26.0f, palette::red));
+  scene.labels.push_back(label("N(μ_A, AΣAᵀ)", rotated.mean(), style::kLabelSize, palette::blue));
+  scene.labels.push_back(label("N(μ_{A,b}, Σ_{A,b})", moved.mean(), style::kLabelSize, palette::red));
   const double turn = std::atan2(r(1, 0), r(0, 0)) * 180.0 / std::numbers::pi;
-  char note[160];
-  std::snprintf(note, sizeof note, "red: Σ_{A,b}, transported from b to μ_{A,b} (eq. 27); dashed: without "
-                "transport, turned by %.0f°", std::abs(turn));
-  add_note(scene, note);
+  char turned[32];
+  std::snprintf(turned, sizeof turned, "%.0f°", std::abs(turn));
+  style::add_notes(scene, {"blue: the rotated Gaussian of (a); red: moved to b, Σ_{A,b} transported from b to μ_{A,b} (" +
+                           style::eqs(26, 27) + "); dashed: without transport, turned by " + turned});
 
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the result of (a) moved to b, "
                            "the covariance transported from b to mu_A,b (eqs. 26-27).");
+  frame_panels(fig, {0});
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   n.set("moved_gaussian", to_json(moved));

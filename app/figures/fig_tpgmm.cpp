@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -137,15 +139,19 @@ Figure build_fig5a(const json::Value& config) {
     std::vector<Vec3> focus;
     for (std::size_t i = 0; i < data.size(); i += 10) focus.push_back(sphere_part(data[i]));
     render::Scene scene =
-        make_panel(config, j == 0 ? figure_title(config, "TP-GMM on S² × ℝ, the demonstrations and a GMM (K = 3) per frame") : "",
+        make_panel(config, j == 0 ? figure_title(config, "TP-GMM on S² × ℝ, demonstrations and a GMM (K = 3) per frame") : "",
                    focus, static_cast<int>(j));
-    add_subtitle(scene, j == 0 ? "seen from the start frame (red)" : "seen from the end frame (blue)", 512.0f);
+    style::add_heading(scene, j == 0 ? "seen from the start frame (red)" : "seen from the end frame (blue)", 512.0f);
     for (std::size_t d = 0; d * per_demo < data.size(); ++d)
       draw_path(scene, std::vector<Manifold::Point>(data.begin() + d * per_demo, data.begin() + (d + 1) * per_demo),
                 palette::gray, 3.0f);
     draw_gmm(scene, toy.local_models[j], frame_colour(j));
     draw_frame(scene, TaskParameters<Manifold>::translation(Manifold::origin()), frame_colour(j));
-    if (j == 0) add_note(scene, "gray: the four demonstrations in the frame's coordinates; ellipses: 1 and 2 σ of each component's S² part");
+    if (j == 0)
+      style::add_notes(scene, {"gray: the four demonstrations in the frame's coordinates; ellipses: 1 and 2 σ of each "
+                               "component's S² part"});
+    else
+      style::add_notes(scene, {"square: the frame's origin; black: its first axis (along the motion), gray: its second"});
     fig.panels.push_back(std::move(scene));
 
     json::Value f = gmm_numbers(toy.local_models[j]);
@@ -159,6 +165,7 @@ Figure build_fig5a(const json::Value& config) {
     frames.push_back(std::move(f));
   }
   fig.aspect = 2.0;
+  frame_panels(fig, {0, 1});
   ConvergenceRecord em;
   em.operation = "EM";
   em.what = "EM of the K = 3 GMM in each frame (M steps; each a weighted MLE per component)";
@@ -167,8 +174,8 @@ Figure build_fig5a(const json::Value& config) {
     em.converged += r.converged();
   }
   em.note = "EM steps are not Gauss-Newton iterations: EM stops when the average log-likelihood changes by "
-            "less than 1e-5, which on these curve-like data takes tens of steps; the Gauss-Newton loops of "
-            "its M steps are not reported by the engine (engine/mixture/em.hpp)";
+            "less than 10⁻⁵, which on these curve-like data takes tens of steps; the Gauss-Newton loops of "
+            "its M steps are not reported by the engine";
   fig.convergence.push_back(std::move(em));
   fig.numbers.set("demonstrations", static_cast<int>(toy.demonstrations.size()));
   fig.numbers.set("points_per_demonstration", static_cast<int>(per_demo));
@@ -192,10 +199,12 @@ Figure build_fig5b(const json::Value& config) {
     frames.push_back(frame_numbers(toy.new_frames[j]));
     models.push_back(gmm_numbers(toy.reproduction.global_models[j]));
   }
-  scene.labels.push_back(label("start", s, 26.0f, palette::red));
-  scene.labels.push_back(label("end", e, 26.0f, palette::blue));
-  add_note(scene, "each GMM moved with its frame by eqs. (26)-(27): start red, end blue; black: each frame's first axis");
+  scene.labels.push_back(label("start", s, style::kLabelSize, palette::red));
+  scene.labels.push_back(label("end", e, style::kLabelSize, palette::blue));
+  style::add_notes(scene, {"each GMM moved with its frame by " + style::eqs(26, 27) +
+                           ": start red, end blue; black: each frame's first axis"});
   fig.panels.push_back(std::move(scene));
+  frame_panels(fig, {0});
   fig.numbers.set("new_frames", std::move(frames));
   fig.numbers.set("global_models", std::move(models));
   return fig;
@@ -245,13 +254,15 @@ Figure build_fig5c(const json::Value& config) {
     steps.push_back(std::move(step));
   }
   scene.polylines.push_back(polyline(std::move(reproduction), palette::yellow, 7.0f));
-  add_note(scene, "GMR P_j(x | t) in each frame (eqs. 19-25): start red, end blue; their product at each t (eqs. 12-15): yellow");
+  style::add_notes(scene, {"GMR P_j(x | t) in each frame (" + style::eqs(19, 25) + "): start red, end blue; their "
+                           "product at each t (" + style::eqs(12, 15) + "): yellow"});
   fig.panels.push_back(std::move(scene));
+  frame_panels(fig, {0});
   std::vector<ConvergenceReport> gmr_reports, product_reports;
   for (const auto& frame : gmr)
     for (const auto& step : frame) gmr_reports.push_back(step.mean_report);
   for (const Estimate<S2>& step : product) product_reports.push_back(step.report);
-  record_convergence(fig, "GMR", "the iterated weighted mean (eqs. 22-23) in each frame at every time step",
+  record_convergence(fig, "GMR", "the iterated weighted mean (" + style::eqs(22, 23) + ") in each frame at every time step",
                      gmr_reports);
   record_convergence(fig, "product", "the product of the two frames' Gaussians at every time step", product_reports);
   fig.numbers.set("new_start", to_json(s));

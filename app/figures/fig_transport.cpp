@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/figures.hpp"
+#include "app/figures/framing.hpp"
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/figures/sphere_drawing.hpp"
@@ -56,9 +58,13 @@ Figure build_fig2a(const json::Value& config) {
     entry.set("transport_from_e", to_json(S2::transport(e, g)));
     points.push_back(std::move(entry));
   }
+  style::add_notes(scene, {"red, green: the first and second vectors of each tangent basis R_e^gB_2, carried from e "
+                           "along the dashed geodesics: transport from e to g is the identity in them (" +
+                           style::eq(4) + ")"});
   Figure fig = make_figure(config, std::move(scene),
                            "Tangent bases R_e^g B2 (red: first, green: second basis "
                            "vector) aligned with respect to e along geodesics from e.");
+  frame_panels(fig, {0});
   fig.numbers.set("basis_at_e", to_json(S2::tangent_basis(e)));
   fig.numbers.set("points", std::move(points));
   return fig;
@@ -94,12 +100,14 @@ Figure build_fig2b(const json::Value& config) {
   scene.labels.push_back(label("p", g + bg * v, 26.0f, palette::orange));
   scene.labels.push_back(label("A∥_g^h(p)", h + bh * moved, 26.0f, palette::orange));
   scene.labels.push_back(label("p, same coordinates", h + bh * v, 22.0f, palette::dark_gray));
-  add_note(scene, "red, green: the tangent bases R_e^gB_2; dashed gray: p's coordinates used in T_hℳ unchanged");
+  style::add_notes(scene, {"red, green: the tangent bases R_e^gB_2; orange: p at g and its transport A∥_g^h(p) to h (" +
+                           style::eq(4) + "); dashed gray: p's coordinates used in T_hℳ unchanged"});
 
   Figure fig = make_figure(config, std::move(scene),
                            "Misalignment of the bases of T_g and T_h (same coordinates "
                            "p in gray) and the parallel transport compensating it "
                            "(orange).");
+  frame_panels(fig, {0});
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("basis_at_g", to_json(bg));

@@ -30,6 +30,9 @@ struct Figure {
   std::vector<render::Scene> panels;  // left to right, each gets an equal share of the width
   json::Value numbers;                // what the picture shows (means, covariances, reports, ...)
   double aspect = 1.0;                // width / height of the picture at its default size
+  // Its height at the default size, in design pixels (the sizes in the panels are designed for
+  // it): 1024, more for the convergence table, which grows with its rows and notes.
+  double design_height = 1024.0;
   std::vector<ConvergenceRecord> convergence;
 };
 

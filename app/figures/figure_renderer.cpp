@@ -19,8 +19,8 @@ PanelRect panel_rect(int count, int index, int width, int height) {
 }
 
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height) {
-  const float s = static_cast<float>(image_height) / kDesignHeight;
+                         int image_height, double design_height) {
+  const float s = static_cast<float>(image_height / design_height);
   render::Scene out = scene;
   const double aspect = viewport.aspect();
   if (aspect < 1.0) {
@@ -40,6 +40,11 @@ render::Scene fitted_for(const render::Scene& scene, const render::Viewport& vie
     l.pixel *= s;
   }
   return out;
+}
+
+render::Scene fitted_panel(const Figure& figure, int panel, int width, int height) {
+  const PanelRect rect = panel_rect(static_cast<int>(figure.panels.size()), panel, width, height);
+  return fitted_for(figure.panels.at(static_cast<std::size_t>(panel)), rect.viewport, height, figure.design_height);
 }
 
 FigureRenderer::FigureRenderer() : context_(render::make_headless_context()), renderer_(context_->gl()) {}
@@ -74,7 +79,7 @@ render::Image FigureRenderer::draw(const Figure& figure, int width, int height) 
     render::OffscreenTarget& t =
         target(rect.viewport.width, rect.viewport.height, render::TargetFormat::rgba8);
     t.bind();
-    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
     renderer_.draw(scene, scene.camera, rect.viewport);
     const render::Image part = t.read_rgba();
     for (int y = 0; y < height; ++y)
@@ -99,7 +104,7 @@ std::string FigureRenderer::draw_svg(const Figure& figure, int width, int height
   if (any_raster) svg.raster(draw(raster, width, height));
   for (int i = 0; i < count; ++i) {
     const PanelRect rect = panel_rect(count, i, width, height);
-    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
     if (render::is_flat(scene)) {
       if (!any_raster) svg.rectangle(rect.x, 0, rect.viewport.width, height, scene.background);
       svg.geometry(scene, scene.camera, rect.viewport, rect.x);
@@ -140,7 +145,7 @@ render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel,
   render::OffscreenTarget& t =
       target(rect.viewport.width, rect.viewport.height, render::TargetFormat::r32f);
   t.bind();
-  const render::Scene scene = fitted_for(figure.panels[panel], rect.viewport, height);
+  const render::Scene scene = fitted_for(figure.panels[panel], rect.viewport, height, figure.design_height);
   renderer_.draw_field_values(scene, scene.camera, rect.viewport);
   return t.read_float();
 }

@@ -25,12 +25,16 @@ struct PanelRect {
 };
 PanelRect panel_rect(int count, int index, int width, int height);
 
-// The scene as drawn in `viewport`, part of a picture `image_height` pixels high: every pixel
-// size multiplied by image_height / 1024, and, for a panel narrower than it is high, the camera's
-// field of view widened so that the panel shows horizontally what a square one would (scene files
-// describe square views).
+// The scene as drawn in `viewport`, part of a picture `image_height` pixels high whose panels are
+// designed for `design_height` (Figure::design_height): every pixel size multiplied by
+// image_height / design_height, and, for a panel narrower than it is high, the camera's field of
+// view widened so that the panel shows horizontally what a square one would (scene files describe
+// square views).
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height);
+                         int image_height, double design_height = 1024.0);
+
+// Panel `panel` of the figure as drawn in a width x height picture (fitted_for its viewport).
+render::Scene fitted_panel(const Figure& figure, int panel, int width, int height);
 
 class FigureRenderer {
  public:

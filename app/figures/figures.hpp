@@ -1,5 +1,5 @@
 // The builders of the paper's figures (one pure function each: configuration -> Figure), and the
-// registry that names them. See NOTES.md's figure table for what each one shows.
+// registry that names them. docs/figures.md says what each one shows and how it is drawn.
 #pragma once
 
 #include <span>

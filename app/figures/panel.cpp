@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "app/figures/canvas.hpp"
 #include "app/figures/config_reader.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/sphere_drawing.hpp"
 
 namespace riemlab::figures {
@@ -33,27 +33,12 @@ render::Scene make_panel(const json::Value& config, const std::string& title,
     scene.camera = read_camera(cs->at(static_cast<std::size_t>(panel)));
   else if (!focus.empty())
     scene.camera = frame_points(focus);
-  if (!title.empty()) scene.labels.push_back(pixel_label(title, 24.0f, 42.0f, 28.0f));
+  if (!title.empty()) style::add_title(scene, title);
   return scene;
 }
 
 std::string figure_title(const json::Value& config, const std::string& text) {
-  const std::string name = config["figure"].string();  // "fig3a"
-  const std::string number = name.rfind("fig", 0) == 0 ? name.substr(3) : name;
-  return "Fig. " + number + ": " + text;
-}
-
-void add_subtitle(render::Scene& scene, const std::string& text, float centre_x) {
-  render::Label l = pixel_label(text, 24.0f, 80.0f, 23.0f);
-  l.color = render::rgba(0.3f, 0.3f, 0.32f);
-  if (centre_x >= 0.0f) l.pixel.x() = centre_x - 0.5f * static_cast<float>(text_width(text, 23.0));
-  scene.labels.push_back(std::move(l));
-}
-
-void add_note(render::Scene& scene, const std::string& text, int line) {
-  render::Label l = pixel_label(text, 24.0f, 1004.0f - 28.0f * static_cast<float>(line), 19.0f);
-  l.color = render::rgba(0.3f, 0.3f, 0.32f);
-  scene.labels.push_back(std::move(l));
+  return style::title_text(config, text);
 }
 
 void record_convergence(Figure& figure, const std::string& operation, const std::string& what,

@@ -17,8 +17,8 @@ namespace riemlab::figures {
 
 inline constexpr float kDesignHeight = 1024.0f;
 
-// A white scene with the configuration's camera and `title` (written as given, if not empty) in
-// the top-left corner. The camera is config["camera"], or config["cameras"][panel] for a figure
+// A white scene with the configuration's camera and `title` (written as given, if not empty, in
+// the style's title: figure_style.hpp) in the top-left corner. The camera is config["camera"], or config["cameras"][panel] for a figure
 // with one camera per panel; without either, the panel looks at the sphere from the direction of
 // the mean of `focus` (the points the figure is about): see frame_points.
 render::Scene make_panel(const json::Value& config, const std::string& title,
@@ -26,13 +26,6 @@ render::Scene make_panel(const json::Value& config, const std::string& title,
 
 // Every figure's title has one style: "Fig. 3a: " and the text (config["figure"] is "fig3a").
 std::string figure_title(const json::Value& config, const std::string& text);
-
-// A second line under the title (a panel's own heading, in gray): at the left of the panel, or
-// centred at `centre_x` design pixels (panels of a 2:1 figure are 1024 wide).
-void add_subtitle(render::Scene& scene, const std::string& text, float centre_x = -1.0f);
-
-// A note at the bottom left of a panel (a legend of the figure's marks), in gray.
-void add_note(render::Scene& scene, const std::string& text, int line = 0);
 
 // An orbit camera looking at the sphere's centre from the direction of the mean of `points`
 // (unit vectors), far enough for the whole sphere to show.

@@ -7,12 +7,12 @@
 #include <vector>
 
 #include "app/figures/fig_bimanual.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/bimanual/crossval.hpp"
 #include "engine/bimanual/figure_data.hpp"
 #include "engine/bimanual/pose_model.hpp"
 #include "engine/bimanual/pouring_csv.hpp"
-#include "render/colormap.hpp"
 #include "tests/figures/figure_fixture.hpp"
 #include "tests/figures/image_checks.hpp"
 #include "tests/support/reference.hpp"
@@ -151,9 +151,9 @@ TEST_CASE("fig8b: a 12x12 correlation matrix, drawn cell by cell, reproduction b
   int wrong = 0;
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < 12; ++j) {
-      const Eigen::Vector3f rgb = render::colormap(render::Colormap::paper, static_cast<float>((rho(i, j) + 1) / 2));
-      const Eigen::Vector2d at = canvas_pixel(r, left + (j + 0.27) * cell, top + (i + 0.27) * cell);
-      wrong += nearest_colour_distance(r.image, at, Eigen::Vector4f(rgb.x(), rgb.y(), rgb.z(), 1.0f), 0) > 12;
+      const Eigen::Vector4f rgb = style::diverging(rho(i, j));
+      const Eigen::Vector2d at = canvas_pixel(r, left + (j + 0.14) * cell, top + (i + 0.14) * cell);
+      wrong += nearest_colour_distance(r.image, at, rgb, 0) > 12;
     }
   CHECK(wrong == 0);
   // The outlines are drawn along the rectangles' edges.

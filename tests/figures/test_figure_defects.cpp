@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/figures/convergence.hpp"
+#include "app/figures/figure_style.hpp"
 #include "app/figures/sphere_drawing.hpp"
 #include "engine/gaussian/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
@@ -232,7 +233,7 @@ TEST_CASE("every figure has its own aspect, one title style, and spheres that fi
     const std::string number = std::string(entry.name).substr(3);
     bool titled = false;
     for (const render::Label& l : f.panels[0].labels)
-      titled = titled || (l.text.rfind("Fig. " + number + ": ", 0) == 0 && l.size >= 27.0f && l.size <= 29.0f);
+      titled = titled || (l.text.rfind("Fig. " + number + ": ", 0) == 0 && l.size == style::kTitleSize);
     CHECK(titled);
     // A sphere fills most of its panel's height (it was a third before).
     const int height = 1024, width = static_cast<int>(std::lround(height * f.aspect));
