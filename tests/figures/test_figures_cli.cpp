@@ -192,3 +192,41 @@ TEST_CASE("figures: bad arguments", "[figures][cli]") {
   CHECK(run("--bogus").err.find("unknown argument '--bogus'") != std::string::npos);
   CHECK(run("--only").exit_code == 2);
 }
+
+TEST_CASE("figures: the headless backend, chosen by RIEMLAB_HEADLESS, in --help and in the JSON", "[figures][cli]") {
+  const std::string binary = RIEMLAB_BINARY;
+  // The default where both are built: OSMesa.
+  const ProcessRun help = riemlab::test::run_process("env -u RIEMLAB_HEADLESS " + binary + " figures --help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("headless rendering: OSMesa") != std::string::npos);
+  CHECK(help.out.find("RIEMLAB_HEADLESS=osmesa|egl") != std::string::npos);
+  const ProcessRun top = riemlab::test::run_process("RIEMLAB_HEADLESS=egl " + binary + " --help");
+  CHECK(top.exit_code == 0);
+  CHECK(top.out.find("headless rendering: EGL (RIEMLAB_HEADLESS)") != std::string::npos);
+  const fs::path dir = scratch("headless");
+  for (const auto& [variable, backend] : {std::pair{"env -u RIEMLAB_HEADLESS", "OSMesa"},
+                                          std::pair{"env RIEMLAB_HEADLESS=osmesa", "OSMesa"},
+                                          std::pair{"env RIEMLAB_HEADLESS=egl", "EGL surfaceless"}}) {
+    INFO(variable);
+    const fs::path out = dir / backend;
+    const ProcessRun r = riemlab::test::run_process(std::string(variable) + " " + binary +
+                                                    " figures --only fig1b --size 64x64 --quiet --out '" +
+                                                    out.string() + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    for (const char* name : {"fig1b.json", "convergence.json"}) {
+      const riemlab::json::Value numbers = riemlab::json::parse(read_text(out / name), name);
+      CHECK(numbers["renderer"]["backend"].string() == backend);
+      CHECK(numbers["renderer"]["gl_renderer"].string().find("llvmpipe") != std::string::npos);
+    }
+  }
+  // The same picture from both (llvmpipe draws them alike: docs/figures.md).
+  CHECK(read_text(dir / "OSMesa" / "fig1b.png") == read_text(dir / "EGL surfaceless" / "fig1b.png"));
+  // A value that names no backend: an error naming the variable, nothing written.
+  const ProcessRun bad = riemlab::test::run_process("RIEMLAB_HEADLESS=glx " + binary + " figures --only fig1b --out '" +
+                                                    (dir / "bad").string() + "'");
+  CHECK(bad.exit_code == 1);
+  CHECK(bad.err.find("RIEMLAB_HEADLESS='glx': expected osmesa or egl") != std::string::npos);
+  CHECK(written(dir / "bad").empty());
+  fs::remove_all(dir);
+}
