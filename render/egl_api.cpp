@@ -5,6 +5,8 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string_view>
 
@@ -16,6 +18,17 @@ struct Handle {
 };
 
 namespace {
+
+// Contexts alive per display: eglGetPlatformDisplay returns one display per platform and device,
+// shared by every context on it, so it is terminated when its last context goes.
+std::mutex displays_mutex;
+std::map<EGLDisplay, int> contexts_on;
+
+Handle* hold(EGLDisplay display, EGLContext context) {
+  const std::lock_guard lock(displays_mutex);
+  ++contexts_on[display];
+  return new Handle{display, context};
+}
 
 // Whether the space-separated extension list names `name`.
 bool has_extension(const char* list, std::string_view name) {
@@ -114,7 +127,7 @@ Handle* create_core_context(std::string& platform) {
   std::string gpu_failure;
   if (const EGLDisplay display = gpu_display(platform); display != EGL_NO_DISPLAY) {
     try {
-      return new Handle{display, core_context(display)};
+      return hold(display, core_context(display));
     } catch (const std::runtime_error& e) {
       gpu_failure = " (the GPU's " + platform + ": " + e.what() + ")";
     }
@@ -126,16 +139,22 @@ Handle* create_core_context(std::string& platform) {
   if (display == EGL_NO_DISPLAY)
     throw std::runtime_error(last_error("initialising the surfaceless platform") + gpu_failure);
   platform = "surfaceless";
-  return new Handle{display, core_context(display)};
+  return hold(display, core_context(display));
 }
 
 void destroy(Handle* handle) {
   if (handle == nullptr) return;
-  // The display is shared by every context on it (eglGetPlatformDisplay returns one per
-  // platform and device), so it is not terminated here.
   if (eglGetCurrentContext() == handle->context)
     eglMakeCurrent(handle->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(handle->display, handle->context);
+  {
+    const std::lock_guard lock(displays_mutex);
+    if (--contexts_on[handle->display] == 0) {
+      contexts_on.erase(handle->display);
+      eglTerminate(handle->display);
+    }
+  }
+  if (eglGetCurrentContext() == EGL_NO_CONTEXT) eglReleaseThread();
   delete handle;
 }
 

@@ -8,8 +8,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/egl_context.hpp"
 #include "render/headless_context.hpp"
 #include "render/offscreen_target.hpp"
+#include "render/osmesa_context.hpp"
 #include "render/renderer.hpp"
 #include "tests/render/gl_fixture.hpp"
 
@@ -75,4 +77,37 @@ TEST_CASE("headless: this process gets the backend its environment asks for, and
   CHECK(test::colour_distance(image, 16, 16, {0.2f, 0.4f, 0.6f}) <= 1);
   // What --help prints names it.
   CHECK(render::describe_headless_choice().find("headless rendering: " + want) != std::string::npos);
+}
+
+namespace {
+
+// A 16x16 clear to `rgb` in `context`, read back at its centre.
+int clear_error(render::GlContext& context, const Eigen::Vector3f& rgb) {
+  context.make_current();
+  render::Renderer renderer(context.gl());
+  render::OffscreenTarget target(context.gl(), {16, 16, 4, render::TargetFormat::rgba8});
+  render::Scene scene;
+  scene.sphere.visible = false;
+  scene.background = render::rgba(rgb.x(), rgb.y(), rgb.z());
+  renderer.draw(scene, scene.camera, {16, 16});
+  return test::colour_distance(target.read_rgba(), 8, 8, rgb);
+}
+
+}  // namespace
+
+TEST_CASE("headless: EGL contexts one after another, and beside an OSMesa one, each draws") {
+  if (!render::headless_built(HeadlessBackend::egl) || !render::headless_built(HeadlessBackend::osmesa)) {
+    WARN("riemlab is built without one of the backends");
+    return;
+  }
+  render::OsmesaContext osmesa;
+  CHECK(clear_error(osmesa, {0.2f, 0.4f, 0.6f}) <= 1);
+  {
+    render::EglContext first;
+    CHECK(clear_error(first, {0.6f, 0.2f, 0.4f}) <= 1);
+  }
+  render::EglContext second;  // its display was terminated with the first and is made again
+  CHECK(clear_error(second, {0.4f, 0.6f, 0.2f}) <= 1);
+  CHECK(clear_error(osmesa, {0.1f, 0.3f, 0.5f}) <= 1);
+  CHECK(clear_error(second, {0.5f, 0.3f, 0.1f}) <= 1);
 }
