@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/figures/figure_config.hpp"
+#include "render/headless_context.hpp"
 #include "tests/support/process.hpp"
 
 namespace fs = std::filesystem;
@@ -194,23 +195,28 @@ TEST_CASE("figures: bad arguments", "[figures][cli]") {
 }
 
 TEST_CASE("figures: the headless backend, chosen by RIEMLAB_HEADLESS, in --help and in the JSON", "[figures][cli]") {
+  using riemlab::render::HeadlessBackend;
   const std::string binary = RIEMLAB_BINARY;
-  // The default where both are built: OSMesa.
+  const bool osmesa = riemlab::render::headless_built(HeadlessBackend::osmesa);
+  const bool egl = riemlab::render::headless_built(HeadlessBackend::egl);
+  // The default: OSMesa where it is built in (Debian 12 builds both), else EGL.
+  const std::string standard = osmesa ? "OSMesa" : "EGL";
   const ProcessRun help = riemlab::test::run_process("env -u RIEMLAB_HEADLESS " + binary + " figures --help");
   CHECK(help.exit_code == 0);
-  CHECK(help.out.find("headless rendering: OSMesa") != std::string::npos);
+  CHECK(help.out.find("headless rendering: " + standard) != std::string::npos);
   CHECK(help.out.find("RIEMLAB_HEADLESS=osmesa|egl") != std::string::npos);
   const ProcessRun top = riemlab::test::run_process("RIEMLAB_HEADLESS=egl " + binary + " --help");
   CHECK(top.exit_code == 0);
-  CHECK(top.out.find("headless rendering: EGL (RIEMLAB_HEADLESS)") != std::string::npos);
+  CHECK(top.out.find(egl ? "headless rendering: EGL (RIEMLAB_HEADLESS)" : "headless rendering: none") != std::string::npos);
   const fs::path dir = scratch("headless");
-  for (const auto& [variable, backend] : {std::pair{"env -u RIEMLAB_HEADLESS", "OSMesa"},
-                                          std::pair{"env RIEMLAB_HEADLESS=osmesa", "OSMesa"},
-                                          std::pair{"env RIEMLAB_HEADLESS=egl", "EGL surfaceless"}}) {
+  std::vector<std::pair<std::string, std::string>> runs;  // environment, backend recorded
+  runs.emplace_back("env -u RIEMLAB_HEADLESS", osmesa ? "OSMesa" : "EGL surfaceless");
+  if (osmesa) runs.emplace_back("env RIEMLAB_HEADLESS=osmesa", "OSMesa");
+  if (egl) runs.emplace_back("env RIEMLAB_HEADLESS=egl", "EGL surfaceless");
+  for (const auto& [variable, backend] : runs) {
     INFO(variable);
     const fs::path out = dir / backend;
-    const ProcessRun r = riemlab::test::run_process(std::string(variable) + " " + binary +
-                                                    " figures --only fig1b --size 64x64 --quiet --out '" +
+    const ProcessRun r = riemlab::test::run_process(variable + " " + binary + " figures --only fig1b --size 64x64 --quiet --out '" +
                                                     out.string() + "'");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -221,7 +227,15 @@ TEST_CASE("figures: the headless backend, chosen by RIEMLAB_HEADLESS, in --help 
     }
   }
   // The same picture from both (llvmpipe draws them alike: docs/figures.md).
-  CHECK(read_text(dir / "OSMesa" / "fig1b.png") == read_text(dir / "EGL surfaceless" / "fig1b.png"));
+  if (osmesa && egl)
+    CHECK(read_text(dir / "OSMesa" / "fig1b.png") == read_text(dir / "EGL surfaceless" / "fig1b.png"));
+  // One that is not built in, asked for: an error saying so.
+  if (!osmesa || !egl) {
+    const ProcessRun missing = riemlab::test::run_process(std::string("RIEMLAB_HEADLESS=") + (osmesa ? "egl " : "osmesa ") +
+                                                          binary + " figures --only fig1b --out '" + (dir / "missing").string() + "'");
+    CHECK(missing.exit_code == 1);
+    CHECK(missing.err.find("riemlab was built without") != std::string::npos);
+  }
   // A value that names no backend: an error naming the variable, nothing written.
   const ProcessRun bad = riemlab::test::run_process("RIEMLAB_HEADLESS=glx " + binary + " figures --only fig1b --out '" +
                                                     (dir / "bad").string() + "'");
