@@ -212,11 +212,11 @@ struct Snapshot {
 // heading over each column; the camera (its viewing direction from the scene file) is centred on
 // them and sized to hold them between `top` and `bottom` (design pixels of the panel, 1024 high:
 // under the headings, above the notes). The snapshots are at least `spacing` metres apart, more
-// when the columns' width leaves height to spare, so that the stacks fill the height. Returns the
-// drawn hand positions per column and snapshot.
+// when the columns' width leaves height to spare, so that the stacks fill the height (`spacing`
+// is set to the one drawn). Returns the drawn hand positions per column and snapshot.
 using Origins = std::vector<std::vector<std::pair<Vec3, Vec3>>>;
 Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapshot>>& columns,
-                     const std::vector<std::string>& headings, double length, double spacing, double aspect,
+                     const std::vector<std::string>& headings, double length, double& spacing, double aspect,
                      double top, double bottom) {
   render::Camera& cam = scene.camera;
   const Vec3 right = cam.right(), up = cam.up(), forward = cam.forward();
@@ -365,7 +365,8 @@ Figure build_fig6(const json::Value& config) {
   const Demonstration& demo = find_demonstration(data.demonstrations, p["demonstration"]);
   const bool leave_out = p.contains("leave_out") ? p["leave_out"].as_bool() : true;
   const double length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
-  const double spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
+  const double least_spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
+  double spacing = least_spacing;
   const Offsets offsets = read_offsets(p);
   const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
 
@@ -493,7 +494,8 @@ Figure build_fig6(const json::Value& config) {
   fig.numbers.set("location", demo.location);
   fig.numbers.set("model_excludes_demonstration", leave_out);
   fig.numbers.set("axis_length_m", length);
-  fig.numbers.set("snapshot_spacing_m", spacing);
+  fig.numbers.set("snapshot_spacing_m", spacing);  // as drawn: at least parameters.spacing
+  fig.numbers.set("least_snapshot_spacing_m", least_spacing);
   json::Value o;
   o.set("left_position_m", to_json(offsets.left));
   o.set("left_yaw_deg", offsets.left_yaw_deg);
