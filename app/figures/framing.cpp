@@ -72,13 +72,19 @@ Box free_area(const render::Scene& panel, const render::Viewport& viewport) {
 std::optional<Box> drawing_box(const render::Scene& panel, const render::Viewport& viewport) {
   const render::CameraView view(panel.camera, viewport);
   Box box;
+  bool whole = true;  // every point in front of the eye
   const auto add = [&](const Eigen::Vector3d& x, double radius) {
-    if (const auto p = view.project(x)) {
-      const Eigen::Vector2f q = p->cast<float>();
-      box.extend(q - Eigen::Vector2f::Constant(static_cast<float>(radius)));
-      box.extend(q + Eigen::Vector2f::Constant(static_cast<float>(radius)));
+    const auto p = view.project(x);
+    if (!p || !p->allFinite()) {
+      whole = false;
+      return;
     }
+    const Eigen::Vector2f q = p->cast<float>();
+    box.extend(q - Eigen::Vector2f::Constant(static_cast<float>(radius)));
+    box.extend(q + Eigen::Vector2f::Constant(static_cast<float>(radius)));
   };
+  // An eye inside the sphere sees it all around: it has no outline to fit.
+  if (panel.sphere.visible && !panel.camera.orthographic && panel.camera.eye().norm() <= 1.0 + 1e-9) return std::nullopt;
   if (panel.sphere.visible) {
     // The outline: where rays from the eye graze the unit sphere (the circle of points x with
     // x . eye = 1), or the great circle across the view for an orthographic camera.
@@ -110,12 +116,24 @@ std::optional<Box> drawing_box(const render::Scene& panel, const render::Viewpor
   static const std::vector<Eigen::Vector3d> shell = sphere_points(200);
   for (const render::Ellipsoid& e : panel.ellipsoids)
     for (const Eigen::Vector3d& x : shell) add(e.center.cast<double>() + e.transform.cast<double>() * x, 1.0);
-  if (box.isEmpty()) return std::nullopt;
+  if (!whole || box.isEmpty() || !box.sizes().allFinite()) return std::nullopt;
   return box;
+}
+
+// Whether a camera is one the renderer can draw with (render/scene.hpp's limits) and within
+// `reach` of where it started: a framing that would leave them is not used.
+bool drawable(const render::Camera& c, const render::Camera& start) {
+  const double reach = 4.0 * std::max(start.distance, 1.0);
+  return c.target.allFinite() && c.target.cwiseAbs().maxCoeff() <= render::kMaxWorldCoordinate &&
+         (c.target - start.target).norm() <= reach && std::isfinite(c.fov_deg) && c.fov_deg >= 1.0 &&
+         c.fov_deg <= 150.0 && std::isfinite(c.ortho_height) && c.ortho_height >= render::kMinOrthoHeight &&
+         c.ortho_height <= render::kMaxOrthoHeight;
 }
 
 void frame_panels(Figure& figure, const std::vector<int>& which, bool same_area) {
   if (which.empty()) return;
+  std::vector<render::Camera> original;
+  for (int i : which) original.push_back(figure.panels.at(static_cast<std::size_t>(i)).camera);
   std::vector<render::Viewport> viewports;
   std::vector<Box> areas;
   for (int i : which) {
@@ -142,9 +160,10 @@ void frame_panels(Figure& figure, const std::vector<int>& which, bool same_area)
       if (!box || box->sizes().minCoeff() <= 0.0f) return;
       if (zooming) {
         const Eigen::Vector2f room = areas[k].sizes(), size = box->sizes();
-        zoom(camera, std::min(room.x() / size.x(), room.y() / size.y()));
+        zoom(camera, std::clamp(std::min(room.x() / size.x(), room.y() / size.y()), 0.25f, 4.0f));
       }
       const auto moved = drawing_box(figure.panels[static_cast<std::size_t>(which[k])], viewports[k]);
+      if (!moved) return;
       shift(camera, areas[k].center() - moved->center(), viewports[k]);
     }
   };
@@ -161,6 +180,14 @@ void frame_panels(Figure& figure, const std::vector<int>& which, bool same_area)
     else c.fov_deg = 2.0 * std::atan(widest) * 180.0 / std::numbers::pi;
     fit(k, false);
   }
+  // A drawing that cannot be framed (the eye inside the sphere, points behind it, a fit beyond
+  // the renderer's limits) keeps the scene file's cameras, all of them.
+  bool usable = true;
+  for (std::size_t k = 0; k < which.size(); ++k)
+    usable = usable && drawable(figure.panels[static_cast<std::size_t>(which[k])].camera, original[k]) &&
+             drawing_box(figure.panels[static_cast<std::size_t>(which[k])], viewports[k]).has_value();
+  if (!usable)
+    for (std::size_t k = 0; k < which.size(); ++k) figure.panels[static_cast<std::size_t>(which[k])].camera = original[k];
 }
 
 }  // namespace riemlab::figures

@@ -24,12 +24,16 @@ namespace riemlab::figures {
 Eigen::AlignedBox2f free_area(const render::Scene& panel, const render::Viewport& viewport);
 
 // The box, in pixels of `viewport`, of everything the panel draws in 3-D (widths and marker sizes
-// included), or nothing if it draws nothing there.
+// included), or nothing if it draws nothing, if a point is behind the eye or the eye inside the
+// sphere.
 std::optional<Eigen::AlignedBox2f> drawing_box(const render::Scene& panel, const render::Viewport& viewport);
 
 // Frames the panels `which` of the figure (each at its design size) into their free areas, all
 // with the zoom of the one that needs the least, each centred in its own area; with `same_area`,
 // the areas' vertical extents are made one (their common part), so that the drawings line up.
+// Panels that cannot be framed (the eye inside the sphere or a point behind the eye: a scene
+// file's odd camera) keep their cameras as the scene file gave them, as does a fit that would
+// leave the renderer's limits.
 void frame_panels(Figure& figure, const std::vector<int>& which, bool same_area = true);
 
 }  // namespace riemlab::figures

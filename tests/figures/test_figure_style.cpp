@@ -11,6 +11,7 @@
 
 #include "app/figures/convergence.hpp"
 #include "app/figures/figure_style.hpp"
+#include "app/scenes/camera_json.hpp"
 #include "render/colorbar_layout.hpp"
 #include "render/label_layout.hpp"
 #include "tests/figures/figure_fixture.hpp"
@@ -257,4 +258,23 @@ TEST_CASE("style: colour bars have ticks at round values, with one number of dec
     }
   }
   CHECK(bars >= 4);  // Figs. 3a and 3b, at two sizes
+}
+
+// ---- framing ----
+
+TEST_CASE("style: framing fits the drawing, or keeps a camera it cannot frame", "[figures][style]") {
+  // The shipped Fig. 1b is framed: the scene file's direction and distance, another zoom.
+  json::Value config = load_figure_config(default_figure_dir(), "fig1b");
+  const render::Camera given = scenes::camera_from_json(config["camera"]);
+  const Figure framed = build("fig1b");
+  CHECK(framed.panels[0].camera.azimuth_deg == given.azimuth_deg);
+  CHECK(framed.panels[0].camera.distance == given.distance);
+  CHECK(std::abs(framed.panels[0].camera.fov_deg - given.fov_deg) > 0.5);
+  // An eye inside the sphere has no outline to fit: the scene file's camera is kept as it is.
+  config["camera"].set("distance", 0.8);
+  config = json::parse(json::dump(config), "fig1b.json");
+  const Figure inside = build_figure(*find_figure("fig1b"), config, "fig1b.json");
+  CHECK(inside.panels[0].camera.distance == 0.8);
+  CHECK(inside.panels[0].camera.fov_deg == given.fov_deg);
+  CHECK(inside.panels[0].camera.target == given.target);
 }

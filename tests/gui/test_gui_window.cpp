@@ -14,7 +14,8 @@
 #include <fstream>
 #include <string>
 
-#include "app/scenes/camera_json.hpp"
+#include "app/figures/figure_config.hpp"
+#include "app/figures/figures.hpp"
 #include "engine/io/json.hpp"
 #include "tests/support/process.hpp"
 #include "tests/gui/conditioned_curve.hpp"
@@ -121,9 +122,11 @@ Eigen::Vector2d window_pixel(const render::Camera& camera, const Eigen::Vector3d
   return *p;  // the view is the window's left part
 }
 
+// The camera of the figure's first panel as built (the scene file's camera, framed between the
+// panel's headings and notes: app/figures/framing.hpp), which the explorer starts from.
 render::Camera camera_of(const std::string& figure) {
-  return scenes::camera_from_json(
-      json::parse_file(test::source_path("assets/figures/" + figure + ".json"))["camera"]);
+  const json::Value config = figures::load_figure_config(figures::default_figure_dir(), figure);
+  return figures::build_figure(*figures::find_figure(figure), config, figure + ".json").panels.at(0).camera;
 }
 
 std::string event(int frame, const std::string& type, const Eigen::Vector2d& at, int button = 0) {
