@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/figures/panel.hpp"
+#include "render/headless_context.hpp"
 #include "render/svg_writer.hpp"
 
 namespace riemlab::figures {
@@ -18,8 +19,8 @@ PanelRect panel_rect(int count, int index, int width, int height) {
 }
 
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height) {
-  const float s = static_cast<float>(image_height) / kDesignHeight;
+                         int image_height, double design_height) {
+  const float s = static_cast<float>(image_height / design_height);
   render::Scene out = scene;
   const double aspect = viewport.aspect();
   if (aspect < 1.0) {
@@ -41,7 +42,12 @@ render::Scene fitted_for(const render::Scene& scene, const render::Viewport& vie
   return out;
 }
 
-FigureRenderer::FigureRenderer() : renderer_(context_.gl()) {}
+render::Scene fitted_panel(const Figure& figure, int panel, int width, int height) {
+  const PanelRect rect = panel_rect(static_cast<int>(figure.panels.size()), panel, width, height);
+  return fitted_for(figure.panels.at(static_cast<std::size_t>(panel)), rect.viewport, height, figure.design_height);
+}
+
+FigureRenderer::FigureRenderer() : context_(render::make_headless_context()), renderer_(context_->gl()) {}
 FigureRenderer::~FigureRenderer() = default;
 
 render::OffscreenTarget& FigureRenderer::target(int width, int height, render::TargetFormat format) {
@@ -53,7 +59,7 @@ render::OffscreenTarget& FigureRenderer::target(int width, int height, render::T
     spec.height = height;
     spec.format = format;
     spec.samples = format == render::TargetFormat::rgba8 ? 4 : 1;
-    it = targets_.emplace(key, std::make_unique<render::OffscreenTarget>(context_.gl(), spec)).first;
+    it = targets_.emplace(key, std::make_unique<render::OffscreenTarget>(context_->gl(), spec)).first;
   }
   return *it->second;
 }
@@ -73,7 +79,7 @@ render::Image FigureRenderer::draw(const Figure& figure, int width, int height) 
     render::OffscreenTarget& t =
         target(rect.viewport.width, rect.viewport.height, render::TargetFormat::rgba8);
     t.bind();
-    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
     renderer_.draw(scene, scene.camera, rect.viewport);
     const render::Image part = t.read_rgba();
     for (int y = 0; y < height; ++y)
@@ -98,7 +104,7 @@ std::string FigureRenderer::draw_svg(const Figure& figure, int width, int height
   if (any_raster) svg.raster(draw(raster, width, height));
   for (int i = 0; i < count; ++i) {
     const PanelRect rect = panel_rect(count, i, width, height);
-    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height);
+    const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
     if (render::is_flat(scene)) {
       if (!any_raster) svg.rectangle(rect.x, 0, rect.viewport.width, height, scene.background);
       svg.geometry(scene, scene.camera, rect.viewport, rect.x);
@@ -118,6 +124,19 @@ render::Image FigureRenderer::draw_scene(const render::Scene& scene, int width, 
   return t.read_rgba();
 }
 
+json::Value FigureRenderer::renderer_numbers() const {
+  const auto text = [this](GLenum what) {
+    const auto* s = reinterpret_cast<const char*>(context_->gl().GetString(what));
+    return std::string(s != nullptr ? s : "?");
+  };
+  json::Value out;
+  out.set("backend", context_->provider());
+  out.set("gl_renderer", text(GL_RENDERER));
+  out.set("gl_version", text(GL_VERSION));
+  out.set("chosen_by", "RIEMLAB_HEADLESS=osmesa|egl, unset: OSMesa where present, else EGL");
+  return out;
+}
+
 render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel, int width,
                                                 int height) {
   const int count = static_cast<int>(figure.panels.size());
@@ -126,7 +145,7 @@ render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel,
   render::OffscreenTarget& t =
       target(rect.viewport.width, rect.viewport.height, render::TargetFormat::r32f);
   t.bind();
-  const render::Scene scene = fitted_for(figure.panels[panel], rect.viewport, height);
+  const render::Scene scene = fitted_for(figure.panels[panel], rect.viewport, height, figure.design_height);
   renderer_.draw_field_values(scene, scene.camera, rect.viewport);
   return t.read_float();
 }

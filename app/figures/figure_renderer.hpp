@@ -1,5 +1,5 @@
-// Draws a Figure into one image, headlessly: one OSMesa context and one Renderer for the whole
-// run, each panel rendered into its own share of the width (panels side by side, left to right)
+// Draws a Figure into one image, headlessly: one offscreen GL context (OSMesa or EGL, chosen at run
+// time: render/headless_context.hpp) and one Renderer for the whole run, each panel rendered into its own share of the width (panels side by side, left to right)
 // and copied into the picture. Sizes in pixels in the scenes (widths, markers, fonts) are designed
 // for an image 1024 pixels high and scaled to the actual height.
 #pragma once
@@ -13,7 +13,7 @@
 #include "render/camera.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"
-#include "render/osmesa_context.hpp"
+#include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 
 namespace riemlab::figures {
@@ -25,16 +25,22 @@ struct PanelRect {
 };
 PanelRect panel_rect(int count, int index, int width, int height);
 
-// The scene as drawn in `viewport`, part of a picture `image_height` pixels high: every pixel
-// size multiplied by image_height / 1024, and, for a panel narrower than it is high, the camera's
-// field of view widened so that the panel shows horizontally what a square one would (scene files
-// describe square views).
+// The scene as drawn in `viewport`, part of a picture `image_height` pixels high whose panels are
+// designed for `design_height` (Figure::design_height): every pixel size multiplied by
+// image_height / design_height, and, for a panel narrower than it is high, the camera's field of
+// view widened so that the panel shows horizontally what a square one would (scene files describe
+// square views).
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height);
+                         int image_height, double design_height = 1024.0);
+
+// Panel `panel` of the figure as drawn in a width x height picture (fitted_for its viewport).
+render::Scene fitted_panel(const Figure& figure, int panel, int width, int height);
 
 class FigureRenderer {
  public:
-  FigureRenderer();  // creates the OSMesa context; throws std::runtime_error if it cannot
+  // Creates the headless context (render::make_headless_context); throws std::runtime_error if
+  // no backend can make one, std::invalid_argument for a bad RIEMLAB_HEADLESS.
+  FigureRenderer();
   ~FigureRenderer();
   FigureRenderer(const FigureRenderer&) = delete;
   FigureRenderer& operator=(const FigureRenderer&) = delete;
@@ -54,10 +60,14 @@ class FigureRenderer {
   // sphere), for tests of what the colours mean.
   render::FloatImage field_values(const Figure& figure, int panel, int width, int height);
 
+  // What draws: {"backend": "OSMesa" or "EGL surfaceless" ..., "gl_renderer", "gl_version"},
+  // for the figures' JSON.
+  json::Value renderer_numbers() const;
+
  private:
   render::OffscreenTarget& target(int width, int height, render::TargetFormat format);
 
-  render::OsmesaContext context_;
+  std::unique_ptr<render::GlContext> context_;
   render::Renderer renderer_;
   std::map<std::tuple<int, int, int>, std::unique_ptr<render::OffscreenTarget>> targets_;
 };
