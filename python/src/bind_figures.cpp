@@ -87,11 +87,18 @@ py::array_t<std::uint8_t> to_array(const render::Image& image) {
   return out;
 }
 
-render::Image draw_figure(const figures::Figure& figure, int width, int height) {
+// The picture, and what drew it (the headless backend and GL renderer, as the program's
+// NAME.json records them) when `drawn_by` is given.
+render::Image draw_figure(const figures::Figure& figure, int width, int height,
+                          json::Value* drawn_by = nullptr) {
   render::Image image;
   py::gil_scoped_release release;
-  run_on_render_thread([&](figures::FigureRenderer& r) { image = r.draw(figure, width, height); },
-                       width, height);
+  run_on_render_thread(
+      [&](figures::FigureRenderer& r) {
+        image = r.draw(figure, width, height);
+        if (drawn_by) *drawn_by = r.renderer_numbers();
+      },
+      width, height);
   return image;
 }
 
@@ -113,7 +120,9 @@ py::tuple figure(const std::string& name, py::handle size, py::handle config) {
     py::gil_scoped_release release;
     fig = build(entry, document, source);
   }
-  const render::Image image = draw_figure(fig, width, height);
+  json::Value drawn_by;
+  const render::Image image = draw_figure(fig, width, height, &drawn_by);
+  fig.numbers.set("renderer", std::move(drawn_by));
   return py::make_tuple(to_array(image), to_python(fig.numbers));
 }
 

@@ -52,7 +52,8 @@ Gmr(gmm, inputs): inputs the input factors (an index or an increasing list, e.g.
 others are the output. h_i is proportional to pi_i N(x_I; mu_i,I, Sigma_i,II) (eq. 21 with the
 priors); mu_O the iterated weighted mean of the components' conditional means (16-18, 22-23);
 Sigma_O = sum_i h_i R_i Sigma_i,O|I R_i^T (24-25). marginal_below: components with h_i below it
-contribute their output marginal (the reference library uses 1e-5; 0 conditions all: exact).)doc";
+contribute their output marginal (default 1e-12: exact to the tolerance, and far components are not
+conditioned; the reference library uses 1e-5; 0 conditions every component).)doc";
 
 constexpr const char* kPredictDoc =
     R"doc(N(mu_O, Sigma_O) at every input: values are points of the input factors, (N, width) or one row.
@@ -63,14 +64,14 @@ the mean loop), or one Gaussian for one row.)doc";
 }  // namespace
 
 void add_regression(py::class_<PyGmm>& cls) {
-  cls.def("gmr", &make_gmr, "inputs"_a, py::kw_only(), "marginal_below"_a = 0.0,
+  cls.def("gmr", &make_gmr, "inputs"_a, py::kw_only(), "marginal_below"_a = GmrOptions{}.marginal_below,
           "parallel_transport"_a = true, "tolerance"_a = 1e-10, "max_iterations"_a = 100,
           "raise_if_not_converged"_a = true, "riemlab.Gmr(self, inputs, ...).");
 }
 
 void bind_gmr(py::module_& m) {
   py::class_<PyGmr>(m, "Gmr", kGmrDoc)
-      .def(py::init(&make_gmr), "gmm"_a, "inputs"_a, py::kw_only(), "marginal_below"_a = 0.0,
+      .def(py::init(&make_gmr), "gmm"_a, "inputs"_a, py::kw_only(), "marginal_below"_a = GmrOptions{}.marginal_below,
            "parallel_transport"_a = true, "tolerance"_a = 1e-10, "max_iterations"_a = 100,
            "raise_if_not_converged"_a = true)
       .def_property_readonly("input", [](const PyGmr& g) { return PyManifold{g.gmr->input()}; })

@@ -123,7 +123,7 @@ void bind_tpgmm(py::module_& m) {
                     "riemlab.Gaussians: the product of the frames' Gaussians at every input.");
   py::class_<PyTpGmm>(m, "TpGmm", kTpGmmDoc)
       .def(py::init(&make_tpgmm), "local_models"_a, "inputs"_a, py::kw_only(),
-           "marginal_below"_a = 0.0, "parallel_transport"_a = true, "tolerance"_a = 1e-10,
+           "marginal_below"_a = GmrOptions{}.marginal_below, "parallel_transport"_a = true, "tolerance"_a = 1e-10,
            "max_iterations"_a = 100, "raise_if_not_converged"_a = true,
            "product_parallel_transport"_a = true)
       .def_property_readonly("frames", [](const PyTpGmm& t) { return t.model->frames(); })
