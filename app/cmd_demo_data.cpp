@@ -1,14 +1,17 @@
 // `riemlab demo-data [--out CSV] [--frames JSON] [--seed N] [--demos N] [--samples N]`: writes the
 // synthetic reach demonstrations on R1xR3xS3 (engine/learn/reach_generator.hpp) and their start
 // and end frames. With the defaults it reproduces the bundled assets/demos/reach.csv and
-// reach_frames.json byte for byte.
+// reach_frames.json byte for byte; replacing those takes an explicit --out and --frames.
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <string>
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
+#include "engine/errors.hpp"
+#include "engine/io/assets.hpp"
 #include "engine/io/output_file.hpp"
 #include "engine/learn/frames_file.hpp"
 #include "engine/learn/reach_generator.hpp"
@@ -29,9 +32,18 @@ constexpr const char* kUsage =
     "  --demos N      demonstrations, 1 to 1000 (default: 6)\n"
     "  --samples N    samples per demonstration, 2 to 10000 (default: 100)\n";
 
+// Whether `path` is one of the bundled files, which only an explicit --out / --frames may replace.
+bool is_bundled(const std::string& path, const char* name) {
+  const auto assets = io::find_assets_dir();
+  std::error_code error;
+  return assets && std::filesystem::equivalent(path, *assets / "demos" / name, error);
+}
+
 struct Arguments {
   std::string out = "reach.csv";
+  bool out_given = false;
   std::string frames;
+  bool frames_given = false;
   learn::ReachOptions options;
   bool help = false;
 };
@@ -45,8 +57,10 @@ Arguments parse(Args all) {
       return o;
     } else if (a == "--out") {
       o.out = std::string(args.value());
+      o.out_given = true;
     } else if (a == "--frames") {
       o.frames = std::string(args.value());
+      o.frames_given = true;
     } else if (a == "--seed") {
       o.options.seed = cli::parse_integer(a, args.value(), std::uint64_t{0},
                                             std::numeric_limits<std::uint64_t>::max());
@@ -75,6 +89,10 @@ int run_demo_data(Args all) {
     std::fputs(kUsage, stdout);
     return 0;
   }
+  if ((!o.out_given && is_bundled(o.out, "reach.csv")) ||
+      (!o.frames_given && is_bundled(o.frames, "reach_frames.json")))
+    throw Error("cannot write " + o.out + " and " + o.frames + ": they are the bundled data set; to "
+                "replace them, give --out and --frames explicitly");
   io::check_outputs({{o.out, "--out"}, {o.frames, "--frames"}});
   const learn::Reach reach = learn::make_reach(o.options);
   std::ostringstream csv;

@@ -66,7 +66,7 @@ function(riemlab_add_test name)
                        PROPERTIES ${properties})
 endfunction()
 
-foreach(area engine mixture render figures gui bimanual app build)
+foreach(area engine mixture learn render figures gui bimanual app build)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

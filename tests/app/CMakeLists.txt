@@ -9,3 +9,7 @@ target_compile_definitions(subcommands_test PRIVATE RIEMLAB_BINARY="$<TARGET_FIL
 add_dependencies(subcommands_test riemlab)
 # The messages of errors a user meets in the figures, the GUI's edits and events, the CSV reader.
 riemlab_add_test(error_messages_test test_error_messages.cpp LIBS riemlab_gui LABELS app)
+# A user's demonstrations end to end through the binary: demo-data, fit, reproduce.
+riemlab_add_test(learn_commands_test test_learn_commands.cpp LABELS app learn)
+target_compile_definitions(learn_commands_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
+add_dependencies(learn_commands_test riemlab)

@@ -1,5 +1,6 @@
 # Fuzz targets (libFuzzer) and the replay of what they found, one target per input a user hands
-# riemlab: json, scene_file, figure_config, pouring_csv, gui_events, command_line.
+# riemlab: json, scene_file, figure_config, pouring_csv, gui_events, command_line,
+# demonstrations_csv, model_file.
 #
 # In the normal build: fuzz_replay_TARGET, the target's entry point with a main() that replays
 # files (replay_main.cpp), and one ctest test per committed regression input,
@@ -15,7 +16,8 @@ add_library(riemlab_fuzz_support STATIC fuzz_target.cpp headless_drawing.cpp)
 target_include_directories(riemlab_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_fuzz_support PUBLIC riemlab_render PRIVATE riemlab_warnings)
 
-set(riemlab_fuzz_targets json scene_file figure_config pouring_csv gui_events command_line)
+set(riemlab_fuzz_targets json scene_file figure_config pouring_csv gui_events command_line
+    demonstrations_csv model_file)
 set(fuzz_json_sources fuzz_json.cpp)
 set(fuzz_json_libs riemlab_engine)
 set(fuzz_scene_file_sources fuzz_scene_file.cpp)
@@ -24,6 +26,10 @@ set(fuzz_figure_config_sources fuzz_figure_config.cpp)
 set(fuzz_figure_config_libs riemlab_figures)
 set(fuzz_pouring_csv_sources fuzz_pouring_csv.cpp)
 set(fuzz_pouring_csv_libs riemlab_engine)
+set(fuzz_demonstrations_csv_sources fuzz_demonstrations_csv.cpp)
+set(fuzz_demonstrations_csv_libs riemlab_engine)
+set(fuzz_model_file_sources fuzz_model_file.cpp)
+set(fuzz_model_file_libs riemlab_engine)
 set(fuzz_gui_events_sources fuzz_gui_events.cpp)
 set(fuzz_gui_events_libs riemlab_gui)
 # The subcommands' parsers live with the commands (riemlab_commands, as the riemlab binary has them).

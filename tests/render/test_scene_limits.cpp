@@ -5,6 +5,9 @@
 // and finite for scenes no reader checked (tiny dashes, points at infinity, data far off a chart).
 #include <catch2/catch.hpp>
 
+#include "engine/learn/demonstrations.hpp"
+#include "engine/learn/model_file.hpp"
+
 #include <imgui.h>
 
 #include <cmath>
@@ -106,6 +109,16 @@ TEST_CASE("docs/scene-format.md lists every limit with the value the code uses",
   listed("kMaxEventCoordinate", gui::kMaxEventCoordinate);
   listed("kMaxScrollNotches", gui::kMaxScrollNotches);
   listed("kMaxEventText", static_cast<double>(gui::kMaxEventText));
+  listed("kMaxFactors", kMaxFactors);
+  listed("kMaxDim", kMaxDim);
+  listed("kMaxFactorDim", kMaxFactorDim);
+  listed("kMaxNameLength", static_cast<double>(kMaxNameLength));
+  listed("kMaxSamples", static_cast<double>(learn::kMaxSamples));
+  listed("kMaxDemonstrations", static_cast<double>(learn::kMaxDemonstrations));
+  listed("kMaxMagnitude", learn::kMaxMagnitude);
+  listed("kSphereNormTolerance", learn::kSphereNormTolerance);
+  listed("kMaxComponents", learn::kMaxComponents);
+  listed("kMaxFrames", learn::kMaxFrames);
   CHECK(scenes::all_limits().size() >= 40);
 }
 
