@@ -68,6 +68,7 @@ include(cmake/precompiled_headers.cmake)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(RIEMLAB_BUILD_TESTS)
   enable_testing()

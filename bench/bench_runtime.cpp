@@ -15,7 +15,9 @@
 #include <random>
 #include <vector>
 
+#include "bench/allocation_counter.hpp"
 #include "bench/s2_bench_data.hpp"
+#include "engine/learn/model_file.hpp"
 #include "engine/riemlab.hpp"
 
 namespace {
@@ -244,5 +246,32 @@ void BM_Runtime_R1xR3xS3_Gmr_K5_100steps(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Runtime_R1xR3xS3_Gmr_K5_100steps)->Unit(benchmark::kMillisecond);
+
+// One GMR query per control tick on a model loaded from its file (R1xR3xS3, K = 5), with the
+// Prediction and Workspace of the previous tick (docs/embedding.md): the time of a query, and the
+// heap allocations it makes (none after the first).
+void BM_GmrPerTick(benchmark::State& state) {
+  const learn::Model model{{pose_model()}, false, {}};
+  const learn::Model loaded =
+      learn::model_from_json(json::parse(json::dump(learn::to_json(model)), "model.json"));
+  const int time[] = {0};
+  const Gmr<M> gmr(loaded.gmm(), time);
+  Gmr<M>::Prediction out;
+  Gmr<M>::Workspace work;
+  Eigen::VectorXd t(1);
+  t[0] = 0.0;
+  gmr.predict(t, out, work);  // the first query sizes the buffers
+  int tick = 0;
+  const std::uint64_t before = bench::allocations();
+  for (auto _ : state) {
+    t[0] = (tick++ % 100) / 99.0;
+    gmr.predict(t, out, work);
+    benchmark::DoNotOptimize(out.mean.data());
+  }
+  state.counters["allocations_per_query"] =
+      static_cast<double>(bench::allocations() - before) / static_cast<double>(state.iterations());
+  state.counters["components"] = static_cast<double>(loaded.gmm().size());
+}
+BENCHMARK(BM_GmrPerTick)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -19,3 +19,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties("build: no include cycle, layers include only what is below them"
                        PROPERTIES LABELS build)
 endif()
+
+# The engine installed as a CMake package, and docs/embedding.md's example built against it.
+add_test(NAME "build: install the engine, build docs/embedding.md's example against it"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} $<TARGET_FILE:riemlab> ${CMAKE_COMMAND}
+                 ${CMAKE_CXX_COMPILER})
+set_tests_properties("build: install the engine, build docs/embedding.md's example against it"
+                     PROPERTIES LABELS build)
