@@ -3,6 +3,7 @@
 // (--frames NEW.json) the product of its frames' GMRs in the new situation (Sec. III-D); the
 // means (ambient coordinates) and covariances (tangent, row-major) as CSV or JSON by the output's
 // extension.
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -34,6 +35,14 @@ constexpr const char* kUsage =
     "                    or START:STOP:COUNT for COUNT evenly spaced values of a 1-D input\n"
     "  --at-csv FILE     input points, one per row of a CSV with a header (at most 1,000,000)\n"
     "  --frames NEW.json the new situation's frames (a TP-GMM model; docs/data-format.md)\n"
+    "  --track           also a controller's trajectory tracking the reproduction (batch LQR,\n"
+    "                    docs/control.md): track_*, vel_*, ctl_* columns, or \"track\" in JSON\n"
+    "  --dt S            the controller's time step (default: the inputs' spacing when the input\n"
+    "                    is 1-D and evenly spaced, else 0.01)\n"
+    "  --control-cost R  the weight r of the controls, R = r I (default 0.001)\n"
+    "  --horizon H       a receding horizon of H steps (model predictive control; default: all)\n"
+    "  --start VALUES    where the controller starts, a point of the output (default: the first\n"
+    "                    mean)\n"
     "  -o, --out OUT     OUT.csv (a header, then in_*, mean_*, cov_i_j per row) or OUT.json\n";
 
 constexpr long long kMaxInputs = 1'000'000;
@@ -45,6 +54,11 @@ struct Arguments {
   std::optional<std::string> at_csv;
   std::optional<std::string> frames;
   std::string out;
+  bool track = false;
+  std::optional<double> dt;
+  double control_cost = 1e-3;
+  int horizon = 0;
+  std::optional<std::string> start;
   bool help = false;
 };
 
@@ -75,6 +89,17 @@ Arguments parse(Args all) {
       o.at_csv = std::string(args.value());
     } else if (a == "--frames") {
       o.frames = std::string(args.value());
+    } else if (a == "--track") {
+      o.track = true;
+    } else if (a == "--dt") {
+      o.dt = cli::parse_number(a, args.value(), 1e-9, 1e3);
+    } else if (a == "--control-cost") {
+      o.control_cost = cli::parse_number(a, args.value(), 1e-12, 1e12);
+    } else if (a == "--horizon") {
+      o.horizon = cli::parse_integer(a, args.value(), 2, 100000);
+    } else if (a == "--start") {
+      o.start = std::string(args.value());
+      for (std::string_view v : split(*o.start, ',')) cli::parse_number("--start", v, -1e300, 1e300);
     } else if (a == "-o" || a == "--out") {
       o.out = std::string(args.value());
     } else if (!a.starts_with("-") && o.model.empty()) {
@@ -89,6 +114,8 @@ Arguments parse(Args all) {
   if (o.out.empty()) throw cli::UsageError("no output given (-o OUT.csv or OUT.json)");
   if (!o.out.ends_with(".csv") && !o.out.ends_with(".json"))
     throw cli::UsageError("-o: the output must end in .csv or .json, got '" + o.out + "'");
+  if (!o.track && (o.dt || o.horizon || o.start))
+    throw cli::UsageError("--dt, --horizon and --start are options of --track");
   if (o.at) {  // the numbers are checked here, before anything is read
     const std::vector<std::string_view> range = split(*o.at, ':');
     if (range.size() == 3) {
@@ -146,6 +173,31 @@ Eigen::MatrixXd inputs_of_csv(const std::string& path, int width) {
   return x;
 }
 
+// The controller's time step: --dt, or the inputs' spacing when they are 1-D and evenly spaced.
+double time_step(const Arguments& o, const Eigen::MatrixXd& at) {
+  if (o.dt) return *o.dt;
+  if (at.rows() == 1 && at.cols() >= 2) {
+    const double step = at(0, 1) - at(0, 0);
+    bool even = step > 0.0;
+    for (Eigen::Index s = 1; even && s < at.cols(); ++s)
+      even = std::abs(at(0, s) - at(0, s - 1) - step) <= 1e-9 * std::max(1.0, std::abs(step));
+    if (even) return step;
+  }
+  return 0.01;
+}
+
+Eigen::VectorXd start_of(const std::string& text, const Manifold& output) {
+  const std::vector<std::string_view> values = split(text, ',');
+  if (static_cast<int>(values.size()) != output.ambient_dim())
+    throw cli::UsageError("--start: a point of " + output.key() + " has " +
+                          std::to_string(output.ambient_dim()) + " coordinates, got " +
+                          std::to_string(values.size()));
+  Eigen::VectorXd x(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    x[i] = cli::parse_number("--start", values[i], -1e300, 1e300);
+  return x;
+}
+
 }  // namespace
 
 void check_reproduce_arguments(Args args) { (void)parse(args); }
@@ -170,7 +222,17 @@ int run_reproduce(Args all) {
   if (model.task_parameterized && !o.frames)
     throw DataError(o.model + " is a task-parameterized model: give the new situation's frames "
                     "(--frames NEW.json)");
-  const learn::Reproduction r = learn::reproduce(model, o.inputs, at, frames);
+  learn::Reproduction r = learn::reproduce(model, o.inputs, at, frames);
+  if (o.track) {
+    TrackingOptions track;
+    track.dt = time_step(o, at);
+    track.control_cost = o.control_cost;
+    std::optional<Eigen::VectorXd> start;
+    if (o.start) start = start_of(*o.start, split.output());
+    learn::track(r, track, start, o.horizon);
+    std::printf("tracked: %s, cost %s (dt %s)\n", r.tracked->report.to_string().c_str(),
+                format(r.tracked->cost).c_str(), format(track.dt).c_str());
+  }
   int not_converged = 0;
   for (const ConvergenceReport& c : r.reports) not_converged += c.converged ? 0 : 1;
   io::write_file_atomically(o.out, o.out.ends_with(".json")

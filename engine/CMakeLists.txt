@@ -32,6 +32,7 @@ add_library(riemlab_engine STATIC
   mixture/gmr.cpp
   mixture/task_parameters.cpp
   mixture/tpgmm.cpp
+  control/tracking.cpp
   linalg/inverse.cpp
   linalg/symmetric_eigen.cpp
   io/assets.cpp

@@ -66,6 +66,17 @@ Reproduction reproduce(const Model& model, std::span<const int> inputs, ConstMat
   return out;
 }
 
+void track(Reproduction& r, const TrackingOptions& options,
+           const std::optional<Eigen::VectorXd>& start, int horizon) {
+  TrackingReference reference;
+  for (Eigen::Index s = 0; s < r.means.cols(); ++s) reference.means.push_back(r.means.col(s));
+  reference.covariances = r.covariances;
+  const Manifold& o = r.split.output();
+  const Eigen::VectorXd from = start ? *start : Eigen::VectorXd(r.means.col(0));
+  r.tracked = horizon > 0 ? track_receding(o, from, reference, horizon, options)
+                          : riemlab::track(o, from, reference, options);
+}
+
 std::vector<FactorError> reproduction_error(const Reproduction& r, ConstMatrixRef truth) {
   const Manifold& o = r.split.output();
   if (truth.rows() != o.ambient_dim() || truth.cols() != r.means.cols())
@@ -98,12 +109,24 @@ std::string reproduction_csv(const Reproduction& r) {
   for (int i = 0; i < o.ambient_dim(); ++i) csv << ",mean_" << i;
   for (int i = 0; i < o.dim(); ++i)
     for (int j = 0; j < o.dim(); ++j) csv << ",cov_" << i << "_" << j;
+  if (r.tracked) {
+    for (int i = 0; i < o.ambient_dim(); ++i) csv << ",track_" << i;
+    for (int i = 0; i < o.dim(); ++i) csv << ",vel_" << i;
+    for (int i = 0; i < o.dim(); ++i) csv << ",ctl_" << i;
+  }
   csv << '\n';
   for (Eigen::Index s = 0; s < r.inputs.cols(); ++s) {
     for (int i = 0; i < in.ambient_dim(); ++i) csv << (i ? "," : "") << shortest(r.inputs(i, s));
     for (int i = 0; i < o.ambient_dim(); ++i) csv << ',' << shortest(r.means(i, s));
     for (int i = 0; i < o.dim(); ++i)
       for (int j = 0; j < o.dim(); ++j) csv << ',' << shortest(r.covariances[s](i, j));
+    if (r.tracked) {
+      for (int i = 0; i < o.ambient_dim(); ++i) csv << ',' << shortest(r.tracked->states(i, s));
+      for (int i = 0; i < o.dim(); ++i) csv << ',' << shortest(r.tracked->velocities(i, s));
+      const bool last = s + 1 == r.inputs.cols();
+      for (int i = 0; i < o.dim(); ++i)
+        csv << ',' << (last ? std::string() : shortest(r.tracked->controls(i, s)));
+    }
     csv << '\n';
   }
   return csv.str();
@@ -130,6 +153,22 @@ json::Value reproduction_json(const Reproduction& r) {
     steps.push_back(std::move(step));
   }
   out.set("steps", std::move(steps));
+  if (r.tracked) {
+    const TrackingResult& t = *r.tracked;
+    json::Value track = json::Value::Object{};
+    const auto columns = [](const Eigen::MatrixXd& m) {
+      json::Value a = json::Value::Array{};
+      for (Eigen::Index j = 0; j < m.cols(); ++j) a.push_back(array_of(m.col(j)));
+      return a;
+    };
+    track.set("states", columns(t.states));
+    track.set("velocities", columns(t.velocities));
+    track.set("controls", columns(t.controls));
+    track.set("cost", t.cost);
+    track.set("iterations", t.report.iterations);
+    track.set("converged", t.report.converged);
+    out.set("track", std::move(track));
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/control/tracking.hpp"
 #include "engine/learn/model_file.hpp"
 #include "engine/mixture/gmr.hpp"
 #include "engine/mixture/task_parameters.hpp"
@@ -20,6 +21,7 @@ struct Reproduction {
   Eigen::MatrixXd means;                  // the output means, one per column
   std::vector<Eigen::MatrixXd> covariances;  // in the tangent space at each mean
   std::vector<ConvergenceReport> reports;    // of GMR's mean (22-23) or of the frames' product
+  std::optional<TrackingResult> tracked;     // track(): a controller's trajectory following it
 };
 
 // At every column of `at` (points of the input factors). A TP-GMM needs the new situation's
@@ -28,6 +30,12 @@ struct Reproduction {
 Reproduction reproduce(const Model& model, std::span<const int> inputs, ConstMatrixRef at,
                        const std::vector<TaskParameters<Manifold>>& frames = {},
                        const GmrOptions& options = {});
+
+// The reproduction's means and covariances as the reference of the tracking controller
+// (engine/control/tracking.hpp), from `start` (a point of the output; default: the first mean),
+// over the whole reference or, with horizon > 0, with a receding horizon of that many steps.
+void track(Reproduction& r, const TrackingOptions& options,
+           const std::optional<Eigen::VectorXd>& start = {}, int horizon = 0);
 
 // The error of a reproduction against what was demonstrated at the same inputs (the columns of
 // `truth`, points of the output): per output factor the root mean square and the largest of the
@@ -41,9 +49,11 @@ struct FactorError {
 std::vector<FactorError> reproduction_error(const Reproduction& r, ConstMatrixRef truth);
 
 // The reproduction as CSV (a header; per input its coordinates, the mean's, then the covariance
-// row-major as cov_i_j) and as JSON ({"manifold", "inputs", "output", "steps": [{"input",
-// "mean", "covariance", "iterations", "converged"}]}); every number in the shortest form that
-// reads back to the same double.
+// row-major as cov_i_j, then when tracked the controller's state track_*, velocity vel_* and
+// control ctl_* (none at the last step)) and as JSON ({"manifold", "inputs", "output", "steps":
+// [{"input", "mean", "covariance", "iterations", "converged"}], and when tracked "track":
+// {"states", "velocities", "controls", "cost", "iterations", "converged"}}); every number in
+// the shortest form that reads back to the same double.
 std::string reproduction_csv(const Reproduction& r);
 json::Value reproduction_json(const Reproduction& r);
 

@@ -22,3 +22,5 @@ riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)
 # every reference case through Manifold::parse.
 riemlab_add_test(test_runtime test_runtime_manifold.cpp test_runtime_algorithms.cpp
                  test_runtime_reference.cpp LABELS runtime)
+# Tracking control on manifolds (engine/control/): the Euclidean closed form, S2 and S3.
+riemlab_add_test(test_tracking test_tracking.cpp LABELS control)
