@@ -44,7 +44,7 @@ TEST_CASE("Demonstrations: rows grouped by label in order of appearance, the man
   CHECK_RAISES(parse(plain), csv::ParseError, Contains("no manifold given"));
 }
 
-TEST_CASE("Demonstrations: a quaternion that flips sign is made continuous and counted; a norm "
+TEST_CASE("Demonstrations: a quaternion that flips sign is made continuous and counted, a norm "
           "off by rounding is normalised", "[learn][csv]") {
   const DemonstrationSet s = parse(kHeader +
                                    "a,0,0,0,0,0.8,0.6,0,0\n"

@@ -135,7 +135,7 @@ TEST_CASE("Model file: a bad one is an error naming the member", "[learn][model]
   CHECK_RAISES(read_model("/no/such/model.json"), Error, Contains("/no/such/model.json"));
 }
 
-TEST_CASE("Frames files: read back as written; a missing or extra demonstration is named",
+TEST_CASE("Frames files: read back as written, a missing or extra demonstration named",
           "[learn][frames]") {
   const json::Value v = demonstration_frames_json(reach().demos, reach().frames);
   const DemonstrationFrames back =
@@ -157,7 +157,7 @@ TEST_CASE("Frames files: read back as written; a missing or extra demonstration 
                Contains("the frames are on R1xR3xS3"));
 }
 
-TEST_CASE("Reproduce: a GMM's is GMR at each input; a TP-GMM's the engine's TP-GMM",
+TEST_CASE("Reproduce: a GMM's is GMR at each input, a TP-GMM's the engine's TP-GMM",
           "[learn][reproduce]") {
   const Model& model = fitted();
   Eigen::MatrixXd t(1, 5);
