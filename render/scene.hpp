@@ -90,7 +90,7 @@ inline Color rgba(float r, float g, float b, float a = 1.0f) { return {r, g, b, 
 // looked up per fragment by shaders/sphere.frag) ----
 
 // One quadratic form of a logarithm on S^2: term(x) = constant - 1/2 u^T precision u with
-// u = Log_mu(x) = Log_e(rotation^T x) (NOTES.md), `rotation` = R_e^mu.
+// u = Log_mu(x) = Log_e(rotation^T x) (docs/conventions.md), `rotation` = R_e^mu.
 struct FieldTerm {
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
   Eigen::Matrix2f precision = Eigen::Matrix2f::Identity();

@@ -412,7 +412,7 @@ class Builder {
       }
     }
     if (const auto* q = f.find("quaternion")) {
-      const auto w = q->numbers(4);  // (w, x, y, z), w first (NOTES.md)
+      const auto w = q->numbers(4);  // (w, x, y, z), w first (docs/conventions.md)
       const Eigen::Quaterniond quat(w[0], w[1], w[2], w[3]);
       if (!(std::abs(quat.norm() - 1.0) < 1e-6)) fail(*q, "expected a unit quaternion [w, x, y, z]");
       r = quat.normalized().toRotationMatrix();

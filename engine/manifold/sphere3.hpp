@@ -94,8 +94,8 @@ struct UnitQuaternion {
   // Parallel transport T_g -> T_h in tangent coordinates (eqs. 3-4):
   //   R = B3^T Q_h^T R_par Q_g B3,  R_par = I - sin(m) g u^T + (cos(m) - 1) u u^T.
   // When dot(g, h) < 0 the acos* logarithm aims the geodesic at -h; the transported vectors then
-  // live at -h, whose basis is -Q_h B3, so R is computed against -h (docs/conventions.md: the printed eq. (4)
-  // would give -R, an improper matrix).
+  // live at -h, whose basis is -Q_h B3, so R is computed against -h (docs/conventions.md: the
+  // printed eq. (4) would give -R, an improper matrix).
   static Matrix transport(const Point& g, const Point& h) {
     check_point(g, "S3 transport: point g");
     check_point(h, "S3 transport: point h");

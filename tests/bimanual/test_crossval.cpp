@@ -79,7 +79,7 @@ TEST_CASE("the cross-validation on the data set: 495 disjoint splits, thread-ind
     CHECK(std::isfinite(s.error));
     CHECK(s.error > 0.0);
     // With transport, conditioning on B reaches its fixed point in one step; the second
-    // confirms it (NOTES.md).
+    // confirms it (docs/conventions.md).
     CHECK(s.max_condition_iterations <= 3);
     (s.disjoint_locations ? disjoint : shared).push_back(s.error);
   }

@@ -5,7 +5,7 @@
 //     such fixed points agree far better than 1e-8, the margin absorbs the conditioning of the
 //     estimate (a covariance from 30 points amplifies the rounding of each Log by ~10),
 //   "oracle" results 1e-3: they come from the reference library's own loop, stopped early at a
-//     loose threshold (NOTES.md); they differ from "tight" by up to ~1e-4.
+//     loose threshold (docs/conventions.md); they differ from "tight" by up to ~1e-4.
 // S^3 means are compared up to sign (q and -q are the same rotation); maps are not.
 #pragma once
 

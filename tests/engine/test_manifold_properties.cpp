@@ -1,7 +1,7 @@
 // Property tests of the maps of Table I on every manifold, products included, over many random
 // cases (fixed seed) and in the edge regimes: zero and tiny (1e-8) tangent vectors, near the
 // antipode (the cut locus of S^2; for S^3 the injectivity radius pi/2 and dot(g, h) < 0 pairs),
-// and at and near both poles of S^2, where R_e^g degenerates (NOTES.md).
+// and at and near both poles of S^2, where R_e^g degenerates (docs/conventions.md).
 // The identities and their tolerances: manifold_properties.hpp.
 #include <catch2/catch.hpp>
 
@@ -108,7 +108,7 @@ TEST_CASE("S2 at and near the poles: R_e^g is a rotation taking e to g", "[prope
     CHECK_THAT(dense(Eigen::Matrix2d(b.transpose() * b)), IsNear(Eigen::Matrix2d::Identity(), kTolerance));
     CHECK_THAT(dense(b.transpose() * g), IsNear(Eigen::Vector2d::Zero(), kTolerance));
   }
-  // At exactly -e the engine's fixed choice is the rotation by pi about x (NOTES.md).
+  // At exactly -e the engine's fixed choice is the rotation by pi about x (docs/conventions.md).
   Eigen::Matrix3d about_x;
   about_x << 1, 0, 0, 0, -1, 0, 0, 0, -1;
   CHECK_THAT(dense(S2::rotation_from_origin(-S2::origin())), IsNear(about_x, 0.0));

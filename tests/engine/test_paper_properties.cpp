@@ -79,7 +79,7 @@ TEST_CASE("Fig. 9: with transport, the conditioned means lie on one geodesic",
   CHECK(converged);
   CHECK(distance_from_great_circle(means) < 1e-10);
 
-  // NOTES.md: with a Euclidean input the loop reaches the closed form
+  // docs/conventions.md: with a Euclidean input the loop reaches the closed form
   // Exp_muO(Sigma_OI Sigma_II^-1 (t - mu_t)) in one step (a second one confirms |Delta| ~ 0).
   const Gaussian<R1xS2> joint = fig9_joint();
   const S2::Point mu_o = joint.mean().tail<3>();

@@ -2,7 +2,8 @@
 // S^2, S^3, R^3 and the product R^3 x S^3 x S^2 x R^1 agree with the independent reference
 // implementation to 1e-12 (they are closed forms: only rounding separates two correct codes).
 // S^3 maps are compared exactly as given, without the quaternion sign freedom: the reference
-// follows the same conventions (w first, acos* logarithm, NOTES.md), so the signs must agree too.
+// follows the same conventions (w first, acos* logarithm, docs/conventions.md), so the signs
+// must agree too.
 #include <catch2/catch.hpp>
 
 #include "engine/riemlab.hpp"

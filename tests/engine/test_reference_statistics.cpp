@@ -166,7 +166,8 @@ TEST_CASE("Product of Gaussians matches the reference, with and without transpor
 
 TEST_CASE("Product of three Gaussians: joint, not pairwise (g1 * g2) * g3",
           "[reference][statistics][product]") {
-  // NOTES.md: all P Gaussians are combined jointly, every transport recomputed at the moving mean.
+  // docs/conventions.md: all P Gaussians are combined jointly, every transport recomputed at the
+  // moving mean.
   // The reference's oracle for three Gaussians is the pairwise product; our pairwise product must
   // reproduce it, and our joint product (which matches "tight" above) must differ from it.
   const json::Value& entry = test::statistics()["product"]["S2_three"];
