@@ -50,10 +50,9 @@ fuzz: deps
 	BUILD=$(FUZZ_BUILD) JOBS=$(JOBS) ./tests/fuzz/run.sh
 
 # The sanitizer stage of CI: only the binaries it runs are built (the engine's tests, the readers
-# of every input a user hands riemlab, the fuzz regressions: the target riemlab_sanitize_ci of
-# tests/fuzz/CMakeLists.txt), at -O1 with line tables.
+# of every input a user hands riemlab, the fuzz regressions: the tests added with SANITIZE, the
+# target riemlab_sanitize_ci of tests/CMakeLists.txt), at -O1 with line tables.
 SANITIZE_CI_BUILD ?= build-sanitize-ci
-SANITIZE_CI_TESTS := ^(test_json|test_errors|test_linalg|test_reference_maps|test_reference_statistics|test_reference_conditioning|test_manifold_properties|test_paper_properties|test_euclidean_forms|test_euclidean_conditioning|test_batch_kernels|render_scene_file_test|render_scene_limits_test|figures_config_checks_test|test_event_limits|fuzz_regression|fuzz_corpus):
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:verify_asan_link_order=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan-suppressions.txt UBSAN_OPTIONS=print_stacktrace=1
 
@@ -61,7 +60,7 @@ sanitize-ci: deps
 	cmake -S . -B $(SANITIZE_CI_BUILD) -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
 	  -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF -DRIEMLAB_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_CI_BUILD) -j $(JOBS) --target riemlab_sanitize_ci
-	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -R '$(SANITIZE_CI_TESTS)'
+	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -L '^sanitize$$'
 	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ./tests/bimanual/test_bimanual '[csv]' && \
 	  $(SANITIZE_ENV) ./tests/gui/test_gui_parts '[events]'
 

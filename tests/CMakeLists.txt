@@ -37,13 +37,17 @@ endif()
 target_compile_options(riemlab_test_support PRIVATE ${riemlab_test_optimization})
 riemlab_use_pch(riemlab_test_support tests)
 
-# riemlab_add_test(NAME SOURCES... [LIBS libs...] [LABELS labels...] [ENVIRONMENT VAR=value]
-#                  [UNITY sources...]): a Catch2 binary whose test cases each become a ctest test,
-# run with ENVIRONMENT if given. The UNITY sources, light files each of which costs little more
+# What `make sanitize-ci` (CI's sanitizer stage) builds and runs: every test added with SANITIZE
+# (built by this one target, so that its binaries compile in parallel; run by `ctest -L sanitize`).
+add_custom_target(riemlab_sanitize_ci)
+
+# riemlab_add_test(NAME SOURCES... [SANITIZE] [LIBS libs...] [LABELS labels...]
+#                  [ENVIRONMENT VAR=value] [UNITY sources...]): a Catch2 binary whose test cases each
+# become a ctest test, run with ENVIRONMENT if given; SANITIZE puts it in CI's sanitizer stage. The UNITY sources, light files each of which costs little more
 # than parsing its headers, are compiled as one translation unit (a CMake unity build: they must
 # not define the same names in their anonymous namespaces).
 function(riemlab_add_test name)
-  cmake_parse_arguments(ARG "" "ENVIRONMENT" "LIBS;LABELS;UNITY" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE" "ENVIRONMENT" "LIBS;LABELS;UNITY" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${ARG_UNITY})
   if(ARG_UNITY)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
@@ -54,6 +58,10 @@ function(riemlab_add_test name)
   target_compile_options(${name} PRIVATE ${riemlab_test_optimization})
   riemlab_use_pch(${name} tests)
   set(properties "")
+  if(ARG_SANITIZE)
+    list(APPEND ARG_LABELS sanitize)
+    add_dependencies(riemlab_sanitize_ci ${name})
+  endif()
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")
   endif()

@@ -54,7 +54,7 @@ foreach(target IN LISTS riemlab_fuzz_targets)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(IS_DIRECTORY ${corpus})
     add_test(NAME "fuzz_corpus: ${target}" COMMAND fuzz_replay_${target} ${corpus})
-    set_tests_properties("fuzz_corpus: ${target}" PROPERTIES LABELS "fuzz")
+    set_tests_properties("fuzz_corpus: ${target}" PROPERTIES LABELS "fuzz;sanitize")
   endif()
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
   foreach(input IN LISTS regressions)
@@ -63,20 +63,14 @@ foreach(target IN LISTS riemlab_fuzz_targets)
       continue()
     endif()
     add_test(NAME "fuzz_regression: ${target}/${name}" COMMAND fuzz_replay_${target} ${input})
-    set_tests_properties("fuzz_regression: ${target}/${name}" PROPERTIES LABELS "fuzz")
+    set_tests_properties("fuzz_regression: ${target}/${name}" PROPERTIES LABELS "fuzz;sanitize")
   endforeach()
 endforeach()
 
-# What `make sanitize-ci` (CI's sanitizer stage) builds: the engine's tests, the readers of every
-# input a user hands riemlab and the replays above. One target, so that its binaries are built in
-# parallel (a list of --target goals is built one goal after another by the Makefile generator).
-add_custom_target(riemlab_sanitize_ci)
-add_dependencies(riemlab_sanitize_ci
-  test_json test_errors test_reference_maps test_reference_statistics test_reference_conditioning
-  test_manifold_properties test_linalg
-  test_paper_properties test_euclidean_forms test_euclidean_conditioning test_batch_kernels
-  render_scene_file_test render_scene_limits_test figures_config_checks_test test_event_limits
-  test_bimanual test_gui_parts)
+# CI's sanitizer stage (riemlab_sanitize_ci, tests/CMakeLists.txt) replays every input above, and
+# runs the CSV readers of test_bimanual and the event readers of test_gui_parts (the Makefile picks
+# those test cases by tag: the rest of both binaries needs no sanitizer run).
+add_dependencies(riemlab_sanitize_ci test_bimanual test_gui_parts)
 foreach(target IN LISTS riemlab_fuzz_targets)
   add_dependencies(riemlab_sanitize_ci fuzz_replay_${target})
 endforeach()

@@ -35,4 +35,4 @@ riemlab_add_test(test_gui_redraw test_gui_redraw.cpp LIBS riemlab_gui
                  ENVIRONMENT "${gui_window_environment}")
 target_compile_definitions(test_gui_redraw PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(test_gui_redraw riemlab)
-riemlab_add_test(test_event_limits test_event_limits.cpp LIBS riemlab_gui)
+riemlab_add_test(test_event_limits SANITIZE test_event_limits.cpp LIBS riemlab_gui)
