@@ -83,6 +83,45 @@ Arguments parse(Args all) {
   return o;
 }
 
+// The cross-validation's summary on standard output: the design, the box, every outlying split,
+// the splits whose validation locations are absent from training.
+void print_report(const bimanual::CrossvalResult& result) {
+  const auto& design = result.design;
+  const std::size_t n = result.demonstration_ids.size();
+  std::printf("design: %d demonstrations per location (%zu: ids %s), %d for training, %zu for "
+              "validation\n",
+              design.demonstrations_per_location, n, join_ids(result.demonstration_ids).c_str(),
+              design.training_size, n - static_cast<std::size_t>(design.training_size));
+  std::printf("splits: %zu\n", result.splits.size());
+  std::printf("error: mean over the validation samples of ||Log_{q_hat}(q_R)|| (rad, S3 tangent "
+              "norm = half the rotation angle)\n");
+  const auto& box = result.box;
+  std::printf("  median %.4f   quartiles %.4f .. %.4f (IQR %.4f)   whiskers %.4f .. %.4f   "
+              "range %.4f .. %.4f\n",
+              box.median, box.lower_quartile, box.upper_quartile, box.interquartile_range(),
+              box.lower_whisker, box.upper_whisker, box.minimum, box.maximum);
+
+  std::size_t far = 0;
+  for (const auto& o : box.outliers) far += o.far;
+  std::printf("outlying splits (beyond %.1f IQR; far: beyond %.1f IQR): %zu (far: %zu)\n",
+              bimanual::kWhiskerReach, bimanual::kFarOutlierReach, box.outliers.size(), far);
+  for (auto it = box.outliers.rbegin(); it != box.outliers.rend(); ++it) {
+    const bimanual::SplitResult& s = result.splits[it->index];
+    std::printf("  split %3zu  error %.4f%s  validation ids %s%s\n", it->index, it->value,
+                it->far ? " (far)" : "      ", join_ids(s.validation_ids).c_str(),
+                s.disjoint_locations ? "  [validation locations not in training]" : "");
+  }
+  std::vector<double> disjoint, shared;
+  for (const auto& s : result.splits) (s.disjoint_locations ? disjoint : shared).push_back(s.error);
+  if (!disjoint.empty()) {
+    const auto d = bimanual::box_statistics(disjoint);
+    const auto o = bimanual::box_statistics(shared);
+    std::printf("splits whose validation locations are all absent from training: %zu, median "
+                "error %.4f (range %.4f .. %.4f); the other %zu: median %.4f\n",
+                disjoint.size(), d.median, d.minimum, d.maximum, shared.size(), o.median);
+  }
+}
+
 }  // namespace
 
 void check_crossval_arguments(Args args) { (void)parse(args); }
@@ -126,40 +165,7 @@ int run_crossval(Args all) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const auto& design = result.design;
-  const std::size_t n = result.demonstration_ids.size();
-  std::printf("design: %d demonstrations per location (%zu: ids %s), %d for training, %zu for "
-              "validation\n",
-              design.demonstrations_per_location, n, join_ids(result.demonstration_ids).c_str(),
-              design.training_size, n - static_cast<std::size_t>(design.training_size));
-  std::printf("splits: %zu\n", result.splits.size());
-  std::printf("error: mean over the validation samples of ||Log_{q_hat}(q_R)|| (rad, S3 tangent "
-              "norm = half the rotation angle)\n");
-  const auto& box = result.box;
-  std::printf("  median %.4f   quartiles %.4f .. %.4f (IQR %.4f)   whiskers %.4f .. %.4f   "
-              "range %.4f .. %.4f\n",
-              box.median, box.lower_quartile, box.upper_quartile, box.interquartile_range(),
-              box.lower_whisker, box.upper_whisker, box.minimum, box.maximum);
-
-  std::size_t far = 0;
-  for (const auto& o : box.outliers) far += o.far;
-  std::printf("outlying splits (beyond %.1f IQR; far: beyond %.1f IQR): %zu (far: %zu)\n",
-              bimanual::kWhiskerReach, bimanual::kFarOutlierReach, box.outliers.size(), far);
-  for (auto it = box.outliers.rbegin(); it != box.outliers.rend(); ++it) {
-    const bimanual::SplitResult& s = result.splits[it->index];
-    std::printf("  split %3zu  error %.4f%s  validation ids %s%s\n", it->index, it->value,
-                it->far ? " (far)" : "      ", join_ids(s.validation_ids).c_str(),
-                s.disjoint_locations ? "  [validation locations not in training]" : "");
-  }
-  std::vector<double> disjoint, shared;
-  for (const auto& s : result.splits) (s.disjoint_locations ? disjoint : shared).push_back(s.error);
-  if (!disjoint.empty()) {
-    const auto d = bimanual::box_statistics(disjoint);
-    const auto o = bimanual::box_statistics(shared);
-    std::printf("splits whose validation locations are all absent from training: %zu, median "
-                "error %.4f (range %.4f .. %.4f); the other %zu: median %.4f\n",
-                disjoint.size(), d.median, d.minimum, d.maximum, shared.size(), o.median);
-  }
+  print_report(result);
   std::printf("time: %.3f s for %zu splits on %d thread(s)\n", seconds, result.splits.size(),
               result.threads);
 

@@ -287,17 +287,24 @@ std::optional<Box> colorbar_box(const Scene& scene, const Viewport& viewport) {
   return c->box;
 }
 
-std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera, const Viewport& viewport,
-                                       const TextMetrics& metrics) {
-  const std::size_t count = scene.labels.size();
-  std::vector<PlacedLabel> placed(count);
-  std::vector<Vec2> anchors(count, Vec2::Zero());
-  std::vector<bool> automatic(count, false);
+namespace {
 
-  // Anchors, visibility, fixed boxes.
+// Each label's anchor in pixels, its placed text at its fixed position, and whether it is placed
+// automatically; labels whose anchor is hidden are not shown.
+struct Anchored {
+  std::vector<PlacedLabel> placed;
+  std::vector<Vec2> anchors;
+  std::vector<bool> automatic;
+};
+
+Anchored anchor_labels(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                       const TextMetrics& metrics) {
+  const std::size_t count = scene.labels.size();
+  Anchored a{std::vector<PlacedLabel>(count), std::vector<Vec2>(count, Vec2::Zero()),
+             std::vector<bool>(count, false)};
   for (std::size_t i = 0; i < count; ++i) {
     const Label& l = scene.labels[i];
-    PlacedLabel& p = placed[i];
+    PlacedLabel& p = a.placed[i];
     p.text = layout_text(l.text, l.size, metrics);
     Vec2 anchor = l.pixel;
     if (l.anchor_world) {
@@ -309,40 +316,45 @@ std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
       anchor = to_vec2(*pixel);
     }
     p.shown = true;
-    anchors[i] = anchor;
-    automatic[i] = l.anchor_world.has_value() && l.placement == LabelPlacement::automatic;
+    a.anchors[i] = anchor;
+    a.automatic[i] = l.anchor_world.has_value() && l.placement == LabelPlacement::automatic;
     p.origin = anchor + l.offset - Vec2(0.0f, l.size);  // offset: the main line's bottom-left corner
     p.box = box_of(p.origin, p.text);
   }
-  bool any_automatic = false;
-  for (std::size_t i = 0; i < count; ++i) any_automatic = any_automatic || (placed[i].shown && automatic[i]);
-  if (!any_automatic) return placed;
+  return a;
+}
 
-  const float step = std::max(0.5f, static_cast<float>(viewport.height) / 400.0f);
-  const std::vector<MarkerDisc> markers = visible_markers(scene, camera, viewport);
-  InkGrid ink(visible_segments(scene, camera, viewport, step), viewport);
-  // The opaque sphere's outline: a label is inside it or outside it, not across it.
-  for (const InkSegment& s : sphere_outline(scene, camera, viewport)) ink.add(s);
-  const std::optional<Box> colorbar = colorbar_box(scene, viewport);
-  // Inside the picture, a little away from its edges (8 pixels at 1024 high).
-  const float edge = std::max(2.0f, static_cast<float>(viewport.height) / 128.0f);
-  const Box frame(Vec2::Constant(edge), Vec2(viewport.width - edge, viewport.height - edge));
+// What an automatic label must keep clear of, and the search for its place: rings of candidate
+// positions around the anchor, each scored by its overlap with the other labels, the markers,
+// the ink of the lines, the leaders placed so far and the colour bar, and by how far and how
+// turned it is; a place inside the picture beats any outside it.
+class LabelPlacer {
+ public:
+  LabelPlacer(const Scene& scene, const Camera& camera, const Viewport& viewport, Anchored& a)
+      : scene_(scene),
+        a_(a),
+        markers_(visible_markers(scene, camera, viewport)),
+        ink_(visible_segments(scene, camera, viewport, std::max(0.5f, static_cast<float>(viewport.height) / 400.0f)),
+             viewport),
+        colorbar_(colorbar_box(scene, viewport)),
+        leaders_(scene.labels.size()) {
+    // The opaque sphere's outline: a label is inside it or outside it, not across it.
+    for (const InkSegment& s : sphere_outline(scene, camera, viewport)) ink_.add(s);
+    // Inside the picture, a little away from its edges (8 pixels at 1024 high).
+    const float edge = std::max(2.0f, static_cast<float>(viewport.height) / 128.0f);
+    frame_ = Box(Vec2::Constant(edge), Vec2(viewport.width - edge, viewport.height - edge));
+  }
 
-  // Leaders of the labels placed so far: obstacles for the others.
-  std::vector<std::optional<InkSegment>> leaders(count);
-
-  const auto place = [&](std::size_t i, bool final_pass) {
-    const Label& l = scene.labels[i];
-    PlacedLabel& p = placed[i];
-    const float size = std::max(l.size, 1.0f), pad = kPadding * size, unit = size * size;
+  void place(std::size_t i, bool final_pass) {
+    const Label& l = scene_.labels[i];
+    PlacedLabel& p = a_.placed[i];
+    const float size = std::max(l.size, 1.0f);
     // The anchor's own marker: start beyond it.
     float r0 = 0.0f;
-    for (const MarkerDisc& m : markers)
-      if ((m.centre - anchors[i]).norm() < 1.5f) r0 = std::max(r0, m.radius);
-    float best = std::numeric_limits<float>::infinity();
-    Vec2 best_origin = p.origin;
-    int best_ring = 0;
-    bool best_inside = false;
+    for (const MarkerDisc& m : markers_)
+      if ((m.centre - a_.anchors[i]).norm() < 1.5f) r0 = std::max(r0, m.radius);
+    Candidate best;
+    best.origin = p.origin;
     for (int ring = 0; ring < static_cast<int>(std::size(kRings)); ++ring) {
       const float d = r0 + kRings[ring] * size;
       for (int k = 0; k < kDirections; ++k) {
@@ -350,57 +362,91 @@ std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera,
         const Vec2 u(std::cos(angle), std::sin(angle));
         const float stretch = 1.0f / std::max(std::abs(u.x()), std::abs(u.y()));
         const Vec2 half(0.5f * p.text.width, 0.5f * (p.text.bottom - p.text.top));
-        const Vec2 centre = anchors[i] + d * u + stretch * u.cwiseProduct(half);
+        const Vec2 centre = a_.anchors[i] + d * u + stretch * u.cwiseProduct(half);
         const Vec2 origin = centre - Vec2(half.x(), p.text.top + half.y());
         const Box box = box_of(origin, p.text);
-        const bool inside = frame.contains(box);
-        const Box wide = padded(box, pad);
-        float cost = 0.0f;
-        for (std::size_t j = 0; j < count; ++j) {
-          if (j == i || !placed[j].shown || (automatic[j] && !final_pass && j > i)) continue;
-          cost += kLabelWeight * overlap_area(wide, placed[j].box) / unit;
-        }
-        for (const MarkerDisc& m : markers) {
-          const Box square(m.centre - Vec2::Constant(m.radius), m.centre + Vec2::Constant(m.radius));
-          cost += kMarkerWeight * overlap_area(wide, square) / unit;
-        }
-        cost += kInkWeight * ink.covered(box, pad) / unit;
-        for (std::size_t j = 0; j < count; ++j)
-          if (j != i && leaders[j] && distance_box_to_segment(wide, leaders[j]->a, leaders[j]->b) < 1.0f)
-            cost += kInkWeight * 0.5f;
-        if (colorbar) cost += kColorbarWeight * overlap_area(wide, *colorbar) / unit;
-        cost += kRingPenalty * ring;
-        const float turn = std::abs(std::remainder(angle + 0.25f * std::numbers::pi_v<float>, 2.0f * std::numbers::pi_v<float>));
-        cost += kDirectionPenalty * turn / std::numbers::pi_v<float>;
-        if (!inside) cost += box.volume() - overlap_area(box, frame);  // compared among outside ones
-        if ((inside && !best_inside) || (inside == best_inside && cost < best)) {
-          best = cost;
-          best_origin = origin;
-          best_ring = ring;
-          best_inside = inside;
-        }
+        const bool inside = frame_.contains(box);
+        const float cost = score(i, box, size, ring, angle, inside, final_pass);
+        if ((inside && !best.inside) || (inside == best.inside && cost < best.cost))
+          best = {cost, origin, ring, inside};
       }
     }
-    p.origin = best_origin;
-    p.box = box_of(best_origin, p.text);
+    p.origin = best.origin;
+    p.box = box_of(best.origin, p.text);
     p.leader.reset();
-    leaders[i].reset();
-    if (best_ring >= kRingsWithoutLeader) {
-      const Vec2 nearest = anchors[i].cwiseMax(p.box.min()).cwiseMin(p.box.max());
-      const Vec2 along = nearest - anchors[i];
-      const float gap = kLeaderGap * size;
-      if (along.norm() > r0 + gap + 2.0f) {
-        const Vec2 from = anchors[i] + along.normalized() * (r0 + 1.0f);
-        const Vec2 to = nearest - along.normalized() * gap;
-        p.leader = std::make_pair(from, to);
-        leaders[i] = InkSegment{from, to, 1.0f};
-      }
-    }
+    leaders_[i].reset();
+    if (best.ring >= kRingsWithoutLeader) add_leader(i, p, r0, size);
+  }
+
+ private:
+  struct Candidate {
+    float cost = std::numeric_limits<float>::infinity();
+    Vec2 origin = Vec2::Zero();
+    int ring = 0;
+    bool inside = false;
   };
+
+  float score(std::size_t i, const Box& box, float size, int ring, float angle, bool inside, bool final_pass) const {
+    const std::size_t count = scene_.labels.size();
+    const float pad = kPadding * size, unit = size * size;
+    const Box wide = padded(box, pad);
+    float cost = 0.0f;
+    for (std::size_t j = 0; j < count; ++j) {
+      if (j == i || !a_.placed[j].shown || (a_.automatic[j] && !final_pass && j > i)) continue;
+      cost += kLabelWeight * overlap_area(wide, a_.placed[j].box) / unit;
+    }
+    for (const MarkerDisc& m : markers_) {
+      const Box square(m.centre - Vec2::Constant(m.radius), m.centre + Vec2::Constant(m.radius));
+      cost += kMarkerWeight * overlap_area(wide, square) / unit;
+    }
+    cost += kInkWeight * ink_.covered(box, pad) / unit;
+    for (std::size_t j = 0; j < count; ++j)
+      if (j != i && leaders_[j] && distance_box_to_segment(wide, leaders_[j]->a, leaders_[j]->b) < 1.0f)
+        cost += kInkWeight * 0.5f;
+    if (colorbar_) cost += kColorbarWeight * overlap_area(wide, *colorbar_) / unit;
+    cost += kRingPenalty * ring;
+    const float turn = std::abs(std::remainder(angle + 0.25f * std::numbers::pi_v<float>, 2.0f * std::numbers::pi_v<float>));
+    cost += kDirectionPenalty * turn / std::numbers::pi_v<float>;
+    if (!inside) cost += box.volume() - overlap_area(box, frame_);  // compared among outside ones
+    return cost;
+  }
+
+  // A leader from beyond the anchor's marker to just short of the label's nearest point.
+  void add_leader(std::size_t i, PlacedLabel& p, float r0, float size) {
+    const Vec2 nearest = a_.anchors[i].cwiseMax(p.box.min()).cwiseMin(p.box.max());
+    const Vec2 along = nearest - a_.anchors[i];
+    const float gap = kLeaderGap * size;
+    if (along.norm() > r0 + gap + 2.0f) {
+      const Vec2 from = a_.anchors[i] + along.normalized() * (r0 + 1.0f);
+      const Vec2 to = nearest - along.normalized() * gap;
+      p.leader = std::make_pair(from, to);
+      leaders_[i] = InkSegment{from, to, 1.0f};
+    }
+  }
+
+  const Scene& scene_;
+  Anchored& a_;
+  std::vector<MarkerDisc> markers_;
+  InkGrid ink_;
+  std::optional<Box> colorbar_;
+  Box frame_;
+  std::vector<std::optional<InkSegment>> leaders_;  // of the labels placed so far: obstacles
+};
+
+}  // namespace
+
+std::vector<PlacedLabel> layout_labels(const Scene& scene, const Camera& camera, const Viewport& viewport,
+                                       const TextMetrics& metrics) {
+  Anchored a = anchor_labels(scene, camera, viewport, metrics);
+  const std::size_t count = scene.labels.size();
+  bool any_automatic = false;
+  for (std::size_t i = 0; i < count; ++i) any_automatic = any_automatic || (a.placed[i].shown && a.automatic[i]);
+  if (!any_automatic) return a.placed;
+  LabelPlacer placer(scene, camera, viewport, a);
   for (int pass = 0; pass < 2; ++pass)
     for (std::size_t i = 0; i < count; ++i)
-      if (placed[i].shown && automatic[i]) place(i, pass == 1);
-  return placed;
+      if (a.placed[i].shown && a.automatic[i]) placer.place(i, pass == 1);
+  return a.placed;
 }
 
 }  // namespace riemlab::render

@@ -290,6 +290,107 @@ void Overlay::draw_colorbar(ImDrawList& list, const Scene& scene, const Viewport
     text(list, c->font, c->title_x, c->title_bottom, ink, heatmap.colorbar_label.c_str(), 0.5f, 1.0f);
 }
 
+// The plot rectangle of a chart, inside its frame, and the data -> pixel map.
+struct Overlay::PlotArea {
+  float left = 0, right = 0, top = 0, bottom = 0;
+  float xr0 = 0, xr1 = 1, yr0 = 0, yr1 = 1;  // the data ranges
+  float px(float x) const { return left + (x - xr0) / (xr1 - xr0) * (right - left); }
+  float py(float y) const { return bottom - (y - yr0) / (yr1 - yr0) * (bottom - top); }
+};
+
+namespace {
+
+// A boxplot's boxes. Boxes are axis-aligned: their coordinates are clamped to just outside the
+// plot area, which the clip rectangle hides, so that values far outside the ranges stay finite.
+template <class Area>
+void draw_boxes(ImDrawList& list, const Chart& chart, const Area& a) {
+  const auto cx = [&](float x) { return std::clamp(a.px(x), a.left - 10.0f, a.right + 10.0f); };
+  const auto cy = [&](float y) { return std::clamp(a.py(y), a.top - 10.0f, a.bottom + 10.0f); };
+  const std::size_t boxes = std::min(chart.boxes.size(), static_cast<std::size_t>(kMaxChartBoxes));
+  for (std::size_t b = 0; b < boxes; ++b) {
+    const ChartBox& box = chart.boxes[b];
+    const float x0 = cx(box.x - box.half_width), x1 = cx(box.x + box.half_width), xm = cx(box.x);
+    const ImU32 stroke = to_u32(box.stroke);
+    list.AddLine(ImVec2(xm, cy(box.whisker_low)), ImVec2(xm, cy(box.q1)), stroke, 1.2f);
+    list.AddLine(ImVec2(xm, cy(box.q3)), ImVec2(xm, cy(box.whisker_high)), stroke, 1.2f);
+    const float cap = 0.25f * (x1 - x0);
+    list.AddLine(ImVec2(xm - cap, cy(box.whisker_low)), ImVec2(xm + cap, cy(box.whisker_low)), stroke, 1.2f);
+    list.AddLine(ImVec2(xm - cap, cy(box.whisker_high)), ImVec2(xm + cap, cy(box.whisker_high)), stroke, 1.2f);
+    list.AddRectFilled(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), to_u32(box.fill));
+    list.AddRect(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), stroke, 0.0f, 0, 1.2f);
+    list.AddLine(ImVec2(x0, cy(box.median)), ImVec2(x1, cy(box.median)), stroke, 2.5f);
+    const std::size_t outliers = std::min(box.outliers.size(), static_cast<std::size_t>(kMaxChartOutliers));
+    for (std::size_t k = 0; k < outliers; ++k) {
+      const float y = a.py(box.outliers[k]);
+      if (!(y >= a.top - 4.0f && y <= a.bottom + 4.0f) || !(xm >= a.left - 4.0f && xm <= a.right + 4.0f)) continue;
+      list.AddCircle(ImVec2(xm, y), 3.0f, stroke, 12, 1.0f);
+    }
+  }
+}
+
+// A run of visible pixel points drawn: reduced to its extremes per pixel column
+// (column_extremes), in pieces (kPolylinePiece).
+void draw_run(ImDrawList& list, std::vector<ImVec2>& run, ImU32 colour, float width) {
+  const std::vector<ImVec2> drawn = column_extremes(run);
+  if (drawn.size() < run.size()) {
+    // Reduced, it turns back and forth within columns: separate segments, as a polyline's
+    // joins at such hairpins degenerate in Dear ImGui.
+    for (std::size_t i = 0; i + 1 < drawn.size(); ++i) list.AddLine(drawn[i], drawn[i + 1], colour, width);
+  } else {
+    for (std::size_t first = 0; first + 1 < drawn.size(); first += kPolylinePiece - 1) {
+      const std::size_t n = std::min(kPolylinePiece, drawn.size() - first);
+      list.AddPolyline(drawn.data() + first, static_cast<int>(n), colour, 0, width);
+    }
+  }
+  run.clear();
+}
+
+// The chart's lines: each segment clipped to the plot area in double, runs of visible points
+// kept, points closer than kMinStep pixels to the last one kept dropped (draw_run draws a run).
+template <class Area>
+void draw_lines(ImDrawList& list, const Chart& chart, const Area& a) {
+  constexpr double kMinStep = 0.02;
+  const double margin = 4.0;
+  const Eigen::Vector2d lo(a.left - margin, a.top - margin), hi(a.right + margin, a.bottom + margin);
+  const double sx = (a.right - a.left) / (static_cast<double>(a.xr1) - a.xr0);
+  const double sy = (a.bottom - a.top) / (static_cast<double>(a.yr1) - a.yr0);
+  const auto pixel = [&](const Eigen::Vector2f& p) {
+    return Eigen::Vector2d(a.left + (p.x() - static_cast<double>(a.xr0)) * sx,
+                           a.bottom - (p.y() - static_cast<double>(a.yr0)) * sy);
+  };
+  const auto near = [&](const ImVec2& p, const ImVec2& q) {
+    return std::abs(p.x - q.x) < kMinStep && std::abs(p.y - q.y) < kMinStep;
+  };
+  long long budget = kMaxChartPoints;
+  for (const ChartLine& line : chart.lines) {
+    const ImU32 colour = to_u32(line.color);
+    const float width = std::clamp(line.width, 0.0f, static_cast<float>(kMaxPixelSize));
+    if (!(width > 0.0f)) continue;
+    std::vector<ImVec2> run;
+    const std::size_t n = static_cast<std::size_t>(
+        std::min<long long>(static_cast<long long>(line.points.size()), budget));
+    budget -= static_cast<long long>(n);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      Eigen::Vector2d pa = pixel(line.points[i]), pb = pixel(line.points[i + 1]);
+      if (!pa.allFinite() || !pb.allFinite() || !clip_segment(pa, pb, lo, hi)) {
+        draw_run(list, run, colour, width);
+        continue;
+      }
+      const ImVec2 fa(static_cast<float>(pa.x()), static_cast<float>(pa.y()));
+      const ImVec2 fb(static_cast<float>(pb.x()), static_cast<float>(pb.y()));
+      if (run.empty() || !near(run.back(), fa)) {
+        draw_run(list, run, colour, width);
+        run.push_back(fa);
+      }
+      // The end of a segment is kept if it moved, or if it is the end of the line or of its run.
+      if (!near(run.back(), fb) || i + 2 == n) run.push_back(fb);
+    }
+    draw_run(list, run, colour, width);
+  }
+}
+
+}  // namespace
+
 void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
   const float fs = std::min(chart.font_size, static_cast<float>(kMaxFontSize));
   if (!(fs > 0.0f) || !chart.origin.allFinite() || !chart.size.allFinite() ||
@@ -308,10 +409,22 @@ void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
     draw_matrix(list, chart, *chart.matrix);
     return;
   }
+  PlotArea area;
+  if (!chart_axes(list, chart, fs, area)) return;
+  list.PushClipRect(ImVec2(area.left, area.top), ImVec2(area.right, area.bottom), true);
+  draw_boxes(list, chart, area);
+  draw_lines(list, chart, area);
+  list.PopClipRect();
+}
+
+// The axes, ticks, grid and axis labels; false if there is no plot area or no drawable range
+// (then only what could be drawn is).
+bool Overlay::chart_axes(ImDrawList& list, const Chart& chart, float fs, PlotArea& a) const {
   const bool ranged = drawable_range(chart.x_range.x(), chart.x_range.y()) &&
                       drawable_range(chart.y_range.x(), chart.y_range.y());
-  const float xr0 = chart.x_range.x(), xr1 = chart.x_range.y();
-  const float yr0 = chart.y_range.x(), yr1 = chart.y_range.y();
+  a.xr0 = chart.x_range.x(), a.xr1 = chart.x_range.y();
+  a.yr0 = chart.y_range.x(), a.yr1 = chart.y_range.y();
+  const float xr0 = a.xr0, xr1 = a.xr1, yr0 = a.yr0, yr1 = a.yr1;
   // The tick labels, so that the plot area leaves room for them inside the chart's rectangle.
   const int y_ticks = ranged ? std::min(chart.y_ticks, kMaxChartTicks) : 0;
   const int x_ticks = ranged ? std::min(chart.x_ticks, kMaxChartTicks) : 0;
@@ -329,32 +442,29 @@ void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
     }
   }
   const float last_x_half = x_labels.empty() ? 0.0f : 0.5f * text_width(fs, x_labels.back().c_str());
-  // Plot area inside the chart rectangle.
-  const float left = c0.x + std::max(fs * 4.0f, widest_y + 12.0f);
-  const float right = c1.x - std::max(fs * 1.0f, last_x_half + 2.0f);
-  const float top = c0.y + fs * (chart.title.empty() ? 1.0f : 2.4f), bottom = c1.y - fs * 3.2f;
-  if (right <= left || bottom <= top) return;
-  const auto px = [&](float x) { return left + (x - xr0) / (xr1 - xr0) * (right - left); };
-  const auto py = [&](float y) { return bottom - (y - yr0) / (yr1 - yr0) * (bottom - top); };
+  const float c0x = chart.origin.x(), c0y = chart.origin.y();
+  const float c1x = c0x + chart.size.x(), c1y = c0y + chart.size.y();
+  a.left = c0x + std::max(fs * 4.0f, widest_y + 12.0f);
+  a.right = c1x - std::max(fs * 1.0f, last_x_half + 2.0f);
+  a.top = c0y + fs * (chart.title.empty() ? 1.0f : 2.4f), a.bottom = c1y - fs * 3.2f;
+  const float left = a.left, right = a.right, top = a.top, bottom = a.bottom;
+  if (right <= left || bottom <= top) return false;
   const ImU32 ink = to_u32(chart.axis_color);
   const ImU32 grid = to_u32(rgba(0.85f, 0.85f, 0.85f));
-  // Ticks and grid.
   for (std::size_t i = 0; i < y_labels.size(); ++i) {
-    const float v = yr0 + (yr1 - yr0) * static_cast<float>(i) / (y_ticks - 1);
-    const float y = py(v);
+    const float y = a.py(yr0 + (yr1 - yr0) * static_cast<float>(i) / (y_ticks - 1));
     list.AddLine(ImVec2(left, y), ImVec2(right, y), grid, 1.0f);
     list.AddLine(ImVec2(left - 5.0f, y), ImVec2(left, y), ink, 1.0f);
     text(list, fs, left - 8.0f, y, chart.axis_color, y_labels[i].c_str(), 1.0f, 0.5f);
   }
   for (std::size_t i = 0; i < categories; ++i) {
-    const float x = px(static_cast<float>(i + 1));
+    const float x = a.px(static_cast<float>(i + 1));
     if (!(x >= left - 1.0f && x <= right + 1.0f)) continue;  // outside the x range
     list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
     text(list, fs, x, bottom + 8.0f, chart.axis_color, chart.x_tick_labels[i].c_str(), 0.5f, 0.0f);
   }
   for (std::size_t i = 0; i < x_labels.size(); ++i) {
-    const float v = xr0 + (xr1 - xr0) * static_cast<float>(i) / (x_ticks - 1);
-    const float x = px(v);
+    const float x = a.px(xr0 + (xr1 - xr0) * static_cast<float>(i) / (x_ticks - 1));
     list.AddLine(ImVec2(x, bottom), ImVec2(x, bottom + 5.0f), ink, 1.0f);
     text(list, fs, x, bottom + 8.0f, chart.axis_color, x_labels[i].c_str(), 0.5f, 0.0f);
   }
@@ -367,89 +477,7 @@ void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {
   if (!chart.y_label.empty()) {
     text(list, fs, left, top - 4.0f, chart.axis_color, chart.y_label.c_str(), 0.5f, 1.0f);
   }
-  if (!ranged) return;
-  list.PushClipRect(ImVec2(left, top), ImVec2(right, bottom), true);
-  // Boxes are axis-aligned: their coordinates are clamped to just outside the plot area, which
-  // the clip rectangle hides, so that values far outside the ranges stay finite in float.
-  const auto cx = [&](float x) { return std::clamp(px(x), left - 10.0f, right + 10.0f); };
-  const auto cy = [&](float y) { return std::clamp(py(y), top - 10.0f, bottom + 10.0f); };
-  const std::size_t boxes = std::min(chart.boxes.size(), static_cast<std::size_t>(kMaxChartBoxes));
-  for (std::size_t b = 0; b < boxes; ++b) {
-    const ChartBox& box = chart.boxes[b];
-    const float x0 = cx(box.x - box.half_width), x1 = cx(box.x + box.half_width), xm = cx(box.x);
-    const ImU32 stroke = to_u32(box.stroke);
-    list.AddLine(ImVec2(xm, cy(box.whisker_low)), ImVec2(xm, cy(box.q1)), stroke, 1.2f);
-    list.AddLine(ImVec2(xm, cy(box.q3)), ImVec2(xm, cy(box.whisker_high)), stroke, 1.2f);
-    const float cap = 0.25f * (x1 - x0);
-    list.AddLine(ImVec2(xm - cap, cy(box.whisker_low)), ImVec2(xm + cap, cy(box.whisker_low)), stroke, 1.2f);
-    list.AddLine(ImVec2(xm - cap, cy(box.whisker_high)), ImVec2(xm + cap, cy(box.whisker_high)), stroke, 1.2f);
-    list.AddRectFilled(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), to_u32(box.fill));
-    list.AddRect(ImVec2(x0, cy(box.q3)), ImVec2(x1, cy(box.q1)), stroke, 0.0f, 0, 1.2f);
-    list.AddLine(ImVec2(x0, cy(box.median)), ImVec2(x1, cy(box.median)), stroke, 2.5f);
-    const std::size_t outliers = std::min(box.outliers.size(), static_cast<std::size_t>(kMaxChartOutliers));
-    for (std::size_t k = 0; k < outliers; ++k) {
-      const float y = py(box.outliers[k]);
-      if (!(y >= top - 4.0f && y <= bottom + 4.0f) || !(xm >= left - 4.0f && xm <= right + 4.0f)) continue;
-      list.AddCircle(ImVec2(xm, y), 3.0f, stroke, 12, 1.0f);
-    }
-  }
-  // Lines: each segment clipped to the plot area in double, runs of visible points kept, points
-  // closer than kMinStep pixels to the last one kept dropped, a rightward run reduced to its
-  // extremes per pixel column (column_extremes), drawn in pieces (kPolylinePiece).
-  constexpr double kMinStep = 0.02;
-  const double margin = 4.0;
-  const Eigen::Vector2d lo(left - margin, top - margin), hi(right + margin, bottom + margin);
-  const double sx = (right - left) / (static_cast<double>(xr1) - xr0);
-  const double sy = (bottom - top) / (static_cast<double>(yr1) - yr0);
-  const auto pixel = [&](const Eigen::Vector2f& p) {
-    return Eigen::Vector2d(left + (p.x() - static_cast<double>(xr0)) * sx,
-                           bottom - (p.y() - static_cast<double>(yr0)) * sy);
-  };
-  long long budget = kMaxChartPoints;
-  for (const ChartLine& line : chart.lines) {
-    const ImU32 colour = to_u32(line.color);
-    const float width = std::clamp(line.width, 0.0f, static_cast<float>(kMaxPixelSize));
-    if (!(width > 0.0f)) continue;
-    std::vector<ImVec2> run;
-    const auto flush = [&] {
-      const std::vector<ImVec2> drawn = column_extremes(run);
-      if (drawn.size() < run.size()) {
-        // Reduced, it turns back and forth within columns: separate segments, as a polyline's
-        // joins at such hairpins degenerate in Dear ImGui.
-        for (std::size_t i = 0; i + 1 < drawn.size(); ++i) list.AddLine(drawn[i], drawn[i + 1], colour, width);
-        run.clear();
-        return;
-      }
-      for (std::size_t first = 0; first + 1 < drawn.size(); first += kPolylinePiece - 1) {
-        const std::size_t n = std::min(kPolylinePiece, drawn.size() - first);
-        list.AddPolyline(drawn.data() + first, static_cast<int>(n), colour, 0, width);
-      }
-      run.clear();
-    };
-    const std::size_t n = static_cast<std::size_t>(
-        std::min<long long>(static_cast<long long>(line.points.size()), budget));
-    budget -= static_cast<long long>(n);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      Eigen::Vector2d a = pixel(line.points[i]), b = pixel(line.points[i + 1]);
-      if (!a.allFinite() || !b.allFinite() || !clip_segment(a, b, lo, hi)) {
-        flush();
-        continue;
-      }
-      const ImVec2 fa(static_cast<float>(a.x()), static_cast<float>(a.y()));
-      const ImVec2 fb(static_cast<float>(b.x()), static_cast<float>(b.y()));
-      const auto near = [&](const ImVec2& p, const ImVec2& q) {
-        return std::abs(p.x - q.x) < kMinStep && std::abs(p.y - q.y) < kMinStep;
-      };
-      if (run.empty() || !near(run.back(), fa)) {
-        flush();
-        run.push_back(fa);
-      }
-      // The end of a segment is kept if it moved, or if it is the end of the line or of its run.
-      if (!near(run.back(), fb) || i + 2 == n) run.push_back(fb);
-    }
-    flush();
-  }
-  list.PopClipRect();
+  return ranged;
 }
 
 void Overlay::draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& m) const {

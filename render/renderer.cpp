@@ -293,27 +293,11 @@ void Renderer::draw_field_values(const Scene& scene, const Camera& camera,
   gl.UseProgram(0);
 }
 
-void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
-                           const Viewport& viewport, bool raw_values) {
-  const GlFunctions& gl = gl_;
-  if (sphere.heatmap && sphere.heatmap->field.terms.size() > static_cast<std::size_t>(kMaxFieldTerms)) {
-    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
-                                " field terms, got " +
-                                std::to_string(sphere.heatmap->field.terms.size()));
-  }
-  // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
-  const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
-  SphereVariant variant = SphereVariant::plain;
-  if (raw_values) {
-    variant = SphereVariant::values;
-  } else if (field != nullptr) {
-    const bool viridis = sphere.heatmap->colormap == Colormap::viridis;
-    const bool contours = sphere.heatmap->contour_levels > 0;
-    variant = static_cast<SphereVariant>(static_cast<int>(SphereVariant::paper) +
-                                         (viridis ? 1 : 0) + (contours ? 2 : 0));
-  }
-  const ShaderProgram& p = sphere_program(variant, camera.orthographic);
-  p.use();
+namespace {
+
+// sphere.frag's view: the rays of its pixels, the eye, the depth mapping and a pixel's footprint.
+void set_view_uniforms(const GlFunctions& gl, const ShaderProgram& p, const Camera& camera,
+                       const Viewport& viewport) {
   // The ray of pixel position p (gl_FragCoord, from the viewport's lower left corner) in
   // sphere.frag: ray + p.x ray_dx + p.y ray_dy, from the eye (perspective, a direction with unit
   // component along forward) or along forward (orthographic, a point of the eye's plane).
@@ -350,6 +334,32 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
           : 2.0 * std::tan(camera.fov_deg * std::numbers::pi / 360.0) / viewport.height *
                 std::sqrt(std::max(camera.eye().squaredNorm() - 1.0, 1e-6));
   gl.Uniform1f(p.uniform("u_footprint"), static_cast<float>(footprint));
+}
+
+}  // namespace
+
+void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
+                           const Viewport& viewport, bool raw_values) {
+  const GlFunctions& gl = gl_;
+  if (sphere.heatmap && sphere.heatmap->field.terms.size() > static_cast<std::size_t>(kMaxFieldTerms)) {
+    throw std::invalid_argument("heatmap: at most " + std::to_string(kMaxFieldTerms) +
+                                " field terms, got " +
+                                std::to_string(sphere.heatmap->field.terms.size()));
+  }
+  // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
+  const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
+  SphereVariant variant = SphereVariant::plain;
+  if (raw_values) {
+    variant = SphereVariant::values;
+  } else if (field != nullptr) {
+    const bool viridis = sphere.heatmap->colormap == Colormap::viridis;
+    const bool contours = sphere.heatmap->contour_levels > 0;
+    variant = static_cast<SphereVariant>(static_cast<int>(SphereVariant::paper) +
+                                         (viridis ? 1 : 0) + (contours ? 2 : 0));
+  }
+  const ShaderProgram& p = sphere_program(variant, camera.orthographic);
+  p.use();
+  set_view_uniforms(gl, p, camera, viewport);
   const Eigen::Vector3f light = light_direction(camera);
   gl.Uniform3f(p.uniform("u_light_dir"), light.x(), light.y(), light.z());
   gl.Uniform4f(p.uniform("u_color"), sphere.color[0], sphere.color[1], sphere.color[2],

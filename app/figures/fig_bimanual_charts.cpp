@@ -75,39 +75,43 @@ std::vector<double> dodge(const std::vector<double>& ys, double spacing) {
   return xs;
 }
 
-}  // namespace
-
-Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult& result,
-                      const std::string& data_path) {
-  const bimanual::BoxStatistics& box = result.box;
-  const std::vector<double> errors = result.errors();
-  const std::size_t n = result.demonstration_ids.size();
-  const int training = result.design.training_size;
-  Canvas canvas;
-  render::Scene& scene = canvas.scene();
-  const render::Color ink = palette::black;
-  const render::Color box_blue = render::rgba(0.1f, 0.25f, 0.8f);
-  const render::Color box_fill = render::rgba(0.88f, 0.92f, 1.0f);
-  constexpr float kText = 20.0f;
-
-  // The far outliers, and whether their validation locations are absent from training (Sec. IV:
-  // "The far outliers ... correspond to combinations in which the workspace areas covered by the
-  // training set and validation set are disjoint").
-  int far = 0, far_disjoint = 0, near_count = 0, disjoint = 0;
+// The far outliers, and whether their validation locations are absent from training (Sec. IV:
+// "The far outliers ... correspond to combinations in which the workspace areas covered by the
+// training set and validation set are disjoint").
+struct OutlierCounts {
+  int far = 0, far_disjoint = 0, near = 0, disjoint = 0;
   double far_low = 0.0, far_high = 0.0;
-  for (const auto& o : box.outliers) {
+};
+
+OutlierCounts count_outliers(const bimanual::CrossvalResult& result) {
+  OutlierCounts c;
+  for (const auto& o : result.box.outliers) {
     if (!o.far) {
-      ++near_count;
+      ++c.near;
       continue;
     }
-    far_low = far == 0 ? o.value : std::min(far_low, o.value);
-    far_high = far == 0 ? o.value : std::max(far_high, o.value);
-    ++far;
-    far_disjoint += result.splits[o.index].disjoint_locations;
+    c.far_low = c.far == 0 ? o.value : std::min(c.far_low, o.value);
+    c.far_high = c.far == 0 ? o.value : std::max(c.far_high, o.value);
+    ++c.far;
+    c.far_disjoint += result.splits[o.index].disjoint_locations;
   }
-  for (const bimanual::SplitResult& split : result.splits) disjoint += split.disjoint_locations;
+  for (const bimanual::SplitResult& split : result.splits) c.disjoint += split.disjoint_locations;
+  return c;
+}
 
-  // Text first: the title and headings at the top, the notes at the bottom; the plot between.
+const render::Color kBoxBlue = render::rgba(0.1f, 0.25f, 0.8f);
+const render::Color kBoxFill = render::rgba(0.88f, 0.92f, 1.0f);
+constexpr float kChartText = 20.0f;
+
+// Text first: the title and headings at the top, the notes at the bottom, the legend two rows
+// above them. Returns the legend's first row (the plot goes above it).
+double draw_boxplot_text(Canvas& canvas, const bimanual::CrossvalResult& result,
+                         const OutlierCounts& c, const std::string& data_path) {
+  const bimanual::BoxStatistics& box = result.box;
+  const std::size_t n = result.demonstration_ids.size();
+  const int training = result.design.training_size;
+  render::Scene& scene = canvas.scene();
+  const render::Color ink = palette::black;
   style::add_title(scene, "Fig. 7: cross-validation, " + std::to_string(result.splits.size()) +
                               " train/validation splits");
   style::add_heading(scene, "each split: a Gaussian on ℬ fitted to " + std::to_string(training) +
@@ -115,126 +119,169 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   style::add_heading(scene, "error: the mean over the validation samples of ‖Log_{q̂}(q_R)‖, q̂ = E[P(q_R | x_R, q_L, x_L)]",
                      -1.0f, 1);
   std::vector<std::string> notes;
-  if (far > 0)
-    notes.push_back("far outliers: " + std::to_string(far) + ", at " + style::range(fixed(far_low, 2), fixed(far_high, 2)) +
-                    " rad (" + style::range(fixed(far_low / box.median, 1), fixed(far_high / box.median, 1)) +
-                    " × the median), " + (far_disjoint == far ? "all" : std::to_string(far_disjoint) + " of them") +
+  if (c.far > 0)
+    notes.push_back("far outliers: " + std::to_string(c.far) + ", at " + style::range(fixed(c.far_low, 2), fixed(c.far_high, 2)) +
+                    " rad (" + style::range(fixed(c.far_low / box.median, 1), fixed(c.far_high / box.median, 1)) +
+                    " × the median), " + (c.far_disjoint == c.far ? "all" : std::to_string(c.far_disjoint) + " of them") +
                     " with validation locations absent from training. The paper: median about 0.15 rad, far outliers " +
                     style::range("0.5", "0.8") + " rad, from such splits; here " + fixed(box.median) + " and " +
-                    style::range(fixed(far_low, 2), fixed(far_high, 2)) + " rad");
+                    style::range(fixed(c.far_low, 2), fixed(c.far_high, 2)) + " rad");
   notes.push_back("data: " + std::filesystem::path(data_path).filename().string() + ", " + std::to_string(n) +
                   " demonstrations (" + std::to_string(result.design.demonstrations_per_location) + " per location)");
   const double notes_top = style::add_notes(scene, notes);
-  // The legend, two rows above the notes.
   const double ly1 = notes_top - 30, ly0 = ly1 - 34;
   plus_marker(canvas, 40, ly0, palette::red);
-  canvas.text("outlier, beyond 1.5 IQR (" + std::to_string(near_count) + ")", 58, ly0, kText, ink);
+  canvas.text("outlier, beyond 1.5 IQR (" + std::to_string(c.near) + ")", 58, ly0, kChartText, ink);
   canvas.marker(470, ly0, palette::red, 20.0f, render::MarkerShape::ring, 3);
   plus_marker(canvas, 470, ly0, palette::red);
-  canvas.text("far outlier, beyond 3 IQR (" + std::to_string(far) + ")", 492, ly0, kText, ink);
+  canvas.text("far outlier, beyond 3 IQR (" + std::to_string(c.far) + ")", 492, ly0, kChartText, ink);
   canvas.marker(40, ly1, palette::gray, 8.0f);
-  canvas.text("a split", 58, ly1, kText, ink);
+  canvas.text("a split", 58, ly1, kChartText, ink);
   canvas.marker(470, ly1, palette::orange, 12.0f, render::MarkerShape::diamond, 3);
-  canvas.text("validation locations absent from training (" + std::to_string(disjoint) + ")", 492, ly1, kText, ink);
+  canvas.text("validation locations absent from training (" + std::to_string(c.disjoint) + ")", 492, ly1,
+              kChartText, ink);
+  return ly0;
+}
 
-  // The y axis: a round range holding every error.
+// The plot's place and its y axis: a round range holding every error.
+struct BoxplotAxes {
+  double lo = 0, hi = 1, step = 0.1;
+  int decimals = 1;
+  double L = 150, R = 990, T = 0, B = 0;
+  double box_x = 0, strip_x = 0, half = 95;
+  double py(double v) const { return B - (v - lo) / (hi - lo) * (B - T); }
+};
+
+BoxplotAxes boxplot_axes(const bimanual::BoxStatistics& box, double legend_top) {
+  BoxplotAxes a;
   const render::Ticks ticks = render::round_ticks(box.minimum, box.maximum, 7);
-  const double step = ticks.step > 0.0 ? ticks.step : 0.1;
-  const double lo = std::floor((box.minimum - 0.3 * step) / step) * step;
-  const double hi = std::ceil((box.maximum + 0.3 * step) / step) * step;
-  const double L = 150, R = 990, T = style::kTitleBottom + 2 * style::kHeadingPitch + 70, B = ly0 - 70;
-  const auto py = [&](double v) { return B - (v - lo) / (hi - lo) * (B - T); };
-  const double box_x = L + 0.32 * (R - L), strip_x = L + 0.75 * (R - L), half = 95;
+  a.step = ticks.step > 0.0 ? ticks.step : 0.1;
+  a.decimals = std::max(ticks.decimals, 1);
+  a.lo = std::floor((box.minimum - 0.3 * a.step) / a.step) * a.step;
+  a.hi = std::ceil((box.maximum + 0.3 * a.step) / a.step) * a.step;
+  a.T = style::kTitleBottom + 2 * style::kHeadingPitch + 70;
+  a.B = legend_top - 70;
+  a.box_x = a.L + 0.32 * (a.R - a.L);
+  a.strip_x = a.L + 0.75 * (a.R - a.L);
+  return a;
+}
 
-  // Axes, ticks and grid.
-  for (double v = lo; v <= hi + 1e-9 * step; v += step) {
-    canvas.line({{L, py(v)}, {R, py(v)}}, palette::light_gray, 1.0f, 1);
-    canvas.line({{L - 8, py(v)}, {L, py(v)}}, ink, 2.0f, 2);
-    canvas.text(fixed(v, std::max(ticks.decimals, 1)), L - 14, py(v), kText, ink, 1.0, 0.5);
+void draw_boxplot_axes(Canvas& canvas, const BoxplotAxes& a) {
+  const render::Color ink = palette::black;
+  for (double v = a.lo; v <= a.hi + 1e-9 * a.step; v += a.step) {
+    canvas.line({{a.L, a.py(v)}, {a.R, a.py(v)}}, palette::light_gray, 1.0f, 1);
+    canvas.line({{a.L - 8, a.py(v)}, {a.L, a.py(v)}}, ink, 2.0f, 2);
+    canvas.text(fixed(v, a.decimals), a.L - 14, a.py(v), kChartText, ink, 1.0, 0.5);
   }
-  canvas.line({{L, T}, {L, B}, {R, B}}, ink, 2.0f, 2);
-  canvas.text("rotation error (rad)", L, T - 18, kText, ink, 0.5, 1.0);
-  canvas.text("boxplot", box_x, B + 14, kText, ink, 0.5, 0.0);
-  canvas.text("every split", strip_x, B + 14, kText, ink, 0.5, 0.0);
+  canvas.line({{a.L, a.T}, {a.L, a.B}, {a.R, a.B}}, ink, 2.0f, 2);
+  canvas.text("rotation error (rad)", a.L, a.T - 18, kChartText, ink, 0.5, 1.0);
+  canvas.text("boxplot", a.box_x, a.B + 14, kChartText, ink, 0.5, 0.0);
+  canvas.text("every split", a.strip_x, a.B + 14, kChartText, ink, 0.5, 0.0);
+}
 
-  // The box (MATLAB's style, as the paper's: blue box, red median, dashed whiskers, red +).
-  const double x0 = box_x - half, x1 = box_x + half;
-  canvas.rectangle(x0, py(box.upper_quartile), x1, py(box.lower_quartile), box_fill);
-  canvas.line({{x0, py(box.upper_quartile)}, {x1, py(box.upper_quartile)}, {x1, py(box.lower_quartile)},
-               {x0, py(box.lower_quartile)}}, box_blue, 3.0f, 2, false, true);
-  canvas.line({{x0, py(box.median)}, {x1, py(box.median)}}, palette::red, 5.0f, 3);
+// The box (MATLAB's style, as the paper's: blue box, red median, dashed whiskers, red +), every
+// outlier a red +, set apart sideways where they would stack (so that they can be counted), a
+// far one circled (⊕); the far outliers named beside a bracket. Returns the outliers' marks.
+json::Value draw_box(Canvas& canvas, const BoxplotAxes& a, const bimanual::BoxStatistics& box,
+                     const OutlierCounts& c) {
+  const render::Color ink = palette::black;
+  const double x0 = a.box_x - a.half, x1 = a.box_x + a.half;
+  canvas.rectangle(x0, a.py(box.upper_quartile), x1, a.py(box.lower_quartile), kBoxFill);
+  canvas.line({{x0, a.py(box.upper_quartile)}, {x1, a.py(box.upper_quartile)}, {x1, a.py(box.lower_quartile)},
+               {x0, a.py(box.lower_quartile)}}, kBoxBlue, 3.0f, 2, false, true);
+  canvas.line({{x0, a.py(box.median)}, {x1, a.py(box.median)}}, palette::red, 5.0f, 3);
   for (const auto& [from, to] : {std::pair{box.upper_quartile, box.upper_whisker},
                                  std::pair{box.lower_quartile, box.lower_whisker}}) {
-    canvas.line({{box_x, py(from)}, {box_x, py(to)}}, ink, 2.0f, 1, true);
-    canvas.line({{box_x - 0.4 * half, py(to)}, {box_x + 0.4 * half, py(to)}}, ink, 2.5f, 2);
+    canvas.line({{a.box_x, a.py(from)}, {a.box_x, a.py(to)}}, ink, 2.0f, 1, true);
+    canvas.line({{a.box_x - 0.4 * a.half, a.py(to)}, {a.box_x + 0.4 * a.half, a.py(to)}}, ink, 2.5f, 2);
   }
-  // Every outlier a red +, set apart sideways where they would stack (so that they can be
-  // counted); a far one circled (⊕).
   std::vector<double> outlier_y;
-  for (const auto& o : box.outliers) outlier_y.push_back(py(o.value));
+  for (const auto& o : box.outliers) outlier_y.push_back(a.py(o.value));
   const std::vector<double> dx = dodge(outlier_y, 18.0);
   json::Value outlier_marks;
   for (std::size_t k = 0; k < box.outliers.size(); ++k) {
-    const double x = box_x + dx[k], y = outlier_y[k];
+    const double x = a.box_x + dx[k], y = outlier_y[k];
     plus_marker(canvas, x, y, palette::red);
     if (box.outliers[k].far) canvas.marker(x, y, palette::red, 20.0f, render::MarkerShape::ring, 3);
     outlier_marks.push_back(json::Value::Array{x, y});
   }
-  // The far outliers named beside a bracket spanning them.
-  if (far > 0) {
-    const double bx = box_x + 24, top = py(far_high) - 6, bottom = py(far_low) + 6;
+  if (c.far > 0) {
+    const double bx = a.box_x + 24, top = a.py(c.far_high) - 6, bottom = a.py(c.far_low) + 6;
     canvas.line({{bx, top}, {bx + 8, top}, {bx + 8, bottom}, {bx, bottom}}, palette::red, 2.0f, 2);
-    canvas.text("far outliers", bx + 18, 0.5 * (top + bottom), kText, palette::red, 0.0, 0.5);
+    canvas.text("far outliers", bx + 18, 0.5 * (top + bottom), kChartText, palette::red, 0.0, 0.5);
   }
   place_side_labels(canvas,
-                    {{py(box.median), "median " + fixed(box.median), palette::red},
-                     {py(box.upper_quartile), "Q3 " + fixed(box.upper_quartile), box_blue},
-                     {py(box.lower_quartile), "Q1 " + fixed(box.lower_quartile), box_blue},
-                     {py(box.upper_whisker), "whisker " + fixed(box.upper_whisker), ink},
-                     {py(box.lower_whisker), "whisker " + fixed(box.lower_whisker), ink}},
-                    x1 + 14, 24, kText);
+                    {{a.py(box.median), "median " + fixed(box.median), palette::red},
+                     {a.py(box.upper_quartile), "Q3 " + fixed(box.upper_quartile), kBoxBlue},
+                     {a.py(box.lower_quartile), "Q1 " + fixed(box.lower_quartile), kBoxBlue},
+                     {a.py(box.upper_whisker), "whisker " + fixed(box.upper_whisker), ink},
+                     {a.py(box.lower_whisker), "whisker " + fixed(box.lower_whisker), ink}},
+                    x1 + 14, 24, kChartText);
+  return outlier_marks;
+}
 
-  // Every split's error, spread sideways by a deterministic low-discrepancy jitter: orange where
-  // its validation locations are absent from training, circled red where it is a far outlier.
+// Every split's error, spread sideways by a deterministic low-discrepancy jitter: orange where
+// its validation locations are absent from training, circled red where it is a far outlier.
+void draw_strip(Canvas& canvas, const BoxplotAxes& a, const bimanual::CrossvalResult& result) {
+  const std::vector<double> errors = result.errors();
   std::vector<bool> is_far(result.splits.size(), false);
-  for (const auto& o : box.outliers) is_far[o.index] = o.far;
+  for (const auto& o : result.box.outliers) is_far[o.index] = o.far;
   for (std::size_t i = 0; i < result.splits.size(); ++i) {
     const double u = std::fmod(0.5 + 0.6180339887 * static_cast<double>(i), 1.0);
     const bool d = result.splits[i].disjoint_locations;
-    const double x = strip_x + 110 * (2 * u - 1), y = py(errors[i]);
+    const double x = a.strip_x + 110 * (2 * u - 1), y = a.py(errors[i]);
     canvas.marker(x, y, d ? palette::orange : palette::gray, d ? 12.0f : 8.0f,
                   d ? render::MarkerShape::diamond : render::MarkerShape::disc, d ? 3 : 2);
     if (is_far[i]) canvas.marker(x, y, palette::red, 20.0f, render::MarkerShape::ring, 3);
   }
+}
+
+// The numbers of Fig. 7 beside the picture: the cross-validation, the axis, where things are.
+void boxplot_numbers(Figure& fig, const bimanual::CrossvalResult& result, const OutlierCounts& c,
+                     const BoxplotAxes& a, json::Value outlier_marks, const std::string& data_path) {
+  fig.numbers.set("data", data_path);
+  fig.numbers.set("crossval", bimanual::to_json(result));
+  json::Value axis;
+  axis.set("low", a.lo);
+  axis.set("high", a.hi);
+  axis.set("step", a.step);
+  fig.numbers.set("y_axis_rad", std::move(axis));
+  json::Value layout;  // where things are drawn, in the canvas's design pixels (fig_bimanual.hpp)
+  layout.set("plot_left_top_right_bottom", json::Value::Array{a.L, a.T, a.R, a.B});
+  layout.set("box_x", a.box_x);
+  layout.set("box_half_width", a.half);
+  layout.set("strip_x", a.strip_x);
+  layout.set("box_fill_colour", to_json(Eigen::Vector3d(kBoxFill.head<3>().cast<double>())));
+  layout.set("outlier_marks_x_y", std::move(outlier_marks));
+  fig.numbers.set("layout_design_pixels", std::move(layout));
+  fig.numbers.set("disjoint_split_count", c.disjoint);
+  json::Value far_numbers;
+  far_numbers.set("count", c.far);
+  far_numbers.set("disjoint", c.far_disjoint);
+  far_numbers.set("lowest", c.far_low);
+  far_numbers.set("highest", c.far_high);
+  far_numbers.set("lowest_over_median", c.far > 0 ? c.far_low / result.box.median : 0.0);
+  far_numbers.set("paper", "median about 0.15 rad, far outliers 0.5-0.8 rad (Sec. IV)");
+  fig.numbers.set("far_outliers", std::move(far_numbers));
+}
+
+}  // namespace
+
+Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult& result,
+                      const std::string& data_path) {
+  Canvas canvas;
+  const OutlierCounts counts = count_outliers(result);
+  const double legend_top = draw_boxplot_text(canvas, result, counts, data_path);
+  const BoxplotAxes axes = boxplot_axes(result.box, legend_top);
+  draw_boxplot_axes(canvas, axes);
+  json::Value marks = draw_box(canvas, axes, result.box, counts);
+  draw_strip(canvas, axes, result);
 
   Figure fig = make_figure(config, canvas.take(),
                            "Cross-validation (Sec. IV): the boxplot of the mean "
                            "rotation error of P(q_R | x_R, q_L, x_L) over every split "
                            "of the demonstrations into training and validation.");
-  fig.numbers.set("data", data_path);
-  fig.numbers.set("crossval", bimanual::to_json(result));
-  json::Value axis;
-  axis.set("low", lo);
-  axis.set("high", hi);
-  axis.set("step", step);
-  fig.numbers.set("y_axis_rad", std::move(axis));
-  json::Value layout;  // where things are drawn, in the canvas's design pixels (fig_bimanual.hpp)
-  layout.set("plot_left_top_right_bottom", json::Value::Array{L, T, R, B});
-  layout.set("box_x", box_x);
-  layout.set("box_half_width", half);
-  layout.set("strip_x", strip_x);
-  layout.set("box_fill_colour", to_json(Eigen::Vector3d(box_fill.head<3>().cast<double>())));
-  layout.set("outlier_marks_x_y", std::move(outlier_marks));
-  fig.numbers.set("layout_design_pixels", std::move(layout));
-  fig.numbers.set("disjoint_split_count", disjoint);
-  json::Value far_numbers;
-  far_numbers.set("count", far);
-  far_numbers.set("disjoint", far_disjoint);
-  far_numbers.set("lowest", far_low);
-  far_numbers.set("highest", far_high);
-  far_numbers.set("lowest_over_median", far > 0 ? far_low / box.median : 0.0);
-  far_numbers.set("paper", "median about 0.15 rad, far outliers 0.5-0.8 rad (Sec. IV)");
-  fig.numbers.set("far_outliers", std::move(far_numbers));
+  boxplot_numbers(fig, result, counts, axes, std::move(marks), data_path);
   std::vector<ConvergenceReport> mle, conditioning;
   for (const bimanual::SplitResult& split : result.splits) {
     ConvergenceReport r;
@@ -284,71 +331,61 @@ Figure build_fig7(const json::Value& config) {
   return boxplot_figure(config, bimanual::run_crossval(data.demonstrations, options), data.path);
 }
 
-Figure build_fig8b(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  const bool values = p.contains("show_values") ? p["show_values"].as_bool() : true;
-  const Estimate<bimanual::Bimanual> fit = fit_bimanual_model(data.demonstrations);
-  const bimanual::PoseModelSummary s = bimanual::summarize_pose_model(fit.gaussian);
+namespace {
 
-  Canvas canvas;
-  render::Scene& scene = canvas.scene();
+// The cells of Fig. 8b: (r, c) spans [left + c cell, left + (c + 1) cell] x [top + r cell, ...].
+struct MatrixGrid {
+  double left = 150, top = 0, cell = 0;
+  double cx(int c) const { return left + c * cell; }
+  double cy(int r) const { return top + r * cell; }
+};
+
+constexpr float kNameSize = 24.0f;
+const render::Color kOutline = render::rgba(0.3f, 0.3f, 0.32f);
+
+// The 12 x 12 correlations in the diverging map, their values written if asked; the manifold
+// blocks (black lines between them, their names and indices at the left and on top); the
+// correlations the reproduction uses, outlined (the paper's gray rectangles).
+void draw_correlations(Canvas& canvas, const MatrixGrid& g, const bimanual::PoseModelSummary& s, bool values) {
   const render::Color ink = palette::black, index_ink = palette::dark_gray;
-  constexpr float kValueSize = style::kSmallestText, kIndexSize = style::kSmallestText, kNameSize = 24.0f;
-  style::add_title(scene, "Fig. 8b: correlations of the pose Gaussian on ℬ = ℝ³ × S³ × ℝ³ × S³");
-  style::add_heading(scene, "ρ_{ij} = Σ_{ij} / (σ_iσ_j) over the tangent coordinates (x_L, ω_L, x_R, ω_R)");
-  // Sec. IV: the left hand held horizontal, so its rotations about x2 and x3 correlate with nothing.
-  double level = 0.0;
-  for (int r : {4, 5})
-    for (int c = 0; c < 12; ++c)
-      if (c < 3 || c > 5) level = std::max(level, std::abs(s.correlation(r, c)));
-  const double notes_top = style::add_notes(
-      scene, {"on the block diagonal: within a manifold; off it: between manifolds",
-              "the left hand held level: its ω_2, ω_3 have |ρ| ≤ " + fixed(level, 2) + " with every variable outside ω_L"});
-
-  const double legend_y = notes_top - 34;
-  constexpr double left = 150;
-  const double top = style::kTitleBottom + style::kHeadingPitch + 30 + kNameSize + 8 + kIndexSize + 6;
-  const double cell = std::floor((legend_y - 40 - top) / 12.0);
-  const auto cx = [&](int c) { return left + c * cell; };
-  const auto cy = [&](int r) { return top + r * cell; };
-
-  json::Value cells;
+  constexpr float kValueSize = style::kSmallestText, kIndexSize = style::kSmallestText;
   for (int r = 0; r < 12; ++r) {
     for (int c = 0; c < 12; ++c) {
       const double v = s.correlation(r, c);
-      canvas.rectangle(cx(c), cy(r), cx(c + 1), cy(r + 1), style::diverging(v));
+      canvas.rectangle(g.cx(c), g.cy(r), g.cx(c + 1), g.cy(r + 1), style::diverging(v));
       if (values)
-        canvas.text(fixed(v, 2), cx(c) + cell / 2, cy(r) + cell / 2, kValueSize,
+        canvas.text(fixed(v, 2), g.cx(c) + g.cell / 2, g.cy(r) + g.cell / 2, kValueSize,
                     style::light_text_on(v) ? palette::white : ink, 0.5, 0.5);
     }
   }
-  // Manifold blocks: black lines between them, names at the left and on top.
-  const double right = cx(12), bottom = cy(12);
+  const double left = g.left, top = g.top, right = g.cx(12), bottom = g.cy(12);
   canvas.line({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, ink, 2.0f, 1, false, true);
   for (const bimanual::MatrixBlock& b : s.blocks) {
     if (b.offset > 0) {
-      canvas.line({{cx(b.offset), top}, {cx(b.offset), bottom}}, ink, 3.0f, 1);
-      canvas.line({{left, cy(b.offset)}, {right, cy(b.offset)}}, ink, 3.0f, 1);
+      canvas.line({{g.cx(b.offset), top}, {g.cx(b.offset), bottom}}, ink, 3.0f, 1);
+      canvas.line({{left, g.cy(b.offset)}, {right, g.cy(b.offset)}}, ink, 3.0f, 1);
     }
     std::string name = b.name;  // "x_L": x with the subscript L
     if (name.rfind("omega", 0) == 0) name = "ω" + name.substr(5);
     const double mid = b.offset + 0.5 * b.size;
-    canvas.text(name, left - 36, cy(0) + mid * cell, kNameSize, ink, 1.0, 0.5);
-    canvas.text(name, cx(0) + mid * cell, top - kIndexSize - 12, kNameSize, ink, 0.5, 1.0);
+    canvas.text(name, left - 36, g.cy(0) + mid * g.cell, kNameSize, ink, 1.0, 0.5);
+    canvas.text(name, g.cx(0) + mid * g.cell, top - kIndexSize - 12, kNameSize, ink, 0.5, 1.0);
     for (int k = 0; k < b.size; ++k) {
-      canvas.text(std::to_string(k + 1), left - 10, cy(b.offset + k) + cell / 2, kIndexSize, index_ink, 1.0, 0.5);
-      canvas.text(std::to_string(k + 1), cx(b.offset + k) + cell / 2, top - 6, kIndexSize, index_ink, 0.5, 1.0);
+      canvas.text(std::to_string(k + 1), left - 10, g.cy(b.offset + k) + g.cell / 2, kIndexSize, index_ink, 1.0, 0.5);
+      canvas.text(std::to_string(k + 1), g.cx(b.offset + k) + g.cell / 2, top - 6, kIndexSize, index_ink, 0.5, 1.0);
     }
   }
-  // The correlations the reproduction uses (the paper's gray rectangles).
-  const render::Color outline = render::rgba(0.3f, 0.3f, 0.32f);
   for (const bimanual::MatrixRectangle& q : s.reproduction_blocks)
-    canvas.line({{cx(q.col), cy(q.row)}, {cx(q.col + q.cols), cy(q.row)}, {cx(q.col + q.cols), cy(q.row + q.rows)},
-                 {cx(q.col), cy(q.row + q.rows)}}, outline, 7.0f, 2, false, true);
+    canvas.line({{g.cx(q.col), g.cy(q.row)}, {g.cx(q.col + q.cols), g.cy(q.row)},
+                 {g.cx(q.col + q.cols), g.cy(q.row + q.rows)}, {g.cx(q.col), g.cy(q.row + q.rows)}},
+                kOutline, 7.0f, 2, false, true);
+}
 
-  // The colour bar, -1 (blue) to 1 (red), ticks at round values.
-  const double bx0 = right + 34, bx1 = bx0 + 32;
+// The colour bar right of the matrix, -1 (blue) to 1 (red), ticks at round values.
+void draw_correlation_bar(Canvas& canvas, const MatrixGrid& g) {
+  const render::Color ink = palette::black;
+  const double top = g.top, bottom = g.cy(12);
+  const double bx0 = g.cx(12) + 34, bx1 = bx0 + 32;
   constexpr int strips = 64;
   for (int i = 0; i < strips; ++i)
     canvas.rectangle(bx0, top + (bottom - top) * i / strips, bx1, top + (bottom - top) * (i + 1) / strips,
@@ -361,12 +398,42 @@ Figure build_fig8b(const json::Value& config) {
     canvas.text(fixed(v, ticks.decimals), bx1 + 12, y, 20.0f, ink, 0.0, 0.5);
   }
   canvas.text("ρ", 0.5 * (bx0 + bx1), top - 10, kNameSize, ink, 0.5, 1.0);
+}
 
+}  // namespace
+
+Figure build_fig8b(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const BimanualData data = read_bimanual_data(p);
+  const bool values = p.contains("show_values") ? p["show_values"].as_bool() : true;
+  const Estimate<bimanual::Bimanual> fit = fit_bimanual_model(data.demonstrations);
+  const bimanual::PoseModelSummary s = bimanual::summarize_pose_model(fit.gaussian);
+
+  Canvas canvas;
+  render::Scene& scene = canvas.scene();
+  style::add_title(scene, "Fig. 8b: correlations of the pose Gaussian on ℬ = ℝ³ × S³ × ℝ³ × S³");
+  style::add_heading(scene, "ρ_{ij} = Σ_{ij} / (σ_iσ_j) over the tangent coordinates (x_L, ω_L, x_R, ω_R)");
+  // Sec. IV: the left hand held horizontal, so its rotations about x2 and x3 correlate with nothing.
+  double level = 0.0;
+  for (int r : {4, 5})
+    for (int c = 0; c < 12; ++c)
+      if (c < 3 || c > 5) level = std::max(level, std::abs(s.correlation(r, c)));
+  const double notes_top = style::add_notes(
+      scene, {"on the block diagonal: within a manifold; off it: between manifolds",
+              "the left hand held level: its ω_2, ω_3 have |ρ| ≤ " + fixed(level, 2) + " with every variable outside ω_L"});
+
+  const double legend_y = notes_top - 34;
+  MatrixGrid g;
+  g.top = style::kTitleBottom + style::kHeadingPitch + 30 + kNameSize + 8 + style::kSmallestText + 6;
+  g.cell = std::floor((legend_y - 40 - g.top) / 12.0);
+  draw_correlations(canvas, g, s, values);
+  draw_correlation_bar(canvas, g);
   // Legend of the outline.
+  const double left = g.left;
   canvas.line({{left, legend_y - 12}, {left + 44, legend_y - 12}, {left + 44, legend_y + 12}, {left, legend_y + 12}},
-              outline, 7.0f, 2, false, true);
+              kOutline, 7.0f, 2, false, true);
   canvas.text("used by the reproduction P(q_R | x_R, q_L, x_L): ω_R against x_L, ω_L, x_R", left + 60, legend_y,
-              22.0f, ink);
+              22.0f, palette::black);
 
   Figure fig = make_figure(config, canvas.take(),
                            "The correlation matrix of the bimanual pose Gaussian "
@@ -376,11 +443,11 @@ Figure build_fig8b(const json::Value& config) {
   fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
   fig.numbers.set("colormap", "diverging: -1 dark blue, 0 white, 1 dark red (figure_style.hpp)");
   json::Value layout;  // cell (r, c) spans [left + c cell, left + (c + 1) cell] x [top + r cell, ...]
-  layout.set("left", left);
-  layout.set("top", top);
-  layout.set("cell", cell);
+  layout.set("left", g.left);
+  layout.set("top", g.top);
+  layout.set("cell", g.cell);
   fig.numbers.set("layout_design_pixels", std::move(layout));
-  fig.numbers.set("outline_colour", to_json(Eigen::Vector3d(outline.head<3>().cast<double>())));
+  fig.numbers.set("outline_colour", to_json(Eigen::Vector3d(kOutline.head<3>().cast<double>())));
   const json::Value summary = bimanual::to_json(s);
   for (const char* key : {"blocks", "reproduction_blocks", "correlation", "covariance"})
     fig.numbers.set(key, summary[key]);

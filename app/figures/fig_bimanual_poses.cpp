@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -208,6 +209,38 @@ struct Snapshot {
   bool name_hands = false;  // label the hands L and R
 };
 
+// One snapshot drawn at `shift`: the hands' frames, a dashed line between them, the ghost right
+// frame behind, the hand names; its note right-aligned at note_at(row), row the hands' mean height
+// on the screen. Returns where the hands were drawn.
+std::pair<Vec3, Vec3> draw_snapshot(render::Scene& scene, const Snapshot& shot, const Vec3& shift, double length,
+                                    const std::function<Vec3(double)>& note_at, bool first_column) {
+  const render::Camera& cam = scene.camera;
+  const Vec3 up = cam.up(), forward = cam.forward();
+  const Vec3 xl = left_position(shot.pose) + shift, xr = right_position(shot.pose) + shift;
+  scene.polylines.push_back(polyline({to_float(xl), to_float(xr)}, palette::light_gray, 2.0f, true));
+  if (shot.has_ghost) {
+    // Behind the drawn frame (pushed away from the eye), so that the coloured one is on top.
+    render::Frame g = frame_at(xr + 2.0 * length * forward, rotation_matrix(shot.ghost), length, 2.5f);
+    g.colors = {palette::light_gray, palette::light_gray, palette::light_gray};
+    scene.frames.push_back(g);
+  }
+  scene.frames.push_back(frame_at(xl, rotation_matrix(left_orientation(shot.pose)), length, 5.0f));
+  scene.frames.push_back(frame_at(xr, rotation_matrix(right_orientation(shot.pose)), length, 5.0f));
+  scene.markers.push_back(marker(xl, palette::black, 8.0f));
+  scene.markers.push_back(marker(xr, palette::black, 8.0f));
+  if (shot.name_hands) {
+    scene.labels.push_back(label("L", xl, style::kLabelSize));
+    scene.labels.push_back(label("R", xr, style::kLabelSize));
+  }
+  const double row = 0.5 * (xl.dot(up) + xr.dot(up));
+  render::Label note = label(shot.note, note_at(row), shot.note_size,
+                             first_column ? palette::black : palette::gray);
+  note.offset = Eigen::Vector2f(-static_cast<float>(text_width(shot.note, shot.note_size)), 0.5f * shot.note_size);
+  note.placement = render::LabelPlacement::fixed;
+  scene.labels.push_back(note);
+  return {xl, xr};
+}
+
 // Columns of snapshots side by side in one panel, each column stacked down the screen, with a
 // heading over each column; the camera (its viewing direction from the scene file) is centred on
 // them and sized to hold them between `top` and `bottom` (design pixels of the panel, 1024 high:
@@ -276,31 +309,10 @@ Origins draw_columns(render::Scene& scene, const std::vector<std::vector<Snapsho
     if (j < headings.size())
       style::add_heading_at(scene, headings[j], static_cast<float>(std::max(slot / view * 1024.0, double{style::kMargin})));
     for (std::size_t k = 0; k < columns[j].size(); ++k) {
-      const Snapshot& shot = columns[j][k];
       const Vec3 shift = place - static_cast<double>(k) * spacing * up;
-      const Vec3 xl = left_position(shot.pose) + shift, xr = right_position(shot.pose) + shift;
-      origins[j].emplace_back(xl, xr);
-      scene.polylines.push_back(polyline({to_float(xl), to_float(xr)}, palette::light_gray, 2.0f, true));
-      if (shot.has_ghost) {
-        // Behind the drawn frame (pushed away from the eye), so that the coloured one is on top.
-        render::Frame g = frame_at(xr + 2.0 * length * forward, rotation_matrix(shot.ghost), length, 2.5f);
-        g.colors = {palette::light_gray, palette::light_gray, palette::light_gray};
-        scene.frames.push_back(g);
-      }
-      scene.frames.push_back(frame_at(xl, rotation_matrix(left_orientation(shot.pose)), length, 5.0f));
-      scene.frames.push_back(frame_at(xr, rotation_matrix(right_orientation(shot.pose)), length, 5.0f));
-      scene.markers.push_back(marker(xl, palette::black, 8.0f));
-      scene.markers.push_back(marker(xr, palette::black, 8.0f));
-      if (shot.name_hands) {
-        scene.labels.push_back(label("L", xl, style::kLabelSize));
-        scene.labels.push_back(label("R", xr, style::kLabelSize));
-      }
-      const double row = 0.5 * (screen(xl).y() + screen(xr).y());
-      render::Label note = label(shot.note, world(column_left - 0.015 * view, row), shot.note_size,
-                                 j == 0 ? palette::black : palette::gray);
-      note.offset = Eigen::Vector2f(-static_cast<float>(text_width(shot.note, shot.note_size)), 0.5f * shot.note_size);
-      note.placement = render::LabelPlacement::fixed;
-      scene.labels.push_back(note);
+      origins[j].push_back(draw_snapshot(scene, columns[j][k], shift, length,
+                                         [&](double row) { return world(column_left - 0.015 * view, row); },
+                                         j == 0));
     }
   }
   return origins;
@@ -359,108 +371,84 @@ Figure build_fig8a(const json::Value& config) {
   return fig;
 }
 
-Figure build_fig6(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  const Demonstration& demo = find_demonstration(data.demonstrations, p["demonstration"]);
-  const bool leave_out = p.contains("leave_out") ? p["leave_out"].as_bool() : true;
-  const double length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
-  const double least_spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
-  double spacing = least_spacing;
-  const Offsets offsets = read_offsets(p);
-  const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
+namespace {
 
-  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1);
-  const RightOrientationModel model(fit.gaussian);
-  const Demonstration query = moved(demo, offsets);
-  const Reproduction reproduction = reproduce(model, query);
+// Fig. 6's third column: a reproduction outside the demonstrated area, by the Gaussian fitted to
+// every demonstration; the generator's demonstration at the new location supplies the inputs and
+// the reference q_R.
+struct NewLocation {
+  Vec3 place{0.92, -0.30, 0.10};
+  int seed = 6;
+  Demonstration demo;
+  Reproduction reproduction;
+  double error = 0.0;         // its mean rotation error
+  double inside_error = 0.0;  // the same model's over the demonstrated area
+  double beyond = 0.0;        // metres outside the demonstrated locations' bounding box
+};
 
-  // A reproduction outside the demonstrated area, by the Gaussian fitted to every demonstration:
-  // the generator's demonstration at the new location supplies the inputs and the reference q_R.
-  Eigen::Vector3d outside(0.92, -0.30, 0.10);
-  if (const json::Value* v = p.find("new_location")) outside = read_vector(*v, 3);
-  const int outside_seed = p.contains("new_location_seed") ? read_integer_in(p["new_location_seed"], 0, 1 << 30) : 6;
-  const Demonstration far_demo = generate_pouring_demonstration_at(outside, static_cast<std::uint64_t>(outside_seed),
-                                                                   1000, -1);
+NewLocation reproduce_at_new_location(const json::Value& p, const BimanualData& data) {
+  NewLocation n;
+  if (const json::Value* v = p.find("new_location")) n.place = read_vector(*v, 3);
+  if (p.contains("new_location_seed")) n.seed = read_integer_in(p["new_location_seed"], 0, 1 << 30);
+  n.demo = generate_pouring_demonstration_at(n.place, static_cast<std::uint64_t>(n.seed), 1000, -1);
   const Estimate<Bimanual> full = fit_bimanual_model(data.demonstrations);
   const RightOrientationModel full_model(full.gaussian);
-  const Reproduction far = reproduce(full_model, far_demo);
-  double far_error = 0.0, inside_error = 0.0;
-  for (double e : far.rotation_error) far_error += e / static_cast<double>(far.rotation_error.size());
-  {
-    std::vector<const Demonstration*> all;
-    for (const Demonstration& d : data.demonstrations) all.push_back(&d);
-    inside_error = mean_rotation_error(full_model, all);
-  }
-  // How far outside: the distance from the grid of demonstrated locations (its bounding box).
+  n.reproduction = reproduce(full_model, n.demo);
+  for (double e : n.reproduction.rotation_error)
+    n.error += e / static_cast<double>(n.reproduction.rotation_error.size());
+  std::vector<const Demonstration*> all;
+  for (const Demonstration& d : data.demonstrations) all.push_back(&d);
+  n.inside_error = mean_rotation_error(full_model, all);
   Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
   for (const Demonstration& d : data.demonstrations) {
     const Eigen::Vector2d c = 0.5 * (left_position(d.poses.front()) + right_position(d.poses.front())).head<2>();
     lo = lo.cwiseMin(c);
     hi = hi.cwiseMax(c);
   }
-  const double beyond = (outside.head<2>() - outside.head<2>().cwiseMax(lo).cwiseMin(hi)).norm();
+  n.beyond = (n.place.head<2>() - n.place.head<2>().cwiseMax(lo).cwiseMin(hi)).norm();
+  return n;
+}
 
-  std::vector<Snapshot> shown, reproduced;
+// A reproduced snapshot: the reproduced pose, the reference q_R in thin gray, its error.
+Snapshot reproduced_snapshot(const Pose& pose, const S3::Point& reference, double error) {
+  Snapshot b;
+  b.pose = pose;
+  b.ghost = reference;
+  b.has_ghost = true;
+  char note[48];
+  std::snprintf(note, sizeof note, "error %.3f rad", error);
+  b.note = note;
+  b.note_size = style::kSmallestText + 2.0f;
+  return b;
+}
+
+// The three columns: the demonstration, its reproduction, the reproduction at the new location.
+std::vector<std::vector<Snapshot>> fig6_columns(const std::vector<std::size_t>& indices, const Demonstration& demo,
+                                                const Demonstration& query, const Reproduction& reproduction,
+                                                const NewLocation& n) {
+  std::vector<Snapshot> shown, reproduced, outside;
   for (std::size_t i : indices) {
     Snapshot a;
     a.pose = demo.poses[i];
     a.note = seconds(demo.time[i]);
     shown.push_back(a);
-    Snapshot b;
-    b.pose = reproduction.reproduced[i];
-    b.ghost = right_orientation(query.poses[i]);
-    b.has_ghost = true;
-    char note[48];
-    std::snprintf(note, sizeof note, "error %.3f rad", reproduction.rotation_error[i]);
-    b.note = note;
-    b.note_size = style::kSmallestText + 2.0f;
-    reproduced.push_back(b);
+    reproduced.push_back(reproduced_snapshot(reproduction.reproduced[i], right_orientation(query.poses[i]),
+                                             reproduction.rotation_error[i]));
   }
-  std::vector<Snapshot> outside_shots;
   for (std::size_t i : indices) {
-    Snapshot c;
-    c.pose = far.reproduced[std::min(i, far.reproduced.size() - 1)];
-    c.ghost = right_orientation(far_demo.poses[std::min(i, far_demo.poses.size() - 1)]);
-    c.has_ghost = true;
-    char note[48];
-    std::snprintf(note, sizeof note, "error %.3f rad", far.rotation_error[std::min(i, far.rotation_error.size() - 1)]);
-    c.note = note;
-    c.note_size = style::kSmallestText + 2.0f;
-    outside_shots.push_back(c);
+    outside.push_back(reproduced_snapshot(n.reproduction.reproduced[std::min(i, n.reproduction.reproduced.size() - 1)],
+                                          right_orientation(n.demo.poses[std::min(i, n.demo.poses.size() - 1)]),
+                                          n.reproduction.rotation_error[std::min(i, n.reproduction.rotation_error.size() - 1)]));
   }
-  shown.front().name_hands = reproduced.front().name_hands = outside_shots.front().name_hands = true;
-  render::Scene scene = make_panel(config, figure_title(config, "a demonstration, its reproduction, and a "
-                                                                   "reproduction at a new location"));
-  scene.sphere.visible = false;
-  if (!config.contains("camera")) {
-    scene.camera = default_pose_camera(Vec3::Zero());
-    scene.camera.orthographic = true;
-  }
-  const std::string where = "at a new location, (" + style::number(outside.x(), 2) + ", " +
-                            style::number(outside.y(), 2) + ") m, " + style::number(100.0 * beyond, 0) +
-                            " cm outside the demonstrated area: the Gaussian of all the demonstrations; thin gray: "
-                            "the q_R the data's generator gives there; mean rotation error there " +
-                            style::number(far_error, 3) + " rad, over the demonstrated area " +
-                            style::number(inside_error, 3) + " rad";
-  const std::vector<std::string> headings = {
-      "demonstration " + std::to_string(demo.id) + " (location " + std::to_string(demo.location) + ")",
-      "reproduction", "at a new location"};
-  const std::string fitted_to = leave_out ? "the Gaussian of the other demonstrations" : "the Gaussian of all the demonstrations";
-  const std::vector<std::string> notes = {
-      "L: left hand (bowl), R: right hand (bottle); frames: x_1 red, x_2 green, x_3 blue; dashed: between the hands",
-      "reproduction: q_R replaced by the mean of P(q_R | x_R, q_L, x_L) (" + style::eqs(16, 18) + "), " + fitted_to +
-          (offsets.any() ? ", the inputs moved" : "") + "; thin gray: the demonstrated q_R",
-      where};
-  constexpr double kAspect = 1.5;
-  const float notes_top = style::add_notes(scene, notes, 1024.0 * kAspect);
-  const double heading_bottom = style::kTitleBottom + style::kHeadingPitch + 16.0;
-  const Origins drawn = draw_columns(scene, {shown, reproduced, outside_shots}, headings, length, spacing, kAspect,
-                                     heading_bottom + 20.0, notes_top - 24.0);
-  const auto& drawn_demo = drawn[0];
-  const auto& drawn_repro = drawn[1];
-  json::Value snapshots;
+  shown.front().name_hands = reproduced.front().name_hands = outside.front().name_hands = true;
+  return {shown, reproduced, outside};
+}
 
+// Per snapshot: the poses, the conditioning and where the hands were drawn.
+json::Value fig6_snapshots(const std::vector<std::size_t>& indices, const RightOrientationModel& model,
+                           const Demonstration& demo, const Demonstration& query,
+                           const Reproduction& reproduction, const Origins& drawn) {
+  json::Value snapshots;
   for (std::size_t k = 0; k < indices.size(); ++k) {
     const std::size_t i = indices[k];
     const Estimate<S3> e = model.condition(query.poses[i]);
@@ -476,12 +464,81 @@ Figure build_fig6(const json::Value& config) {
     s.set("reproduced_q_right_covariance", to_json(reproduction.right_orientation_covariance[i]));
     s.set("rotation_error_rad", reproduction.rotation_error[i]);
     s.set("condition_report", to_json(e.report));
-    s.set("drawn_left_origin_demonstration", to_json(drawn_demo[k].first));
-    s.set("drawn_right_origin_demonstration", to_json(drawn_demo[k].second));
-    s.set("drawn_left_origin_reproduction", to_json(drawn_repro[k].first));
-    s.set("drawn_right_origin_reproduction", to_json(drawn_repro[k].second));
+    s.set("drawn_left_origin_demonstration", to_json(drawn[0][k].first));
+    s.set("drawn_right_origin_demonstration", to_json(drawn[0][k].second));
+    s.set("drawn_left_origin_reproduction", to_json(drawn[1][k].first));
+    s.set("drawn_right_origin_reproduction", to_json(drawn[1][k].second));
     snapshots.push_back(std::move(s));
   }
+  return snapshots;
+}
+
+json::Value new_location_numbers(const NewLocation& n) {
+  json::Value out;
+  out.set("location_m", to_json(n.place));
+  out.set("seed", n.seed);
+  out.set("distance_outside_demonstrated_area_m", n.beyond);
+  out.set("reference", "the demonstration the data's generator draws there (engine/bimanual/pouring_generator.hpp)");
+  out.set("model", "the Gaussian fitted to every demonstration");
+  out.set("mean_rotation_error_rad", n.error);
+  out.set("mean_rotation_error_inside_rad", n.inside_error);
+  out.set("reproduction", bimanual::to_json(n.reproduction));
+  return out;
+}
+
+// The panel's headings and notes; returns the notes' top.
+float fig6_text(render::Scene& scene, const Demonstration& demo, const NewLocation& n, bool leave_out,
+                const Offsets& offsets, std::vector<std::string>& headings, double aspect) {
+  const std::string where = "at a new location, (" + style::number(n.place.x(), 2) + ", " +
+                            style::number(n.place.y(), 2) + ") m, " + style::number(100.0 * n.beyond, 0) +
+                            " cm outside the demonstrated area: the Gaussian of all the demonstrations; thin gray: "
+                            "the q_R the data's generator gives there; mean rotation error there " +
+                            style::number(n.error, 3) + " rad, over the demonstrated area " +
+                            style::number(n.inside_error, 3) + " rad";
+  headings = {"demonstration " + std::to_string(demo.id) + " (location " + std::to_string(demo.location) + ")",
+              "reproduction", "at a new location"};
+  const std::string fitted_to = leave_out ? "the Gaussian of the other demonstrations" : "the Gaussian of all the demonstrations";
+  const std::vector<std::string> notes = {
+      "L: left hand (bowl), R: right hand (bottle); frames: x_1 red, x_2 green, x_3 blue; dashed: between the hands",
+      "reproduction: q_R replaced by the mean of P(q_R | x_R, q_L, x_L) (" + style::eqs(16, 18) + "), " + fitted_to +
+          (offsets.any() ? ", the inputs moved" : "") + "; thin gray: the demonstrated q_R",
+      where};
+  return style::add_notes(scene, notes, 1024.0 * aspect);
+}
+
+}  // namespace
+
+Figure build_fig6(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const BimanualData data = read_bimanual_data(p);
+  const Demonstration& demo = find_demonstration(data.demonstrations, p["demonstration"]);
+  const bool leave_out = p.contains("leave_out") ? p["leave_out"].as_bool() : true;
+  const double length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
+  const double least_spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
+  double spacing = least_spacing;
+  const Offsets offsets = read_offsets(p);
+  const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
+
+  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1);
+  const RightOrientationModel model(fit.gaussian);
+  const Demonstration query = moved(demo, offsets);
+  const Reproduction reproduction = reproduce(model, query);
+  const NewLocation outside = reproduce_at_new_location(p, data);
+
+  render::Scene scene = make_panel(config, figure_title(config, "a demonstration, its reproduction, and a "
+                                                                   "reproduction at a new location"));
+  scene.sphere.visible = false;
+  if (!config.contains("camera")) {
+    scene.camera = default_pose_camera(Vec3::Zero());
+    scene.camera.orthographic = true;
+  }
+  constexpr double kAspect = 1.5;
+  std::vector<std::string> headings;
+  const float notes_top = fig6_text(scene, demo, outside, leave_out, offsets, headings, kAspect);
+  const double heading_bottom = style::kTitleBottom + style::kHeadingPitch + 16.0;
+  const Origins drawn = draw_columns(scene, fig6_columns(indices, demo, query, reproduction, outside), headings,
+                                     length, spacing, kAspect, heading_bottom + 20.0, notes_top - 24.0);
+  json::Value snapshots = fig6_snapshots(indices, model, demo, query, reproduction, drawn);
   double mean_error = 0.0;
   for (double e : reproduction.rotation_error) mean_error += e / static_cast<double>(reproduction.rotation_error.size());
 
@@ -502,16 +559,7 @@ Figure build_fig6(const json::Value& config) {
   o.set("right_position_m", to_json(offsets.right));
   fig.numbers.set("input_offsets", std::move(o));
   fig.numbers.set("mean_rotation_error_rad", mean_error);
-  json::Value n;
-  n.set("location_m", to_json(outside));
-  n.set("seed", outside_seed);
-  n.set("distance_outside_demonstrated_area_m", beyond);
-  n.set("reference", "the demonstration the data's generator draws there (engine/bimanual/pouring_generator.hpp)");
-  n.set("model", "the Gaussian fitted to every demonstration");
-  n.set("mean_rotation_error_rad", far_error);
-  n.set("mean_rotation_error_inside_rad", inside_error);
-  n.set("reproduction", bimanual::to_json(far));
-  fig.numbers.set("new_location", std::move(n));
+  fig.numbers.set("new_location", new_location_numbers(outside));
   fig.aspect = kAspect;
   record_convergence(fig, "MLE", "the Gaussian on ℬ of the other 17 demonstrations", {fit.report},
                      kBimanualMleNote);

@@ -381,82 +381,87 @@ Figure build_fig3a(const json::Value& config) {
   return fig;
 }
 
-Figure build_fig3b(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const ProductFigure f = compute(p);
-  std::vector<std::string> far_side;
-  Figure fig = product_panels(config, f, "the product of two Gaussians on S², two modes and a saddle",
-                              "Log-likelihood of the product of two Gaussians on S^2 with several "
-                              "modes and a saddle point; Gauss-Newton from several starts.", far_side);
+namespace {
+
+// What Fig. 3b finds from the starts: where the product's Gauss-Newton ends (a saddle or a mode
+// of eq. 12), and the true modes by gradient ascent on eq. (12).
+struct StartsFound {
   json::Value starts;
   std::vector<ConvergenceReport> reports;
   std::vector<Vec3> saddles, modes;
   double saddle_value = -std::numeric_limits<double>::infinity();
-  for (const json::Value& s : p["starts"].as_array()) {
-    const Vec3 start = read_sphere_point(s);
-    ProductOptions<S2> options;
-    options.initial = start;
-    options.gauss_newton = gauss_newton_options(p);
-    options.gauss_newton.throw_if_not_converged = false;
-    const Estimate<S2> e = product<S2>(f.gaussians, options);
-    const std::vector<Vec3> path = gauss_newton_path(f.gaussians, start, options.gauss_newton);
-    const Vec3 end = e.gaussian.mean();
-    const std::string kind = stationary_kind(hessian_eigenvalues(f.gaussians, end));
-    const double value = product_log_likelihood<S2>(f.gaussians, end);
-    if (kind == "saddle") {
-      saddles.push_back(end);
-      saddle_value = std::max(saddle_value, value);
-    }
-    reports.push_back(e.report);
+};
 
-    render::Scene& left = fig.panels[0];
-    std::vector<Eigen::Vector3f> line;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-      const std::vector<Eigen::Vector3f> arc = geodesic_arc(path[i], path[i + 1], 16);
-      line.insert(line.end(), arc.begin() + (i ? 1 : 0), arc.end());
-    }
-    left.polylines.push_back(polyline(std::move(line), palette::white, 2.5f));
-    left.markers.push_back(marker(start, palette::white, 14.0f, render::MarkerShape::ring));
-    left.markers.push_back(marker(end, kind == "mode" ? palette::white : palette::purple, 16.0f,
-                                  kind == "mode" ? render::MarkerShape::disc : render::MarkerShape::diamond));
-    // The true log-likelihood's own local maximum from this start (gradient ascent on eq. 12).
-    const Vec3 top = ascend_true_log_likelihood(f.gaussians, start);
-    if (stationary_kind(hessian_eigenvalues(f.gaussians, top)) == "mode" &&
-        std::none_of(modes.begin(), modes.end(), [&](const Vec3& m) { return S2::distance(m, top) < 1e-4; }))
-      modes.push_back(top);
-
-    json::Value entry;
-    entry.set("start", to_json(start));
-    entry.set("converged_to", to_json(end));
-    entry.set("kind", kind);
-    entry.set("log_likelihood", value);
-    entry.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, end)));
-    entry.set("report", to_json(e.report));
-    json::Value iterates;
-    for (const Vec3& x : path) iterates.push_back(to_json(x));
-    entry.set("path", std::move(iterates));
-    starts.push_back(std::move(entry));
+// The product's Gauss-Newton from `start`, drawn on the left panel (its path, the start ring,
+// the end a disc at a mode or a diamond elsewhere); the true mode above the start found.
+void run_from_start(const json::Value& p, const ProductFigure& f, const Vec3& start, render::Scene& left,
+                    StartsFound& found) {
+  ProductOptions<S2> options;
+  options.initial = start;
+  options.gauss_newton = gauss_newton_options(p);
+  options.gauss_newton.throw_if_not_converged = false;
+  const Estimate<S2> e = product<S2>(f.gaussians, options);
+  const std::vector<Vec3> path = gauss_newton_path(f.gaussians, start, options.gauss_newton);
+  const Vec3 end = e.gaussian.mean();
+  const std::string kind = stationary_kind(hessian_eigenvalues(f.gaussians, end));
+  const double value = product_log_likelihood<S2>(f.gaussians, end);
+  if (kind == "saddle") {
+    found.saddles.push_back(end);
+    found.saddle_value = std::max(found.saddle_value, value);
   }
-  // The contour through the saddle: the level set of the saddle's value, which crosses itself there.
-  if (!saddles.empty()) {
+  found.reports.push_back(e.report);
+
+  std::vector<Eigen::Vector3f> line;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const std::vector<Eigen::Vector3f> arc = geodesic_arc(path[i], path[i + 1], 16);
+    line.insert(line.end(), arc.begin() + (i ? 1 : 0), arc.end());
+  }
+  left.polylines.push_back(polyline(std::move(line), palette::white, 2.5f));
+  left.markers.push_back(marker(start, palette::white, 14.0f, render::MarkerShape::ring));
+  left.markers.push_back(marker(end, kind == "mode" ? palette::white : palette::purple, 16.0f,
+                                kind == "mode" ? render::MarkerShape::disc : render::MarkerShape::diamond));
+  // The true log-likelihood's own local maximum from this start (gradient ascent on eq. 12).
+  const Vec3 top = ascend_true_log_likelihood(f.gaussians, start);
+  if (stationary_kind(hessian_eigenvalues(f.gaussians, top)) == "mode" &&
+      std::none_of(found.modes.begin(), found.modes.end(), [&](const Vec3& m) { return S2::distance(m, top) < 1e-4; }))
+    found.modes.push_back(top);
+
+  json::Value entry;
+  entry.set("start", to_json(start));
+  entry.set("converged_to", to_json(end));
+  entry.set("kind", kind);
+  entry.set("log_likelihood", value);
+  entry.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, end)));
+  entry.set("report", to_json(e.report));
+  json::Value iterates;
+  for (const Vec3& x : path) iterates.push_back(to_json(x));
+  entry.set("path", std::move(iterates));
+  found.starts.push_back(std::move(entry));
+}
+
+// The contour through the saddle (the level set of its value, which crosses itself there) and,
+// half way up to the modes, a closed contour around each mode.
+void draw_saddle_contours(Figure& fig, const ProductFigure& f, const StartsFound& found) {
+  if (found.saddles.empty()) return;
+  for (render::Scene& panel : fig.panels)
+    for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {found.saddle_value}))
+      panel.polylines.push_back(polyline(std::move(line), palette::purple, 3.0f));
+  fig.numbers.set("saddle_contour_level", found.saddle_value);
+  double mode_value = -std::numeric_limits<double>::infinity();
+  for (const Vec3& m : found.modes) mode_value = std::max(mode_value, product_log_likelihood<S2>(f.gaussians, m));
+  if (!found.modes.empty() && mode_value > found.saddle_value) {
+    const double between = 0.5 * (found.saddle_value + mode_value);
     for (render::Scene& panel : fig.panels)
-      for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {saddle_value}))
-        panel.polylines.push_back(polyline(std::move(line), palette::purple, 3.0f));
-    fig.numbers.set("saddle_contour_level", saddle_value);
-    // And half way up from the saddle to the modes: a closed contour around each mode.
-    double mode_value = -std::numeric_limits<double>::infinity();
-    for (const Vec3& m : modes) mode_value = std::max(mode_value, product_log_likelihood<S2>(f.gaussians, m));
-    if (!modes.empty() && mode_value > saddle_value) {
-      const double between = 0.5 * (saddle_value + mode_value);
-      for (render::Scene& panel : fig.panels)
-        for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {between}))
-          panel.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
-      fig.numbers.set("contour_between_saddle_and_modes", between);
-    }
+      for (std::vector<Eigen::Vector3f>& line : true_contours(f.truth, {between}))
+        panel.polylines.push_back(polyline(std::move(line), kTrueContour, 2.0f));
+    fig.numbers.set("contour_between_saddle_and_modes", between);
   }
-  fig.numbers.set("gauss_newton_starts", std::move(starts));
+}
+
+// The modes marked on both panels, and the true stationary points' numbers.
+json::Value stationary_points(Figure& fig, const ProductFigure& f, const StartsFound& found) {
   json::Value stationary, mode_list, saddle_list;
-  for (const Vec3& m : modes) {
+  for (const Vec3& m : found.modes) {
     for (render::Scene& panel : fig.panels) panel.markers.push_back(marker(m, palette::white, 16.0f));
     json::Value e;
     e.set("point", to_json(m));
@@ -464,7 +469,7 @@ Figure build_fig3b(const json::Value& config) {
     e.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, m)));
     mode_list.push_back(std::move(e));
   }
-  for (const Vec3& x : saddles) {
+  for (const Vec3& x : found.saddles) {
     if (!saddle_list.is_null() && S2::distance(x, vec3_of(saddle_list.as_array().back()["point"])) < 1e-6) continue;
     json::Value e;
     e.set("point", to_json(x));
@@ -474,7 +479,24 @@ Figure build_fig3b(const json::Value& config) {
   stationary.set("modes", std::move(mode_list));
   stationary.set("modes_found_by", "gradient ascent on eq. (12) from each start (not the product's Gauss-Newton)");
   stationary.set("saddles", std::move(saddle_list));
-  fig.numbers.set("true_stationary_points", std::move(stationary));
+  return stationary;
+}
+
+}  // namespace
+
+Figure build_fig3b(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const ProductFigure f = compute(p);
+  std::vector<std::string> far_side;
+  Figure fig = product_panels(config, f, "the product of two Gaussians on S², two modes and a saddle",
+                              "Log-likelihood of the product of two Gaussians on S^2 with several "
+                              "modes and a saddle point; Gauss-Newton from several starts.", far_side);
+  StartsFound found;
+  for (const json::Value& s : p["starts"].as_array())
+    run_from_start(p, f, read_sphere_point(s), fig.panels[0], found);
+  draw_saddle_contours(fig, f, found);
+  fig.numbers.set("gauss_newton_starts", std::move(found.starts));
+  fig.numbers.set("true_stationary_points", stationary_points(fig, f, found));
   const std::string why =
       "the product's Gauss-Newton converges to the saddle of " + style::eq(12) + ", not to its modes: its weights "
       "(the transported precisions) are the curvature of " + style::eq(12) + " only along the geodesics from the "
@@ -482,8 +504,8 @@ Figure build_fig3b(const json::Value& config) {
       "it. So off the symmetry line each step removes only a small fraction of the error (linear convergence, rate "
       "near 1): about 160 iterations; from starts on the line, 2";
   fig.convergence.back().note = why;
-  record_convergence(fig, "product", "the product from each of the " + std::to_string(reports.size()) +
-                     " starts (the rings)", reports, why);
+  record_convergence(fig, "product", "the product from each of the " + std::to_string(found.reports.size()) +
+                     " starts (the rings)", found.reports, why);
   std::vector<std::string> left_notes = {
       "rings: starts of the product's Gauss-Newton (" + style::eqs(13, 15) + "); white: its paths, to the saddle",
       "discs: the modes of " + style::eq(12) + "; purple: the saddle and the contour through it"};
