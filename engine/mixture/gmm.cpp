@@ -38,7 +38,12 @@ Gmm<Manifold>::Gmm(std::vector<double> priors, std::vector<Gaussian<Manifold>> c
   if (!(std::abs(total - 1.0) <= kPriorSumTolerance))
     throw DataError(what + ": the priors sum to " + format(total) + " (must be 1 within " +
                     format(kPriorSumTolerance) + ")");
-  for (double& p : priors_) p /= total;
+  // Rescaled to sum to 1, unless they already do to rounding (K ulps): priors that were
+  // normalised once, such as a model file's, are kept bit for bit (docs/model-format.md).
+  const double rounding =
+      4.0 * static_cast<double>(priors_.size()) * std::numeric_limits<double>::epsilon();
+  if (std::abs(total - 1.0) > rounding)
+    for (double& p : priors_) p /= total;
 }
 
 double Gmm<Manifold>::log_joint(ConstVectorRef x, std::span<double> out) const {
