@@ -47,7 +47,8 @@ set(riemlab_python_manifolds src/manifold_maps.cpp src/bind_manifolds.cpp src/bi
 set(riemlab_python_gaussians src/bind_gaussian.cpp src/bind_gaussian_batch.cpp
                              src/bind_estimates.cpp src/bind_conditioning.cpp)
 set(riemlab_python_mixtures src/bind_gmm.cpp src/bind_gmm_fitting.cpp src/bind_gmr.cpp)
-set(riemlab_python_frames src/bind_task_parameters.cpp src/bind_tpgmm.cpp src/bind_toy.cpp)
+set(riemlab_python_frames src/bind_task_parameters.cpp src/bind_tpgmm.cpp src/bind_toy.cpp
+                          src/bind_tracking.cpp)
 set(riemlab_python_figures src/bind_figures.cpp src/render_worker.cpp)
 set(riemlab_python_sources "")
 foreach(group IN LISTS riemlab_python_groups)

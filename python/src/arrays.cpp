@@ -111,6 +111,19 @@ RowsArg read_matrix(py::handle value, const char* name, int d, std::string_view 
                        shape_text(a));
 }
 
+RowsArg read_matrices(py::handle value, const char* name, int d, std::string_view what) {
+  py::array_t<double> a = as_float64(value, name);
+  if (a.ndim() == 3 && a.shape(1) == d && a.shape(2) == d) {
+    const py::ssize_t n = a.shape(0);
+    return rows_arg(std::move(a), n, d * d, false);
+  }
+  if (a.ndim() == 2 && a.shape(0) == d && a.shape(1) == d)
+    return rows_arg(std::move(a), 1, d * d, true);
+  throw DimensionError(std::string(name) + ": expected matrices of shape (N, " + std::to_string(d) +
+                       ", " + std::to_string(d) + ") (" + std::string(what) + "), got shape " +
+                       shape_text(a));
+}
+
 RowsArg read_vector(py::handle value, const char* name, std::ptrdiff_t length,
                     std::string_view what) {
   py::array_t<double> a = as_float64(value, name);

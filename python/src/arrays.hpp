@@ -65,6 +65,10 @@ RowsArg read_row(py::handle value, const char* name, int width, std::string_view
 // A d x d matrix, shape (d, d) (for d = 1 also a number or shape (1,)).
 RowsArg read_matrix(py::handle value, const char* name, int d, std::string_view what);
 
+// A stack of d x d matrices, shape (N, d, d) (or one, (d, d)): each matrix one row of d * d numbers,
+// row-major.
+RowsArg read_matrices(py::handle value, const char* name, int d, std::string_view what);
+
 // A vector of `length` numbers, shape (length,) (any length when length < 0).
 RowsArg read_vector(py::handle value, const char* name, std::ptrdiff_t length,
                     std::string_view what);

@@ -30,5 +30,6 @@ ConvergenceError: RuntimeError) carrying the engine's messages. See docs/python.
   riemlab::python::bind_task_parameters(m);
   riemlab::python::bind_tpgmm(m);
   riemlab::python::bind_toy(m);
+  riemlab::python::bind_tracking(m);
   riemlab::python::bind_figures(m);
 }

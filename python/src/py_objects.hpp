@@ -133,6 +133,7 @@ void bind_gmr(py::module_& m);              // bind_gmr.cpp
 void bind_task_parameters(py::module_& m);  // bind_task_parameters.cpp
 void bind_tpgmm(py::module_& m);            // bind_tpgmm.cpp
 void bind_toy(py::module_& m);              // bind_toy.cpp
+void bind_tracking(py::module_& m);         // bind_tracking.cpp
 void bind_figures(py::module_& m);          // bind_figures.cpp
 
 }  // namespace riemlab::python
