@@ -41,9 +41,9 @@ render::Color diverging(double v) {
 bool light_text_on(double v) { return std::abs(v) > 0.62; }
 
 std::string title_text(const json::Value& config, const std::string& text) {
-  const std::string name = config["figure"].string();  // "fig3a"
-  const std::string number = name.rfind("fig", 0) == 0 ? name.substr(3) : name;
-  return "Fig. " + number + ": " + text;
+  const std::string name = config["figure"].string();  // "fig3a"; "s2_tracking" is beyond the paper
+  if (name.rfind("fig", 0) != 0) return "Beyond the paper: " + text;
+  return "Fig. " + name.substr(3) + ": " + text;
 }
 
 void add_title(render::Scene& panel, const std::string& title) {

@@ -25,14 +25,17 @@ Figure build_fig7(const json::Value& config);   // fig_bimanual_charts.cpp: cros
 Figure build_fig8a(const json::Value& config);  // fig_bimanual_poses.cpp: mean poses of the hands
 Figure build_fig8b(const json::Value& config);  // fig_bimanual_charts.cpp: correlation matrix
 Figure build_fig9(const json::Value& config);   // fig_conditioning.cpp: conditioning +- transport
+// Beyond the paper (docs/figures.md, "Beyond the paper").
+Figure build_s2_tracking(const json::Value& config);  // fig_tracking.cpp: LQR tracking on S^2
 
 struct FigureEntry {
   std::string_view name;     // "fig3a"; also the scene file's name, assets/figures/fig3a.json
   std::string_view caption;  // what the figure shows, one line
   FigureBuilder build;
+  bool beyond_paper = false;  // an extension the paper names but does not show (listed after it)
 };
 
-// Every figure the engine can reproduce, in the paper's order.
+// Every figure the engine can reproduce, in the paper's order, then those beyond the paper.
 std::span<const FigureEntry> registry();
 
 // The entry of that name, or nullptr.

@@ -31,6 +31,9 @@ constexpr std::array kFigures = {
                          "by the reproduction outlined", build_fig8b},
     FigureEntry{"fig9", "conditioning N(x | t) on R x S^2 with and without parallel transport",
                 build_fig9},
+    FigureEntry{"s2_tracking", "beyond the paper: a batch LQR on S^2 tracking GMR's N(x | t) from a "
+                               "start point, with and without transported precisions",
+                build_s2_tracking, true},
 };
 
 }  // namespace

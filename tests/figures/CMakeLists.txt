@@ -16,4 +16,6 @@ riemlab_add_test(figures_defects_test test_figure_defects.cpp LIBS riemlab_figur
 riemlab_add_test(figures_style_test test_figure_style.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_fixes_test test_figure_fixes.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_writer_queue_test test_figure_writer_queue.cpp LIBS riemlab_figures LABELS figures)
-riemlab_add_test(figures_config_checks_test test_figure_config_checks.cpp LIBS riemlab_figures LABELS figures)
+riemlab_add_test(figures_config_checks_test SANITIZE test_figure_config_checks.cpp LIBS riemlab_figures LABELS figures)
+# The figures beyond the paper (s2_tracking, spd_gmr), checked as the paper's are.
+riemlab_add_test(figures_beyond_paper_test test_beyond_paper_figures.cpp LIBS riemlab_figures LABELS figures)
