@@ -40,7 +40,7 @@ endif()
 # optimisation level makes no difference), so the files are compiled in groups, one translation
 # unit each (a CMake unity build: no two files may define the same name in their anonymous
 # namespaces). A group of the heavier files stays under 800 MB of compiler memory.
-set(riemlab_python_groups core manifolds gaussians mixtures frames figures)
+set(riemlab_python_groups core manifolds gaussians mixtures frames learn figures)
 set(riemlab_python_core src/module.cpp src/arrays.cpp src/errors.cpp src/json_objects.cpp
                         src/bind_common.cpp)
 set(riemlab_python_manifolds src/manifold_maps.cpp src/bind_manifolds.cpp src/bind_reports.cpp)
@@ -48,6 +48,9 @@ set(riemlab_python_gaussians src/bind_gaussian.cpp src/bind_gaussian_batch.cpp
                              src/bind_estimates.cpp src/bind_conditioning.cpp)
 set(riemlab_python_mixtures src/bind_gmm.cpp src/bind_gmm_fitting.cpp src/bind_gmr.cpp)
 set(riemlab_python_frames src/bind_task_parameters.cpp src/bind_tpgmm.cpp src/bind_toy.cpp)
+set(riemlab_python_learn src/learn_arguments.cpp src/demonstrations_input.cpp
+                         src/bind_demonstrations.cpp src/bind_model_file.cpp
+                         src/bind_frames_file.cpp src/bind_fit.cpp)
 set(riemlab_python_figures src/bind_figures.cpp src/render_worker.cpp)
 set(riemlab_python_sources "")
 foreach(group IN LISTS riemlab_python_groups)

@@ -16,6 +16,7 @@ namespace riemlab::python {
 
 void add_fitting(py::class_<PyGmm>& cls);     // bind_gmm_fitting.cpp
 void add_regression(py::class_<PyGmm>& cls);  // bind_gmr.cpp
+void add_model_file(py::class_<PyGmm>& cls);  // bind_model_file.cpp
 
 namespace {
 
@@ -123,7 +124,8 @@ constexpr const char* kGmmDoc =
     R"doc(A Gaussian mixture model on a manifold (Sec. III-C, the equation before (19)): P(x) = sum_k pi_k N_M(x; mu_k, Sigma_k).
 
 GMM(manifold, priors, components) from priors (summing to 1 within 1e-6) and Gaussians, or fitted
-by GMM.fit (EM). A fitted GMM has `.report`, the EmReport of its EM run.)doc";
+by GMM.fit (EM). A fitted GMM has `.report`, the EmReport of its EM run. GMM.save(path) and
+GMM.load(path) write and read the model file of `riemlab fit`.)doc";
 
 }  // namespace
 
@@ -154,6 +156,7 @@ void bind_gmm(py::module_& m) {
       .def("__repr__", &gmm_repr);
   add_fitting(cls);
   add_regression(cls);
+  add_model_file(cls);
 }
 
 }  // namespace riemlab::python
