@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/errors.hpp"
+#include "engine/io/assets.hpp"
 #include "engine/io/output_file.hpp"
 #include "python/src/learn_objects.hpp"
 
@@ -123,6 +124,13 @@ PyDemonstrations parse_demonstrations(const std::string& text, py::handle manifo
   return wrap(learn::parse_demonstrations_csv(text, source, m));
 }
 
+// The assets folder riemlab ships (io::assets_dir: $RIEMLAB_ASSETS, or assets/ near the module),
+// as a pathlib.Path: assets_dir() / "demos/reach.csv" is the bundled reach (docs/data-format.md).
+py::object assets_folder() {
+  const std::string folder = io::assets_dir().string();
+  return py::module_::import("pathlib").attr("Path")(path_object(folder));
+}
+
 std::string repr_of(const Set& s) {
   return "riemlab.Demonstrations(" + s.manifold.key() + ", " + std::to_string(s.demos.size()) +
          " demonstrations, " + std::to_string(s.samples()) + " samples, from '" + s.source +
@@ -158,6 +166,7 @@ for a file that cannot be read, riemlab.DimensionError for an unknown manifold.)
 }  // namespace
 
 void bind_demonstrations(py::module_& m) {
+  using D = PyDemonstrations;
   py::class_<PyDemonstrations>(m, "Demonstrations", kDemonstrationsDoc)
       .def(py::init([](py::handle manifold, py::handle demos, py::handle columns) {
              return wrap(demonstrations_from_python(read_manifold(manifold, "manifold"), demos,
@@ -168,11 +177,11 @@ void bind_demonstrations(py::module_& m) {
                              [](const PyDemonstrations& d) { return PyManifold{d.set->manifold}; })
       .def_property_readonly("columns", [](const PyDemonstrations& d) { return d.set->columns; },
                              "The coordinate columns' names, in order (without 'demo').")
-      .def_property_readonly("source", [](const PyDemonstrations& d) { return path_object(d.set->source); },
+      .def_property_readonly("source", [](const D& d) { return path_object(d.set->source); },
                              "The file read ('<python>' for a set built from arrays).")
-      .def_property_readonly("sign_flips", [](const PyDemonstrations& d) { return d.set->sign_flips; },
+      .def_property_readonly("sign_flips", [](const D& d) { return d.set->sign_flips; },
                              "Quaternions negated to make a demonstration continuous.")
-      .def_property_readonly("normalised", [](const PyDemonstrations& d) { return d.set->normalised; },
+      .def_property_readonly("normalised", [](const D& d) { return d.set->normalised; },
                              "Sphere points normalised (off unit norm by less than 1e-3).")
       .def_property_readonly("labels", [](const PyDemonstrations& d) { return labels_of(*d.set); })
       .def_property_readonly("samples", [](const PyDemonstrations& d) { return d.set->samples(); },
@@ -189,7 +198,7 @@ void bind_demonstrations(py::module_& m) {
                if (x.label == key.cast<std::string>()) return true;
              return false;
            }, "label"_a)
-      .def("__iter__", [](const PyDemonstrations& d) { return labels_of(*d.set).attr("__iter__")(); })
+      .def("__iter__", [](const D& d) { return labels_of(*d.set).attr("__iter__")(); })
       .def("keys", [](const PyDemonstrations& d) { return labels_of(*d.set); }, "The labels.")
       .def("values", [](const PyDemonstrations& d) {
              py::list out;
@@ -198,7 +207,7 @@ void bind_demonstrations(py::module_& m) {
            }, "Every demonstration's points.")
       .def("items", [](const PyDemonstrations& d) { return items_of(*d.set); },
            "(label, points) of every demonstration.")
-      .def("all_points", [](const PyDemonstrations& d) { return points_array(d.set->all_points()); },
+      .def("all_points", [](const D& d) { return points_array(d.set->all_points()); },
            "Every sample of every demonstration, (samples, ambient_dim), in demonstration order.")
       .def("select", &select_demonstrations, "labels"_a,
            "The demonstrations with these labels, in this set's order (to hold some out of a "
@@ -208,6 +217,11 @@ void bind_demonstrations(py::module_& m) {
            }, "comments"_a = py::tuple(),
            "The CSV file's text, as write_demonstrations writes it.")
       .def("__repr__", [](const PyDemonstrations& d) { return repr_of(*d.set); });
+  m.def("assets_dir", &assets_folder,
+        "The folder of riemlab's shipped data as a pathlib.Path (the `riemlab` program's search: "
+        "$RIEMLAB_ASSETS, else assets/ beside the module or up to four folders above it, ...); "
+        "demos/reach.csv and demos/reach_frames.json are a reach on R1xR3xS3. riemlab.IoError "
+        "listing the places tried if none holds it.");
   m.def("read_demonstrations", &read_demonstrations, "path"_a, "manifold"_a = py::none(), kReadDoc);
   m.def("parse_demonstrations", &parse_demonstrations, "text"_a, "manifold"_a = py::none(),
         "source"_a = "<string>",

@@ -14,6 +14,9 @@ namespace {
 
 using namespace pybind11::literals;
 
+// At most this many values of K in one fit, as `riemlab fit --components KMIN:KMAX`.
+constexpr int kMaxKValues = 100;
+
 // K, or (KMIN, KMAX) inclusive.
 void read_components(py::handle k, learn::FitOptions& o) {
   const auto component_count = [](py::handle v) {
@@ -29,6 +32,9 @@ void read_components(py::handle k, learn::FitOptions& o) {
     if (o.k_max < o.k_min)
       throw py::value_error("k: KMAX " + std::to_string(o.k_max) + " is below KMIN " +
                             std::to_string(o.k_min));
+    if (o.k_max - o.k_min >= kMaxKValues)  // as `riemlab fit --components` (docs/commands.md)
+      throw py::value_error(std::string("k: at most ") + std::to_string(kMaxKValues) +
+                            " values of K at once, got " + py::repr(k).cast<std::string>());
   } else {
     o.k_min = o.k_max = component_count(k);
   }
@@ -60,7 +66,8 @@ learn::FitProgress progress_of(py::handle callable) {
   PyObject* f = callable.ptr();
   return [f](int k, int step, double l) {
     py::gil_scoped_acquire gil;
-    py::handle(f)(k, step, l);
+    const py::handle function(f);
+    function(k, step, l);
   };
 }
 
@@ -80,9 +87,10 @@ learn::Model model_of_fits(const std::vector<learn::FitResult>& fits, bool task_
   return model;
 }
 
-PyModel fit_demonstrations(py::handle demonstrations, py::handle k, const std::string& init, py::handle seed,
-            py::handle regularization, py::handle max_steps, py::handle frames,
-            py::handle time_factor, py::handle progress, const std::string& created_by) {
+PyModel fit_demonstrations(py::handle demonstrations, py::handle k, const std::string& init,
+                           py::handle seed, py::handle regularization, py::handle max_steps,
+                           py::handle frames, py::handle time_factor, py::handle progress,
+                           const std::string& created_by) {
   const learn::DemonstrationSet& demos =
       *read_demonstrations_arg(demonstrations, "demonstrations").set;
   const learn::FitOptions o =
@@ -119,8 +127,8 @@ E step. The same arguments as `riemlab fit` give the same numbers, bit for bit.)
 }  // namespace
 
 void bind_fit(py::module_& m) {
-  m.def("fit", &fit_demonstrations, "demonstrations"_a, "k"_a, py::kw_only(), "init"_a = "time", "seed"_a = 1,
-        "regularization"_a = Regularization::shrinkage(1e-3), "max_steps"_a = 100,
+  m.def("fit", &fit_demonstrations, "demonstrations"_a, "k"_a, py::kw_only(), "init"_a = "time",
+        "seed"_a = 1, "regularization"_a = Regularization::shrinkage(1e-3), "max_steps"_a = 100,
         "frames"_a = py::none(), "time_factor"_a = 0, "progress"_a = py::none(),
         "created_by"_a = "riemlab.fit (Python)", kFitModelDoc);
 }

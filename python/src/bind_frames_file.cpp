@@ -49,7 +49,8 @@ Manifold manifold_of(py::handle frames) {
 
 void write_situation(py::handle path, py::handle frames) {
   const std::string file = read_path(path, "path");
-  const std::vector<TaskParameters<Manifold>> f = read_frame_list(frames, manifold_of(frames), "frames");
+  const std::vector<TaskParameters<Manifold>> f =
+      read_frame_list(frames, manifold_of(frames), "frames");
   const json::Value v = learn::frames_json(f);
   py::gil_scoped_release release;
   json::write_file_atomically(file, json::dump(v) + "\n");

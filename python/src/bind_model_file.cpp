@@ -40,7 +40,8 @@ Model model_of(py::handle models) {
   }
   if (!py::isinstance<py::sequence>(models) || py::isinstance<py::str>(models))
     throw py::type_error("models: expected a riemlab.GMM, a riemlab.TpGmm or a list of "
-                         "riemlab.GMM (one per frame), got " + py::repr(models).cast<std::string>());
+                         "riemlab.GMM (one per frame), got " +
+                         py::repr(models).cast<std::string>());
   std::vector<EmReport> reports;
   for (py::handle g : py::reinterpret_borrow<py::sequence>(models)) {
     const std::string at = "models[" + std::to_string(out.frames.size()) + "]";

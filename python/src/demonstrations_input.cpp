@@ -67,7 +67,8 @@ std::vector<std::pair<py::object, py::object>> read_items(py::handle demos) {
                        py::reinterpret_borrow<py::object>(points));
   } else if (py::isinstance<py::sequence>(demos) && !py::isinstance<py::str>(demos)) {
     for (py::handle item : py::reinterpret_borrow<py::sequence>(demos)) {
-      if (!py::isinstance<py::sequence>(item) || py::isinstance<py::str>(item) || py::len(item) != 2)
+      const bool sequence = py::isinstance<py::sequence>(item) && !py::isinstance<py::str>(item);
+      if (!sequence || py::len(item) != 2)
         throw py::type_error("demonstrations[" + std::to_string(out.size()) +
                              "]: expected a pair (label, points), got " +
                              py::repr(item).cast<std::string>());
@@ -101,7 +102,8 @@ learn::DemonstrationSet checked(const learn::DemonstrationSet& raw) {
   std::ostringstream text;
   learn::write_demonstrations_csv(text, raw);
   try {
-    learn::DemonstrationSet out = learn::parse_demonstrations_csv(text.str(), kSource, raw.manifold);
+    learn::DemonstrationSet out =
+        learn::parse_demonstrations_csv(text.str(), kSource, raw.manifold);
     for (learn::Demonstration& d : out.demos) d.lines.clear();  // lines of a text nobody sees
     return out;
   } catch (const csv::ParseError& e) {

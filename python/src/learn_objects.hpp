@@ -31,8 +31,8 @@ struct PyModel {
 
 // ---- Helpers (learn_arguments.cpp) -------------------------------------------------------------
 
-// A file name: a str or an os.PathLike (bytes decoded as os.fsdecode does); TypeError naming
-// `name` for anything else, ValueError for an empty name or one holding a NUL character.
+// A file name: a str, bytes or an os.PathLike, as the bytes os.fsencode gives the file system;
+// TypeError naming `name` for anything else, ValueError for an empty name or a NUL character.
 std::string read_path(py::handle value, const char* name);
 
 // None, a riemlab.Manifold or a manifold's name ("R1xR3xS3"; DimensionError naming it).

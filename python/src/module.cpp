@@ -14,7 +14,8 @@ Manifolds (any product of R(n), S2, S3: manifold("R1xR3xS3") or R(1) * R(3) * S3
 through the engine's batch kernels (Table I, eqs. 1-5); Gaussian (eq. 6) with mle (7), product (12-15),
 condition (16-18) and marginal; GMM (EM), Gmr (19-25), TaskParameters (26-27), TpGmm (Sec. III-D);
 read_demonstrations, fit, load_model, Model.reproduce and GMM.save / GMM.load work on a user's own
-data and read and write the files of the riemlab program; figure() and render() draw the paper's figures and scene files headlessly. Errors are
+data and read and write the files of the riemlab program; figure() and render() draw the paper's
+figures and scene files headlessly. Errors are
 riemlab.Error subclasses (DomainError, CovarianceError, DimensionError, DataError: ValueError;
 ConvergenceError: RuntimeError) carrying the engine's messages. See docs/python.md.)doc";
   m.attr("__version__") = "0.1.0";

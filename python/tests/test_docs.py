@@ -28,6 +28,10 @@ def test_walk_through_runs(index, capsys):
         assert float(lines["off the geodesic, with transport"]) < 1e-12
         assert float(lines["off the geodesic, without transport"]) > 1e-3
         assert float(lines["apart from the closed form"]) < 1e-12
+    if "same" in namespace:  # own demonstrations: the model file reads back, GMR converges
+        assert namespace["same"] and namespace["out"].converged.all()
+        assert len(namespace["model"].info["fit"]["bic"]) == 5
+        assert float(printed.rsplit("priors loaded within", 1)[1].split()[0]) < 1e-15
 
 
 def test_the_readme_example_runs(capsys):
