@@ -31,7 +31,7 @@ def test_walk_through_runs(index, capsys):
     if "same" in namespace:  # own demonstrations: the model file reads back, GMR converges
         assert namespace["same"] and namespace["out"].converged.all()
         assert len(namespace["model"].info["fit"]["bic"]) == 5
-        assert float(printed.rsplit("priors loaded within", 1)[1].split()[0]) < 1e-15
+        assert "priors, means and covariances loaded bit for bit: True" in printed
 
 
 def test_the_readme_example_runs(capsys):
