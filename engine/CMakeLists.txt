@@ -18,6 +18,7 @@ add_library(riemlab_engine STATIC
   manifold/euclidean_factor.cpp
   manifold/sphere2_factor.cpp
   manifold/sphere3_factor.cpp
+  manifold/spd_factor.cpp
   manifold/batch.cpp
   gaussian/covariance_error.cpp
   gaussian/gaussian.cpp

@@ -1,8 +1,8 @@
-// One factor of a manifold chosen at run time (paper Sec. II-A): R^n, S^2 or S^3.
+// One factor of a manifold chosen at run time (paper Sec. II-A): R^n, S^2, S^3 or SPD(n).
 //
 // A Manifold (manifold.hpp) is a product of factors; each factor kind implements the maps of
 // Table I on plain arrays of doubles with its own closed-form, fixed-size kernels
-// (euclidean.hpp, sphere2.hpp, sphere3.hpp), and the Manifold places them at their offsets.
+// (euclidean.hpp, sphere2.hpp, sphere3.hpp; SPD(n) in spd_factor.cpp), and the Manifold places them at their offsets.
 // Points have ambient_dim() numbers, tangent vectors dim() numbers in the basis of eq. (5),
 // matrices dim() x dim() column-major, written into a block of a larger matrix whose leading
 // dimension (distance between columns) is `ld`.
@@ -22,7 +22,7 @@ class Factor {
  public:
   virtual ~Factor() = default;
 
-  virtual const std::string& name() const = 0;  // "R3", "S2", "S3"
+  virtual const std::string& name() const = 0;  // "R3", "S2", "S3", "SPD2"
   virtual int dim() const = 0;                  // tangent dimension
   virtual int ambient_dim() const = 0;          // numbers of a point
   // True for R^n: the factor a time-based initialisation can split (R1) and where every map is
@@ -40,7 +40,7 @@ class Factor {
   virtual void check_point(const double* x, std::string_view context) const = 0;
 
   // The maps at one fixed base point g (MapsAt): prepare() validates g once and writes what
-  // depends on g alone (S^2: R_e^g; S^3: g^-1) into state[0, prepared_size()). log_at and
+  // depends on g alone (S^2: R_e^g; S^3: g^-1; SPD(n): g^1/2, g^-1/2) into state[0, prepared_size()). log_at and
   // exp_at are then bit for bit log(g, x) and exp(g, v), with the same checks when `check` is
   // set; unchecked, x must be a validated point of the factor.
   virtual int prepared_size() const = 0;
@@ -61,16 +61,19 @@ class Factor {
 using FactorPtr = std::shared_ptr<const Factor>;
 
 // The factor kinds (factor_kinds.cpp): a factor from its name in the paper's notation ("R3",
-// "S2", "S3"), or nullptr if no kind knows the name; throws DimensionError for a known kind with
-// a size out of range ("R0", "R100000").
+// "S2", "S3", "SPD2"), or nullptr if no kind knows the name; throws DimensionError for a known
+// kind with a size out of range ("R0", "R100000", "SPD17").
 FactorPtr parse_factor(std::string_view name);
 
-// Each kind's constructor (euclidean_factor.cpp, sphere2_factor.cpp, sphere3_factor.cpp).
+// Each kind's constructor (euclidean_factor.cpp, sphere2_factor.cpp, sphere3_factor.cpp,
+// spd_factor.cpp).
 FactorPtr euclidean_factor(int n);  // R^n, 1 <= n <= kMaxFactorDim (manifold.hpp)
 FactorPtr sphere2_factor();
 FactorPtr sphere3_factor();
+FactorPtr spd_factor(int n);  // SPD(n), 1 <= n <= kMaxSpdSize (manifold.hpp)
 
-// Names the kinds accept, for error messages: "R<n> (1 <= n <= 1024), S2, S3".
+// Names the kinds accept, for error messages: "R<n> (1 <= n <= 1024), S2, S3, SPD<n> (1 <= n <=
+// 16)".
 std::string factor_kinds_help();
 
 }  // namespace riemlab

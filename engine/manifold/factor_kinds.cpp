@@ -1,6 +1,7 @@
 // The factor kinds a run-time manifold is made of, by name: the one list of them. A new kind is
 // its own file (a Factor and a constructor) and one entry here.
 #include <charconv>
+#include <limits>
 #include <string>
 
 #include "engine/errors.hpp"
@@ -10,16 +11,26 @@
 namespace riemlab {
 namespace {
 
-// "R<n>": R^n with n written in decimal, no sign, no leading zero.
-FactorPtr parse_euclidean(std::string_view name) {
-  if (name.size() < 2 || name[0] != 'R') return nullptr;
-  const std::string_view digits = name.substr(1);
+// The n of "<prefix><n>" (n in decimal, no sign, no leading zero; INT_MAX when it does not fit
+// an int), or -1 when the name has another form.
+int size_after(std::string_view name, std::string_view prefix) {
+  if (name.size() <= prefix.size() || !name.starts_with(prefix)) return -1;
+  const std::string_view digits = name.substr(prefix.size());
   for (char c : digits)
-    if (c < '0' || c > '9') return nullptr;
-  if (digits.size() > 1 && digits[0] == '0') return nullptr;
+    if (c < '0' || c > '9') return -1;
+  if (digits.size() > 1 && digits[0] == '0') return -1;
   int n = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-  if (error != std::errc() || end != digits.data() + digits.size() || n > kMaxFactorDim)
+  return error != std::errc() || end != digits.data() + digits.size()
+             ? std::numeric_limits<int>::max()
+             : n;
+}
+
+// "R<n>": R^n.
+FactorPtr parse_euclidean(std::string_view name) {
+  const int n = size_after(name, "R");
+  if (n < 0) return nullptr;
+  if (n > kMaxFactorDim)
     throw DimensionError("factor '" + std::string(name) + "': R^n needs 1 <= n <= " +
                          std::to_string(kMaxFactorDim));
   return euclidean_factor(n);  // throws for R0
@@ -27,6 +38,16 @@ FactorPtr parse_euclidean(std::string_view name) {
 
 FactorPtr parse_sphere2(std::string_view name) { return name == "S2" ? sphere2_factor() : nullptr; }
 FactorPtr parse_sphere3(std::string_view name) { return name == "S3" ? sphere3_factor() : nullptr; }
+
+// "SPD<n>": the n x n symmetric positive definite matrices (spd_factor.cpp).
+FactorPtr parse_spd(std::string_view name) {
+  const int n = size_after(name, "SPD");
+  if (n < 0) return nullptr;
+  if (n < 1 || n > kMaxSpdSize)
+    throw DimensionError("factor '" + std::string(name) + "': SPD(n) needs 1 <= n <= " +
+                         std::to_string(kMaxSpdSize));
+  return spd_factor(n);
+}
 
 struct Kind {
   FactorPtr (*parse)(std::string_view);
@@ -37,8 +58,10 @@ const Kind kKinds[] = {
     {parse_euclidean, "R<n> (1 <= n <= " "1024" ")"},
     {parse_sphere2, "S2"},
     {parse_sphere3, "S3"},
+    {parse_spd, "SPD<n> (1 <= n <= " "16" ")"},
 };
 static_assert(kMaxFactorDim == 1024, "the help text of R<n> states the limit");
+static_assert(kMaxSpdSize == 16, "the help text of SPD<n> states the limit");
 
 }  // namespace
 

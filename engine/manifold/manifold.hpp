@@ -1,4 +1,5 @@
-// A manifold chosen at run time: a Cartesian product of factors R^n, S^2, S^3 (paper Sec. II-A),
+// A manifold chosen at run time: a Cartesian product of factors R^n, S^2, S^3, SPD(n) (paper
+// Sec. II-A; SPD(n) beyond the paper, docs/conventions.md),
 // built from the paper's notation ("R1xR3xS3") or by composition (R(1) * R(3) * S3).
 //
 // A point is the concatenation of the factors' points, a tangent vector the concatenation of
@@ -10,8 +11,8 @@
 // Every algorithm of the engine (engine/gaussian/, engine/mixture/) works on this type; the
 // compile-time types S2, S3, Euclidean<D>, Product<...> are typed views of it (engine/typed/).
 //
-// Limits, checked before any work (docs/conventions.md): a factor R^n has n <= kMaxFactorDim; a
-// manifold has at most kMaxFactors factors and dimension at most kMaxDim; a name is at most
+// Limits, checked before any work (docs/conventions.md): a factor R^n has n <= kMaxFactorDim,
+// SPD(n) n <= kMaxSpdSize; a manifold has at most kMaxFactors factors and dimension at most kMaxDim; a name is at most
 // kMaxNameLength characters.
 #pragma once
 
@@ -28,6 +29,7 @@
 namespace riemlab {
 
 inline constexpr int kMaxFactorDim = 1024;
+inline constexpr int kMaxSpdSize = 16;  // n of a factor SPD(n): dimension n(n+1)/2 <= 136
 inline constexpr int kMaxFactors = 64;
 inline constexpr int kMaxDim = 1024;
 inline constexpr std::size_t kMaxNameLength = 4096;
@@ -43,7 +45,8 @@ class Manifold {
   using Tangent = Eigen::VectorXd;
   using Matrix = Eigen::MatrixXd;
 
-  // "R1xR3xS3", also "R1 x S2", "r1*s2", "R^1 × S^2": factors R<n>, S2, S3 joined by x, * or ×.
+  // "R1xR3xS3", also "R1 x S2", "r1*s2", "R^1 × S^2": factors R<n>, S2, S3, SPD<n> joined by x, *
+  // or ×.
   // Throws DimensionError naming the text and what is wrong in it.
   static Manifold parse(std::string_view text);
   static Manifold euclidean(int n);  // R^n

@@ -22,3 +22,7 @@ riemlab_add_test(test_batch_kernels test_batch_kernels.cpp)
 # every reference case through Manifold::parse.
 riemlab_add_test(test_runtime test_runtime_manifold.cpp test_runtime_algorithms.cpp
                  test_runtime_reference.cpp LABELS runtime)
+# SPD(n), the factor beyond the paper (docs/conventions.md): its maps, its points and errors, and
+# every algorithm of the engine on products with it.
+riemlab_add_test(test_spd test_spd_maps.cpp test_spd_points.cpp test_spd_statistics.cpp
+                 test_spd_mixtures.cpp LABELS spd runtime)
