@@ -26,3 +26,5 @@ riemlab_add_test(test_runtime test_runtime_manifold.cpp test_runtime_algorithms.
 # every algorithm of the engine on products with it.
 riemlab_add_test(test_spd test_spd_maps.cpp test_spd_points.cpp test_spd_statistics.cpp
                  test_spd_mixtures.cpp LABELS spd runtime)
+# Tracking control on manifolds (engine/control/): the Euclidean closed form, S2 and S3.
+riemlab_add_test(test_tracking test_tracking.cpp LABELS control)
