@@ -14,6 +14,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri           # GUI tests under a virtual display (GLX: Mesa llvmpipe)
   fonts-dejavu-core                    # the figures' font (Greek, sub- and superscripts, maths)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-scipy  # the independent SPD(n) reference of python/tests/test_spd.py
 )
 
 missing=()

@@ -1,6 +1,7 @@
-// riemlab.Manifold (a riemlab::Manifold value: any product of R^n, S^2, S^3, paper Sec. II-A) and
-// the maps of Table I over numpy batches (manifold_maps.cpp); riemlab.R(d), S2, S3,
-// riemlab.manifold("R1xR3xS3") and the size limits (docs/python.md, "Supported manifolds").
+// riemlab.Manifold (a riemlab::Manifold value: any product of R^n, S^2, S^3, paper Sec. II-A, and
+// SPD(n), docs/conventions.md) and the maps of Table I over numpy batches (manifold_maps.cpp);
+// riemlab.R(d), S2, S3, SPD(n), riemlab.manifold("R1xR3xS3") and the size limits
+// (docs/python.md, "Supported manifolds").
 #include <pybind11/stl.h>
 
 #include <functional>
@@ -23,6 +24,13 @@ PyManifold euclidean(py::handle d) {
   return {Manifold::euclidean(static_cast<int>(read_integer(d, "R(d): d", 1, kMaxFactorDim)))};
 }
 
+PyManifold spd(py::handle n) {
+  const int size = static_cast<int>(read_integer(n, "SPD(n): n", 1, kMaxSpdSize));
+  std::string name = "SPD";
+  name += std::to_string(size);
+  return {Manifold::parse(name)};
+}
+
 py::tuple factors_of(const Manifold& m) {
   py::tuple out(m.factor_count());
   for (int i = 0; i < m.factor_count(); ++i)
@@ -34,17 +42,20 @@ std::string repr_of(const Manifold& m) {
   const std::string& k = m.key();
   if (m.factor_count() == 1 && (k == "S2" || k == "S3")) return "riemlab." + k;
   if (m.factor_count() == 1 && m.factor(0).euclidean()) return "riemlab.R(" + k.substr(1) + ")";
+  if (m.factor_count() == 1 && k.starts_with("SPD")) return "riemlab.SPD(" + k.substr(3) + ")";
   return "riemlab.manifold('" + k + "')";
 }
 
 constexpr const char* kManifoldDoc =
-    R"doc(A manifold of the engine: any product of factors R^n, S^2, S^3 (paper Sec. II-A).
+    R"doc(A manifold of the engine: any product of factors R^n, S^2, S^3 (paper Sec. II-A) and SPD(n).
 
-Get one with riemlab.R(n), riemlab.S2, riemlab.S3, riemlab.manifold("R1xR3xS3") (the paper's
-notation) or a product R(1) * R(3) * S3; limits: riemlab.max_factors factors, dimension at most
-riemlab.max_dim, R^n with n <= riemlab.max_factor_dim. Points have `ambient_dim` coordinates
-(S^2: unit vectors (x, y, z); S^3: unit quaternions (w, x, y, z), w first), tangent vectors `dim`
-coordinates in the basis of eq. (5) (S^2: R_e^g B2 with e the north pole). A product's points and
+Get one with riemlab.R(n), riemlab.S2, riemlab.S3, riemlab.SPD(n), riemlab.manifold("R1xR3xS3")
+(the paper's notation) or a product R(1) * R(3) * S3; limits: riemlab.max_factors factors,
+dimension at most riemlab.max_dim, R^n with n <= riemlab.max_factor_dim, SPD(n) with n <=
+riemlab.max_spd_size. Points have `ambient_dim` coordinates (S^2: unit vectors (x, y, z); S^3:
+unit quaternions (w, x, y, z), w first; SPD(n): the n*n entries of the matrix, row-major),
+tangent vectors `dim` coordinates in the basis of eq. (5) (S^2: R_e^g B2 with e the north pole;
+SPD(n): the whitened g^-1/2 U g^-1/2 in the Mandel order, docs/conventions.md). A product's points and
 tangent vectors are the concatenations of its factors' ones, in order.
 
 Arrays hold one point or vector per row: (N, width) for a batch, (width,) for one (the result then
@@ -165,15 +176,20 @@ void bind_manifolds(py::module_& m) {
       "manifold", &manifold_named, "name"_a,
       R"doc(The manifold of that name in the paper's notation: "R3", "S2", "R1xR3xS3", "R3 x S3 x R3 x S3", "r1*s2".
 
-Factors R<n> (1 <= n <= 1024), S2, S3 joined by 'x' (or '*', U+00D7), at most riemlab.max_factors
+Factors R<n> (1 <= n <= 1024), S2, S3, SPD<n> (1 <= n <= 16) joined by 'x' (or '*', U+00D7), at most riemlab.max_factors
 of them, dimension at most riemlab.max_dim, at most riemlab.max_name_length characters. Raises
 DimensionError (a ValueError) naming the text and what is wrong in it.)doc");
   m.def("R", &euclidean, "d"_a, "Euclidean space R^d, d = 1 ... 1024 (Table I, first column).");
   m.attr("S2") = PyManifold{Manifold::sphere2()};
   m.attr("S3") = PyManifold{Manifold::sphere3()};
+  m.def("SPD", &spd, "n"_a,
+        "The n x n symmetric positive definite matrices with the affine-invariant metric, "
+        "n = 1 ... 16 (docs/conventions.md, \"SPD(n)\"); a factor of any product: "
+        "riemlab.R(1) * riemlab.SPD(2).");
   m.attr("max_factors") = kMaxFactors;
   m.attr("max_dim") = kMaxDim;
   m.attr("max_factor_dim") = kMaxFactorDim;
+  m.attr("max_spd_size") = kMaxSpdSize;
   m.attr("max_name_length") = kMaxNameLength;
   m.attr("factor_kinds") = factor_kinds_help();
 }

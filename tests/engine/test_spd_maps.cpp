@@ -117,7 +117,8 @@ TEST_CASE("SPD(n): the distance is |Log|, symmetric, invariant under congruence 
       const auto inverse = [](double l) { return 1.0 / l; };
       CHECK(m.distance(flat(function_of(g, inverse)), flat(function_of(h, inverse))) ==
             Approx(d).margin(tol));
-      CHECK(m.distance(flat(g), flat(g)) <= 1e-14);
+      // g^-1/2 g g^-1/2 is I to within the rounding of the whitening, about kappa(g) eps.
+      CHECK(m.distance(flat(g), flat(g)) <= tolerance(condition(g)));
     }
   }
 }
@@ -161,7 +162,7 @@ TEST_CASE("SPD(n): parallel transport is an isometry along the geodesic", "[spd]
       if (n <= 6) CHECK(determinant(r) == Approx(1.0).margin(1e-12));
       CHECK_THAT(dense(r * m.log(g, h)), IsNear(-m.log(h, g), 1e-10));
       CHECK_THAT(dense(m.transport(h, g) * r), IsNear(identity, 1e-11));
-      CHECK_THAT(dense(m.transport(g, g)), IsNear(identity, 1e-14));
+      CHECK_THAT(dense(m.transport(g, g)), IsNear(identity, tolerance(condition(gm))));
       // Ambient form: U at g goes to E U E^T at h, E = (h g^-1)^1/2 = g^1/2 (g^-1/2 h g^-1/2)^1/2
       // g^-1/2; the coordinates of a tangent U at p are mandel(p^-1/2 U p^-1/2).
       const Eigen::MatrixXd gr = sqrtm(gm), gw = inverse_sqrtm(gm), hw = inverse_sqrtm(hm);
@@ -189,7 +190,7 @@ TEST_CASE("SPD(n): zero and tiny tangent vectors", "[spd][maps][edge]") {
       const Eigen::VectorXd x = m.exp(g, tiny);
       CHECK_THAT(dense(m.log(g, x)), IsNear(tiny, 1e-14));
       const Eigen::MatrixXd r = sqrtm(gm);
-      CHECK(relative_difference(matrix(x), gm + r * unmandel(tiny, n) * r) < 1e-15);
+      CHECK(relative_difference(matrix(x), gm + r * unmandel(tiny, n) * r) < tolerance(10.0));
     }
   }
 }

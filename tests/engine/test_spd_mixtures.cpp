@@ -203,8 +203,15 @@ TEST_CASE("SPD task parameters and TP-GMM", "[spd][tpgmm]") {
   // A local model from the stiffness demonstrations, two frames.
   const Eigen::MatrixXd data = demonstrations(150, 0.03, rng);
   const EmFit<M> fit = fit_em(data, init_time_based(m, data, 0, 4));
+  // The frame's A on the SPD2 coordinates: the congruence by a rotation R of the plane,
+  // Log_e(p) -> Log_e(R p R^T) (column q: mandel(R B_q R^T)), a frame turning the stiffness.
+  const double angle = 0.7;
+  const Eigen::Matrix2d rotation{{std::cos(angle), -std::sin(angle)},
+                                 {std::sin(angle), std::cos(angle)}};
   Eigen::MatrixXd a = Eigen::MatrixXd::Identity(4, 4);
-  a.bottomRightCorner(3, 3) = random_orthogonal(3, rng);  // a rotation of the SPD2 coordinates
+  for (int q = 0; q < 3; ++q)
+    a.block(1, 1 + q, 3, 1) =
+        mandel(rotation * unmandel(Eigen::VectorXd::Unit(3, q), 2) * rotation.transpose());
   const TaskParameters<M> frame(m, a, b);
   const Eigen::RowVectorXd times = Eigen::RowVectorXd::LinSpaced(20, 0.0, 1.0);
   // One frame: the product of one Gaussian is GMR on the moved model.

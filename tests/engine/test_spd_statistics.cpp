@@ -57,7 +57,11 @@ TEST_CASE("SPD MLE: the Karcher mean of commuting matrices is the log-Euclidean 
         points.col(i) = flat(q * l.asDiagonal() * q.transpose());
         total += w[i] = weight(rng);
       }
-      const Estimate<M> e = mle(m, points, w);
+      // Commuting points span only the n directions of Q's diagonal matrices: the sample
+      // covariance is singular for n > 1, so a floor of 1e-13 under its eigenvalues.
+      MleOptions<M> options;
+      options.regularization = Regularization::min_eigenvalue(1e-13);
+      const Estimate<M> e = mle(m, points, w, options);
       CHECK(e.report.converged);
       Eigen::VectorXd mean_log = Eigen::VectorXd::Zero(n);
       for (int i = 0; i < count; ++i) mean_log += w[i] / total * logs.col(i);
@@ -71,6 +75,7 @@ TEST_CASE("SPD MLE: the Karcher mean of commuting matrices is the log-Euclidean 
         const Eigen::VectorXd v = mandel(q * d.asDiagonal() * q.transpose());
         cov += w[i] / total * v * v.transpose();
       }
+      cov += 1e-13 * Eigen::MatrixXd::Identity(m.dim(), m.dim());
       CHECK_THAT(dense(e.gaussian.covariance()), IsNear(cov, 1e-10));
     }
   }
