@@ -43,9 +43,13 @@ FactorPtr parse_sphere3(std::string_view name) { return name == "S3" ? sphere3_f
 FactorPtr parse_spd(std::string_view name) {
   const int n = size_after(name, "SPD");
   if (n < 0) return nullptr;
-  if (n < 1 || n > kMaxSpdSize)
-    throw DimensionError("factor '" + std::string(name) + "': SPD(n) needs 1 <= n <= " +
-                         std::to_string(kMaxSpdSize));
+  if (n < 1 || n > kMaxSpdSize) {
+    std::string message = "factor '";  // appends: see spd_factor.cpp
+    message += name;
+    message += "': SPD(n) needs 1 <= n <= ";
+    message += std::to_string(kMaxSpdSize);
+    throw DimensionError(message);
+  }
   return spd_factor(n);
 }
 

@@ -20,6 +20,7 @@
 // g^-1/2, so that log_at and exp_at cost one eigendecomposition each.
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -49,7 +50,8 @@ class SpdFactor final : public Factor {
   using Vec = Eigen::Matrix<double, N, 1>;
   using RowMajor = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
 
-  explicit SpdFactor(int n) : n_(n), d_(n * (n + 1) / 2), name_("SPD" + std::to_string(n)) {
+  explicit SpdFactor(int n) : n_(n), d_(n * (n + 1) / 2), name_("SPD") {
+    name_ += std::to_string(n);
     for (int i = 0; i < n; ++i) pairs_.push_back({i, i});
     for (int k = 1; k < n; ++k)
       for (int i = 0; i + k < n; ++i) pairs_.push_back({i, i + k});
@@ -116,6 +118,8 @@ class SpdFactor final : public Factor {
                       name_ + ": " + why);
   }
   Mat checked(const double* x, std::string_view context) const;
+  std::string entry(int i, int j) const;
+  std::string asymmetry(const Mat& a, int i, int j) const;
   SymmetricEigen<N> positive_eigen(const Mat& s, const double* x,
                                    std::string_view context) const;
   SymmetricEigen<N> whitened_eigen(const double* state, const Mat& s,
@@ -125,6 +129,40 @@ class SpdFactor final : public Factor {
   std::string name_;
   std::vector<std::array<int, 2>> pairs_;  // (i, j), i <= j, of each tangent coordinate
 };
+
+// "x_ij" (n <= 10) or "x_i,j"; appends and snprintf, no literal + temporary string (GCC 12's
+// false -Wstringop-overflow in PCH translation units).
+template <int N>
+std::string SpdFactor<N>::entry(int i, int j) const {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, n_ <= 10 ? "x_%d%d" : "x_%d,%d", i, j);
+  return buffer;
+}
+
+// Why a is not symmetric at (i, j), i > j: the two entries, their difference and the bound.
+template <int N>
+std::string SpdFactor<N>::asymmetry(const Mat& a, int i, int j) const {
+  const double bound = kSpdSymmetryTolerance * std::sqrt(a(i, i) * a(j, j));
+  std::string out = "it is not symmetric: ";
+  out += entry(j, i);
+  out += " = ";
+  out += format(a(j, i));
+  out += " and ";
+  out += entry(i, j);
+  out += " = ";
+  out += format(a(i, j));
+  out += " differ by ";
+  out += format(std::abs(a(i, j) - a(j, i)));
+  out += ", more than ";
+  out += format(kSpdSymmetryTolerance);
+  out += " sqrt(";
+  out += entry(j, j);
+  out += ' ';
+  out += entry(i, i);
+  out += ") = ";
+  out += format(bound);
+  return out;
+}
 
 // The symmetric part of x once x is checked (docs/conventions.md): finite, symmetric within
 // kSpdSymmetryTolerance of its diagonal, positive definite (a Cholesky factorisation succeeds;
@@ -138,13 +176,7 @@ typename SpdFactor<N>::Mat SpdFactor<N>::checked(const double* x, std::string_vi
       const double scale = std::sqrt(a(i, i) * a(j, j));
       const double gap = std::abs(a(i, j) - a(j, i));
       if (scale > 0.0 && gap > kSpdSymmetryTolerance * scale)
-        fail(x, context,
-             "it is not symmetric: x_" + std::to_string(j) + std::to_string(i) + " = " +
-                 format(a(j, i)) + " and x_" + std::to_string(i) + std::to_string(j) + " = " +
-                 format(a(i, j)) + " differ by " + format(gap) + ", more than " +
-                 format(kSpdSymmetryTolerance) + " sqrt(x_" + std::to_string(j) +
-                 std::to_string(j) + " x_" + std::to_string(i) + std::to_string(i) + ") = " +
-                 format(kSpdSymmetryTolerance * scale));
+        fail(x, context, asymmetry(a, i, j));
     }
   Mat s = a;
   symmetrize(s);
@@ -294,9 +326,13 @@ void SpdFactor<N>::transport(const double* g, const double* h, double* r, Eigen:
 }  // namespace
 
 FactorPtr spd_factor(int n) {
-  if (n < 1 || n > kMaxSpdSize)
-    throw DimensionError("SPD(n) needs 1 <= n <= " + std::to_string(kMaxSpdSize) + ", got SPD" +
-                         std::to_string(n));
+  if (n < 1 || n > kMaxSpdSize) {
+    std::string message = "SPD(n) needs 1 <= n <= ";
+    message += std::to_string(kMaxSpdSize);
+    message += ", got SPD";
+    message += std::to_string(n);
+    throw DimensionError(message);
+  }
   if (n == 2) {
     static const FactorPtr spd2 = std::make_shared<const SpdFactor<2>>(2);
     return spd2;

@@ -31,7 +31,12 @@ const std::vector<int> kSizes = {1, 2, 3, 4, 6, 16};
 
 int cases_for(int n) { return n <= 3 ? 300 : n <= 6 ? 100 : 20; }
 
-Manifold spd(int n) { return Manifold::parse("SPD" + std::to_string(n)); }
+// "SPD<n>" by appends (GCC 12's false -Wstringop-overflow on a literal + std::to_string).
+Manifold spd(int n) {
+  std::string name = "SPD";
+  name += std::to_string(n);
+  return Manifold::parse(name);
+}
 
 double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();

@@ -33,6 +33,13 @@ using test::IsNear;
 using namespace test::spd;
 using M = Manifold;
 
+// "SPD<n>" by appends (GCC 12's false -Wstringop-overflow on a literal + std::to_string).
+M spd(int n) {
+  std::string name = "SPD";
+  name += std::to_string(n);
+  return M::parse(name);
+}
+
 Eigen::MatrixXd random_covariance(int d, std::mt19937_64& rng, double scale) {
   return scale * random_spd(d, rng, 5.0);
 }
@@ -43,7 +50,7 @@ TEST_CASE("SPD MLE: the Karcher mean of commuting matrices is the log-Euclidean 
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> weight(0.2, 2.0);
   for (const int n : {1, 2, 3, 5}) {
-    const M m = M::parse("SPD" + std::to_string(n));
+    const M m = spd(n);
     for (int trial = 0; trial < 20; ++trial) {
       INFO("SPD" << n << ", trial " << trial);
       const Eigen::MatrixXd q = random_orthogonal(n, rng);
@@ -85,7 +92,7 @@ TEST_CASE("SPD MLE: equivariant under congruence and inversion, stationary", "[s
   std::mt19937_64 rng(25202);
   std::normal_distribution<double> normal;
   for (const int n : {2, 3, 4}) {
-    const M m = M::parse("SPD" + std::to_string(n));
+    const M m = spd(n);
     for (int trial = 0; trial < 10; ++trial) {
       INFO("SPD" << n << ", trial " << trial);
       const Eigen::MatrixXd centre = random_spd(n, rng, 20.0);
