@@ -18,8 +18,9 @@ namespace {
 constexpr const char* kUsage =
     "usage: riemlab manifold NAME [--json]\n"
     "\n"
-    "Describes the manifold NAME: a product of factors R<n> (1 <= n <= 1024), S2, S3 joined by\n"
-    "'x' (R1xR3xS3: time, a position and a unit quaternion w first; also 'R1 x S2', 'r1*s2').\n"
+    "Describes the manifold NAME: a product of factors R<n> (1 <= n <= 1024), S2, S3, SPD<n>\n"
+    "(1 <= n <= 16) joined by 'x' (R1xR3xS3: time, a position and a unit quaternion w first;\n"
+    "R1xSPD2: time and a 2 x 2 SPD matrix; also 'R1 x S2', 'r1*s2').\n"
     "At most 64 factors and dimension 1024; a name of at most 4096 characters.\n"
     "\n"
     "  --json   print the description as JSON\n";

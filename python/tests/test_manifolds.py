@@ -43,12 +43,12 @@ def test_names_products_and_lookups():
     assert len(big.factors) == riemlab.max_factors == 64 and big.dim == riemlab.max_dim == 1024
     assert riemlab.manifold("R1024").dim == riemlab.max_factor_dim == 1024
     assert pickle.loads(pickle.dumps(big)) == big
-    assert riemlab.factor_kinds == "R<n> (1 <= n <= 1024), S2, S3"
+    assert riemlab.factor_kinds == "R<n> (1 <= n <= 1024), S2, S3, SPD<n> (1 <= n <= 16)"
 
 
 @pytest.mark.parametrize("name, message", [
     ("R1xQ3", r"^manifold name 'R1xQ3': unknown factor 'Q3' \(factors: R<n> \(1 <= n <= 1024\), S2, "
-              r"S3, joined by 'x'\)$"),
+              r"S3, SPD<n> \(1 <= n <= 16\), joined by 'x'\)$"),
     ("S4", r"^manifold name 'S4': unknown factor 'S4'"),
     ("R0", r"^manifold name 'R0': .*R0"),
     ("R1025", r"^manifold name 'R1025': factor 'R1025': R\^n needs 1 <= n <= 1024$"),

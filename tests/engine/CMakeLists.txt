@@ -24,7 +24,7 @@ riemlab_add_test(test_runtime SANITIZE test_runtime_manifold.cpp test_runtime_al
                  test_runtime_reference.cpp LABELS runtime)
 # SPD(n), the factor beyond the paper (docs/conventions.md): its maps, its points and errors, and
 # every algorithm of the engine on products with it.
-riemlab_add_test(test_spd test_spd_maps.cpp test_spd_points.cpp test_spd_statistics.cpp
+riemlab_add_test(test_spd SANITIZE test_spd_maps.cpp test_spd_points.cpp test_spd_statistics.cpp
                  test_spd_mixtures.cpp LABELS spd runtime)
 # Tracking control on manifolds (engine/control/): the Euclidean closed form, S2 and S3.
 riemlab_add_test(test_tracking SANITIZE test_tracking.cpp LABELS control)
