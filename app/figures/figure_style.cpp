@@ -111,7 +111,9 @@ std::string eqs(std::initializer_list<int> numbers) {
   std::size_t i = 0;
   for (int n : numbers) {
     if (i > 0) out += i + 1 == numbers.size() ? " and " : ", ";
-    out += "(" + std::to_string(n) + ")";
+    out += '(';
+    out += std::to_string(n);
+    out += ')';
     ++i;
   }
   return out;

@@ -29,7 +29,7 @@ Reproduction reproduce(const Model& model, std::span<const int> inputs, ConstMat
                        const std::vector<TaskParameters<Manifold>>& frames,
                        const GmrOptions& options) {
   const Manifold& m = model.manifold();
-  Reproduction out{FactorSplit(m, inputs), at, {}, {}, {}};
+  Reproduction out{FactorSplit(m, inputs), at, {}, {}, {}, {}};
   if (at.rows() != out.split.input().ambient_dim())
     throw DimensionError("reproduce: an input point of " + out.split.input().key() + " has " +
                          std::to_string(out.split.input().ambient_dim()) + " coordinates, got " +
