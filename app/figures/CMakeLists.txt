@@ -25,6 +25,7 @@ add_library(riemlab_figures STATIC
   fig_bimanual_charts.cpp
   fig_bimanual_poses.cpp
   fig_tracking.cpp
+  fig_spd.cpp
 )
 target_include_directories(riemlab_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_figures PUBLIC riemlab_engine riemlab_render riemlab_scenes PRIVATE riemlab_warnings)

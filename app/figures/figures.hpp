@@ -27,6 +27,7 @@ Figure build_fig8b(const json::Value& config);  // fig_bimanual_charts.cpp: corr
 Figure build_fig9(const json::Value& config);   // fig_conditioning.cpp: conditioning +- transport
 // Beyond the paper (docs/figures.md, "Beyond the paper").
 Figure build_s2_tracking(const json::Value& config);  // fig_tracking.cpp: LQR tracking on S^2
+Figure build_spd_gmr(const json::Value& config);      // fig_spd.cpp: GMR with an SPD(2) output
 
 struct FigureEntry {
   std::string_view name;     // "fig3a"; also the scene file's name, assets/figures/fig3a.json

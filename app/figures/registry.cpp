@@ -34,6 +34,8 @@ constexpr std::array kFigures = {
     FigureEntry{"s2_tracking", "beyond the paper: a batch LQR on S^2 tracking GMR's N(x | t) from a "
                                "start point, with and without transported precisions",
                 build_s2_tracking, true},
+    FigureEntry{"spd_gmr", "beyond the paper: GMR with an output on SPD(2), t -> N(S | t) drawn as "
+                           "ellipses along time over the demonstrations", build_spd_gmr, true},
 };
 
 }  // namespace
