@@ -3,6 +3,8 @@
 //   s2_tracking  a batch LQR on S^2 (engine/control/tracking.hpp) tracking GMR's N(x | t): the
 //                trajectory stays on the sphere, starts at the start point, approaches the
 //                reference as its precision demands; drawn where the numbers put it.
+//   spd_gmr      GMR with an SPD(2) output: every mean symmetric positive definite, near the
+//                profile the demonstrations were drawn about, its loop converged; drawn.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -59,6 +61,33 @@ TEST_CASE("s2_tracking: the LQR trajectories stay on S2, start at x0 and follow 
   REQUIRE(entry != nullptr);
   CHECK(entry->beyond_paper);
   CHECK(registry().back().beyond_paper);
+}
+
+TEST_CASE("spd_gmr: GMR's means are SPD matrices near the demonstrated profile", "[figures][beyond]") {
+  const Rendered& r = rendered("spd_gmr");
+  const json::Value& n = r.figure.numbers;
+  CHECK(n["em"]["converged"].as_bool());
+  const json::Value::Array& gmr = n["gmr"].as_array();
+  REQUIRE(gmr.size() >= 10);
+  for (const json::Value& g : gmr) {
+    const Eigen::Matrix2d s = riemlab::test::to_matrix(g["mean"]);
+    INFO(g["t"].number());
+    CHECK(std::abs(s(0, 1) - s(1, 0)) <= 1e-12 * s.norm());
+    CHECK(s.determinant() > 0.0);
+    CHECK(s.trace() > 0.0);
+    CHECK(g["report"]["converged"].as_bool());
+    CHECK(g["distance_to_profile"].number() < 0.35);  // six noisy demonstrations about it
+  }
+  CHECK(n["max_distance_gmr_mean_to_profile"].number() < 0.35);
+  // Drawn: red ellipses and the gray demonstrations, nothing cut at the edge.
+  int red = 0;
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x) {
+      const std::uint8_t* p = r.image.pixel(x, y);
+      red += p[0] > 180 && p[1] < 90 && p[2] < 90;
+    }
+  CHECK(red > 500);
+  CHECK(drawn_on_border(r.image, 2) == 0);
 }
 
 TEST_CASE("figures beyond the paper come after the paper's, and are not in the convergence table", "[figures][beyond]") {
