@@ -149,13 +149,13 @@ Figure build_spd_gmr(const json::Value& config) {
     most_off_profile = std::max(most_off_profile, off);
     canvas.line(ellipse(truth, {x_of(t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
     canvas.line(ellipse(mean, {x_of(t), row}, scale), palette::red, 4.0f, 3, false, true);
-    reports.push_back(g.report);
+    reports.push_back(g.mean_report);
     json::Value e;
     e.set("t", t);
     e.set("mean", to_json(Eigen::Matrix2d(mean)));
     e.set("covariance", to_json(g.gaussian.covariance()));
     e.set("distance_to_profile", off);
-    e.set("report", to_json(g.report));
+    e.set("report", to_json(g.mean_report));
     predictions.push_back(std::move(e));
   }
   // The time axis.
