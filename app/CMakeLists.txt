@@ -3,6 +3,7 @@
 # has instead of compiling them again.
 add_subdirectory(scenes)
 add_subdirectory(figures)
+add_subdirectory(show)
 add_subdirectory(gui)
 add_library(riemlab_commands STATIC
   cmd_demo.cpp
@@ -15,8 +16,9 @@ add_library(riemlab_commands STATIC
   cmd_fit.cpp
   cmd_reproduce.cpp
   cmd_demo_data.cpp
+  cmd_show.cpp
 )
-target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_gui PRIVATE riemlab_warnings)
+target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_show riemlab_gui PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_commands engine)
 if(TARGET riemlab_render)
   target_link_libraries(riemlab_commands PUBLIC riemlab_render riemlab_scenes)

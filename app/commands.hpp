@@ -19,6 +19,7 @@ int run_manifold(Args args);  // cmd_manifold.cpp: describe a manifold given by 
 int run_fit(Args args);       // cmd_fit.cpp: fit a GMM / TP-GMM to demonstrations
 int run_reproduce(Args args); // cmd_reproduce.cpp: GMR of a fitted model
 int run_demo_data(Args args); // cmd_demo_data.cpp: write the synthetic reach demonstrations
+int run_show(Args args);      // cmd_show.cpp: the figure of a fitted model, its data and reproduction
 
 // Each subcommand's command line read as run_X reads it, without running anything: throws
 // cli::UsageError (app/cli/arguments.hpp) where run_X would, before any work, and returns
@@ -33,5 +34,6 @@ void check_manifold_arguments(Args args);
 void check_fit_arguments(Args args);
 void check_reproduce_arguments(Args args);
 void check_demo_data_arguments(Args args);
+void check_show_arguments(Args args);
 
 }  // namespace riemlab::app

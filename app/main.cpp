@@ -33,6 +33,8 @@ constexpr Command kCommands[] = {
      riemlab::app::run_fit},
     {"reproduce", "GMR of a fitted model at given inputs, as CSV or JSON (--help)",
      riemlab::app::run_reproduce},
+    {"show", "the figure of a fitted model, its data and reproduction (--help)",
+     riemlab::app::run_show},
     {"manifold", "describe a manifold given by name, e.g. riemlab manifold R1xR3xS3",
      riemlab::app::run_manifold},
     {"demo-data", "write synthetic reach demonstrations on R1xR3xS3 and their frames (--help)",

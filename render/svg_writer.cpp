@@ -269,6 +269,12 @@ void SvgWriter::overlay(const Scene& scene, const Camera& camera, const Viewport
   }
 }
 
+void SvgWriter::begin_group(int x, int y) {
+  body_ += "<g transform=\"translate(" + std::to_string(x) + "," + std::to_string(y) + ")\">\n";
+}
+
+void SvgWriter::end_group() { body_ += "</g>\n"; }
+
 std::string SvgWriter::str() const {
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
          std::to_string(width_) + "\" height=\"" + std::to_string(height_) + "\" viewBox=\"0 0 " + std::to_string(width_) +

@@ -35,6 +35,10 @@ class SvgWriter {
   // A scene's labels and colour bar, drawn in `viewport` placed at x_offset.
   void overlay(const Scene& scene, const Camera& camera, const Viewport& viewport, int x_offset);
 
+  // What follows, until end_group(), moved by (x, y) (a panel of a grid's lower row).
+  void begin_group(int x, int y);
+  void end_group();
+
   // The whole document.
   std::string str() const;
 

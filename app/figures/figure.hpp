@@ -27,7 +27,11 @@ struct ConvergenceRecord {
 
 struct Figure {
   std::string name;                   // "fig3a"
-  std::vector<render::Scene> panels;  // left to right, each gets an equal share of the width
+  std::vector<render::Scene> panels;  // left to right (then row by row), each an equal share
+  // Panels per row: 0 puts them all side by side in one row (the paper's figures); otherwise
+  // they fill rows of `columns` from the top (riemlab show's grid), each row an equal share of
+  // the height. design_height is then the whole grid's (rows x 1024).
+  int columns = 0;
   json::Value numbers;                // what the picture shows (means, covariances, reports, ...)
   double aspect = 1.0;                // width / height of the picture at its default size
   // Its height at the default size, in design pixels (the sizes in the panels are designed for

@@ -15,7 +15,25 @@ namespace riemlab::figures {
 
 PanelRect panel_rect(int count, int index, int width, int height) {
   const int x0 = width * index / count, x1 = width * (index + 1) / count;
-  return {x0, {x1 - x0, height}};
+  return {x0, 0, {x1 - x0, height}};
+}
+
+int grid_columns(const Figure& figure) {
+  const int count = std::max(static_cast<int>(figure.panels.size()), 1);
+  return figure.columns > 0 ? std::min(figure.columns, count) : count;
+}
+
+int grid_rows(const Figure& figure) {
+  const int count = std::max(static_cast<int>(figure.panels.size()), 1);
+  return (count + grid_columns(figure) - 1) / grid_columns(figure);
+}
+
+PanelRect panel_rect(const Figure& figure, int index, int width, int height) {
+  const int columns = grid_columns(figure), rows = grid_rows(figure);
+  const int row = index / columns, column = index % columns;
+  const int x0 = width * column / columns, x1 = width * (column + 1) / columns;
+  const int y0 = height * row / rows, y1 = height * (row + 1) / rows;
+  return {x0, y0, {x1 - x0, y1 - y0}};
 }
 
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
@@ -43,7 +61,7 @@ render::Scene fitted_for(const render::Scene& scene, const render::Viewport& vie
 }
 
 render::Scene fitted_panel(const Figure& figure, int panel, int width, int height) {
-  const PanelRect rect = panel_rect(static_cast<int>(figure.panels.size()), panel, width, height);
+  const PanelRect rect = panel_rect(figure, panel, width, height);
   return fitted_for(figure.panels.at(static_cast<std::size_t>(panel)), rect.viewport, height, figure.design_height);
 }
 
@@ -67,7 +85,7 @@ render::OffscreenTarget& FigureRenderer::target(int width, int height, render::T
 render::Image FigureRenderer::draw(const Figure& figure, int width, int height) {
   const int count = static_cast<int>(figure.panels.size());
   if (count < 1) throw std::invalid_argument("figure " + figure.name + " has no panels");
-  if (width < 16 * count || height < 16)
+  if (width < 16 * grid_columns(figure) || height < 16 * grid_rows(figure))
     throw std::invalid_argument("figure size " + std::to_string(width) + "x" +
                                 std::to_string(height) + " is too small for " + figure.name);
   render::Image picture;
@@ -75,15 +93,15 @@ render::Image FigureRenderer::draw(const Figure& figure, int width, int height) 
   picture.height = height;
   picture.rgba.assign(static_cast<std::size_t>(width) * height * 4, 255);
   for (int i = 0; i < count; ++i) {
-    const PanelRect rect = panel_rect(count, i, width, height);
+    const PanelRect rect = panel_rect(figure, i, width, height);
     render::OffscreenTarget& t =
         target(rect.viewport.width, rect.viewport.height, render::TargetFormat::rgba8);
     t.bind();
     const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
     renderer_.draw(scene, scene.camera, rect.viewport);
     const render::Image part = t.read_rgba();
-    for (int y = 0; y < height; ++y)
-      std::memcpy(picture.rgba.data() + (static_cast<std::size_t>(y) * width + rect.x) * 4,
+    for (int y = 0; y < part.height; ++y)
+      std::memcpy(picture.rgba.data() + (static_cast<std::size_t>(rect.y + y) * width + rect.x) * 4,
                   part.rgba.data() + static_cast<std::size_t>(y) * part.width * 4,
                   static_cast<std::size_t>(part.width) * 4);
   }
@@ -103,13 +121,15 @@ std::string FigureRenderer::draw_svg(const Figure& figure, int width, int height
   }
   if (any_raster) svg.raster(draw(raster, width, height));
   for (int i = 0; i < count; ++i) {
-    const PanelRect rect = panel_rect(count, i, width, height);
+    const PanelRect rect = panel_rect(figure, i, width, height);
     const render::Scene scene = fitted_for(figure.panels[i], rect.viewport, height, figure.design_height);
+    if (rect.y != 0) svg.begin_group(0, rect.y);  // a grid's lower rows
     if (render::is_flat(scene)) {
-      if (!any_raster) svg.rectangle(rect.x, 0, rect.viewport.width, height, scene.background);
+      if (!any_raster) svg.rectangle(rect.x, 0, rect.viewport.width, rect.viewport.height, scene.background);
       svg.geometry(scene, scene.camera, rect.viewport, rect.x);
     }
     svg.overlay(scene, scene.camera, rect.viewport, rect.x);
+    if (rect.y != 0) svg.end_group();
   }
   return svg.str();
 }
@@ -141,7 +161,7 @@ render::FloatImage FigureRenderer::field_values(const Figure& figure, int panel,
                                                 int height) {
   const int count = static_cast<int>(figure.panels.size());
   if (panel < 0 || panel >= count) throw std::out_of_range("no panel " + std::to_string(panel));
-  const PanelRect rect = panel_rect(count, panel, width, height);
+  const PanelRect rect = panel_rect(figure, panel, width, height);
   render::OffscreenTarget& t =
       target(rect.viewport.width, rect.viewport.height, render::TargetFormat::r32f);
   t.bind();

@@ -18,12 +18,19 @@
 
 namespace riemlab::figures {
 
-// Where panel `index` of a figure with `count` panels lies in a width x height picture.
+// Where panel `index` of a figure with `count` panels side by side lies in a width x height
+// picture.
 struct PanelRect {
   int x = 0;  // left column, pixels
+  int y = 0;  // top row, pixels (0 but in a grid's lower rows)
   render::Viewport viewport;
 };
 PanelRect panel_rect(int count, int index, int width, int height);
+// The same for a figure whose panels may fill a grid (Figure::columns).
+PanelRect panel_rect(const Figure& figure, int index, int width, int height);
+// The grid's rows and columns (one row unless Figure::columns is set).
+int grid_columns(const Figure& figure);
+int grid_rows(const Figure& figure);
 
 // The scene as drawn in `viewport`, part of a picture `image_height` pixels high whose panels are
 // designed for `design_height` (Figure::design_height): every pixel size multiplied by

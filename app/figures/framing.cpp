@@ -47,7 +47,7 @@ void shift(render::Camera& c, const Eigen::Vector2f& pixels, const render::Viewp
 render::Viewport design_viewport(const Figure& f, int panel) {
   const int height = static_cast<int>(std::lround(f.design_height));
   const int width = static_cast<int>(std::lround(f.design_height * f.aspect));
-  return panel_rect(static_cast<int>(f.panels.size()), panel, width, height).viewport;
+  return panel_rect(f, panel, width, height).viewport;
 }
 
 }  // namespace

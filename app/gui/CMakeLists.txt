@@ -5,8 +5,12 @@ add_library(riemlab_gui STATIC
   camera_text.cpp
   conditioning_lens.cpp
   covariance_2d.cpp
+  data_model.cpp
+  data_model_state.cpp
+  data_panel.cpp
   display_settings.cpp
   explorer.cpp
+  fit_job.cpp
   figure_model.cpp
   frame_times.cpp
   glfw_input.cpp
@@ -24,6 +28,6 @@ add_library(riemlab_gui STATIC
 )
 target_include_directories(riemlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_gui
-  PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_scenes
+  PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_show riemlab_scenes
   PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_gui engine)

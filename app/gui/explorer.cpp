@@ -55,9 +55,13 @@ bool Explorer::open(const std::string& path) {
   }
 }
 
+void SceneModel::save(const std::string& path) const {
+  json::write_file_atomically(path, json::dump(to_json()) + "\n");
+}
+
 bool Explorer::save(const std::string& path) {
   try {
-    json::write_file_atomically(path, json::dump(model_->to_json()) + "\n");
+    model_->save(path);
     report_status("saved " + path);
     return true;
   } catch (const std::exception& e) {
@@ -134,6 +138,7 @@ render::Camera Explorer::shown_camera(const ViewRect& view) const {
 }
 
 void Explorer::frame(const std::vector<InputEvent>& events, const ViewRect& view) {
+  if (model_->poll()) dirty_ = true;  // a refit finished between frames
   draw_panels(view);
   const ImGuiIO& io = ImGui::GetIO();
   for (const InputEvent& e : events) {

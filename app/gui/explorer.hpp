@@ -56,6 +56,10 @@ class Explorer {
   bool quit_requested() const { return quit_; }
   // True while the mouse drags something (a point, the camera): the view is redrawn every frame.
   bool interacting() const { return drag_ != Drag::none; }
+  // True while the model works between frames (a refit): the window keeps drawing its progress.
+  bool busy() const { return model_->busy(); }
+  // Waits for that work (the next frame takes its outcome).
+  void finish_work() { model_->wait(); }
 
   // Actions, also reachable from the panels, the keys and replayed commands.
   bool open(const std::string& path);  // false (and an error shown) if it cannot be opened

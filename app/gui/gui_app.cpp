@@ -16,6 +16,7 @@
 #include <set>
 #include <utility>
 
+#include "app/gui/data_model.hpp"
 #include "app/gui/explorer.hpp"
 #include "app/gui/frame_times.hpp"
 #include "app/gui/glfw_input.hpp"
@@ -242,11 +243,8 @@ bool write_exit_files(const GuiOptions& options, Explorer& explorer, const GlfwI
       ok = false;
     }
   };
-  if (options.save_scene) {
-    attempt("scene", [&] {
-      json::write_file_atomically(*options.save_scene, json::dump(explorer.model().to_json()) + "\n");
-    });
-  }
+  if (options.save_scene) attempt("scene", [&] { explorer.model().save(*options.save_scene); });
+  if (options.save_model) attempt("model", [&] { explorer.model().save(*options.save_model); });
   if (options.state) {
     attempt("state", [&] { json::write_file_atomically(*options.state, json::dump(explorer.state()) + "\n"); });
   }
@@ -273,12 +271,13 @@ int run_explorer(const GuiOptions& options) {
     std::fputs(no_display_message(), stderr);
     return 1;
   }
-  const std::string scene_path = options.scene ? *options.scene : default_scene_path();
+  const std::string scene_path = options.data ? *options.data : options.scene ? *options.scene : default_scene_path();
   std::unique_ptr<SceneModel> model;
   try {
-    model = open_scene_model(scene_path);
+    model = options.data ? open_data_model(options) : open_scene_model(scene_path);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "riemlab gui: cannot open the scene %s: %s\n", scene_path.c_str(), e.what());
+    std::fprintf(stderr, "riemlab gui: cannot open %s %s: %s\n", options.data ? "the data" : "the scene",
+                 scene_path.c_str(), e.what());
     return 1;
   }
   ReplaySchedule replay(options.events ? read_event_file(*options.events) : std::vector<InputEvent>{});
@@ -330,7 +329,9 @@ int run_explorer(const GuiOptions& options) {
       // Idle (nothing changed for a few frames, no replayed events to come, not driven frame by
       // frame with --frames): sleep until input arrives.
       const bool replay_pending = replay.last_frame() >= frame || !deferred.empty();
-      if (!options.frames && !replay_pending && settle == 0) glfwWaitEventsTimeout(kIdleWaitSeconds);
+      if (!options.frames && !replay_pending && settle == 0 && !explorer.busy()) glfwWaitEventsTimeout(kIdleWaitSeconds);
+      // The last frame of a --frames run shows the outcome of work still running (a refit).
+      if (options.frames && frame + 1 >= *options.frames && explorer.busy()) explorer.finish_work();
       const auto start = Clock::now();
       const double start_cpu = process_cpu_ms();
       std::vector<InputEvent> events = std::move(deferred);

@@ -22,6 +22,13 @@ struct GuiOptions {
   std::optional<std::string> state;       // --state FILE: the live numbers as JSON at the end
   bool report_frame_times = false;        // --report-frame-times: print mean / p95 / max
   bool help = false;
+  // The data mode (docs/gui.md, "Your data"): the explorer on a user's demonstrations.
+  std::optional<std::string> data;        // --data DEMOS.csv
+  std::optional<std::string> manifold;    // --manifold M
+  std::optional<std::string> model;       // --model MODEL.json
+  std::optional<std::string> task_frames; // --frames FRAMES.json (a value ending in .json)
+  std::optional<std::string> save_model;  // --save-model OUT.json: the model file at the end
+  std::optional<int> components;          // --components K: the first fit's, without --model
 };
 
 // Throws cli::UsageError (app/cli/arguments.hpp) naming the bad argument and its value.

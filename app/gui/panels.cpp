@@ -143,8 +143,16 @@ void Explorer::draw_panels(const ViewRect& view) {
 void Explorer::draw_scene_section() {
   if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (open_path_[0] == '\0') copy_into(open_path_, sizeof open_path_, source_);
-  if (save_path_[0] == '\0') copy_into(save_path_, sizeof save_path_, "scene.json");
+  if (save_path_[0] == '\0') copy_into(save_path_, sizeof save_path_, model_->default_save_name());
   if (shot_path_[0] == '\0') copy_into(shot_path_, sizeof shot_path_, "screenshot.png");
+  if (!model_->opens_scene_files()) {
+    ImGui::PushItemWidth(-70.0f);
+    ImGui::InputText("##save", save_path_, sizeof save_path_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) save(save_path_);
+    ImGui::PopItemWidth();
+    return;
+  }
   const std::vector<std::filesystem::path> files = known_scene_files();
   if (!files.empty() &&
       ImGui::BeginCombo("figure", std::filesystem::path(source_).filename().string().c_str())) {

@@ -74,6 +74,20 @@ class SceneModel {
 
   // The scene file as edited, in the format it was read from.
   virtual json::Value to_json() const = 0;
+  // What Save writes (the panel's button, Ctrl+S, a `save` command, --save-scene): to_json() as
+  // a file; the data mode writes its model file. Throws naming the file and the reason.
+  virtual void save(const std::string& path) const;
+  // The name the Save field starts with, and whether the Scene section offers scene files to open.
+  virtual std::string default_save_name() const { return "scene.json"; }
+  virtual bool opens_scene_files() const { return true; }
+
+  // Work between frames (the data mode's refit on a thread of its own): poll() is called every
+  // frame and says whether the model changed, so that the explorer rebuilds; busy() while the
+  // work runs (the window then keeps drawing, to show its progress); wait() blocks until it is
+  // done (before the last frame of a --frames run, so that its files hold the outcome).
+  virtual bool poll() { return false; }
+  virtual bool busy() const { return false; }
+  virtual void wait() {}
 
   // Gauss-Newton stepping for the teaching mode, if the scene has an iteration to show.
   virtual TeachingStepper* teaching() { return nullptr; }

@@ -5,7 +5,9 @@
 
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figures.hpp"
+#include "app/gui/data_model.hpp"
 #include "app/gui/figure_model.hpp"
+#include "app/gui/gui_options.hpp"
 #include "app/gui/plain_scene_model.hpp"
 #include "engine/io/assets.hpp"
 
@@ -28,6 +30,16 @@ std::unique_ptr<SceneModel> open_scene_model(const std::string& path) {
     return std::make_unique<FigureModel>(std::move(config), *entry);
   }
   return std::make_unique<PlainSceneModel>(std::move(config), path);
+}
+
+std::unique_ptr<SceneModel> open_data_model(const GuiOptions& options) {
+  DataSources s;
+  s.data = *options.data;
+  s.manifold = options.manifold;
+  s.model = options.model;
+  s.frames = options.task_frames;
+  if (options.components) s.components = *options.components;
+  return std::make_unique<DataModel>(std::move(s));
 }
 
 std::string default_scene_path() { return (assets_dir() / "figures" / "fig3a.json").string(); }

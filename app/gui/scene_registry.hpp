@@ -15,6 +15,11 @@ namespace riemlab::gui {
 // std::runtime_error) with a message naming the file and the problem.
 std::unique_ptr<SceneModel> open_scene_model(const std::string& path);
 
+// The data mode's model (data_model.hpp) from the options --data, --manifold, --model, --frames
+// and --components. Throws the readers' errors naming the file and the value.
+struct GuiOptions;
+std::unique_ptr<SceneModel> open_data_model(const GuiOptions& options);
+
 // The scene shown when no --scene is given: the product of Gaussians with its heatmap (Fig. 3).
 std::string default_scene_path();
 

@@ -38,9 +38,21 @@ std::optional<Eigen::Vector3d> tangent_plane_point_under(const render::Camera& c
   return ray.origin + t * ray.direction;
 }
 
+std::optional<Eigen::Vector3d> view_plane_point_under(const render::Camera& camera, const render::Viewport& viewport,
+                                                      const Eigen::Vector2d& pixel, const Eigen::Vector3d& point) {
+  const render::Ray ray = camera.unproject(pixel, viewport);
+  const Eigen::Vector3d normal = camera.forward();
+  const double along = ray.direction.dot(normal);
+  if (std::abs(along) < 1e-9) return std::nullopt;
+  const double t = (point - ray.origin).dot(normal) / along;
+  if (!(t > 0.0)) return std::nullopt;
+  return ray.origin + t * ray.direction;
+}
+
 std::optional<Eigen::Vector3d> drag_target(const Handle& handle, const render::Camera& camera,
                                            const render::Viewport& viewport,
                                            const Eigen::Vector2d& pixel) {
+  if (handle.in_view_plane) return view_plane_point_under(camera, viewport, pixel, handle.position);
   if (handle.plane_at) return tangent_plane_point_under(camera, viewport, pixel, *handle.plane_at);
   return sphere_point_under(camera, viewport, pixel);
 }
@@ -57,7 +69,7 @@ std::optional<std::size_t> pick_handle(const std::vector<Handle>& handles,
   std::optional<std::size_t> best;
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < handles.size(); ++i) {
-    if (!faces_camera(camera, handles[i].plane_at.value_or(handles[i].position))) continue;
+    if (!handles[i].in_view_plane && !faces_camera(camera, handles[i].plane_at.value_or(handles[i].position))) continue;
     const auto projected = camera.project(handles[i].position, viewport);
     if (!projected) continue;
     const double d = (*projected - pixel).norm();

@@ -22,6 +22,9 @@ struct Handle {
   // Set for a point of the tangent plane T_mu S^2 (an end of an ellipse's axis, drawn on the
   // plane): it is dragged within that plane, not along the sphere.
   std::optional<Eigen::Vector3d> plane_at;
+  // Set for a point in space (a frame's origin in the data mode's orientation panel): it is
+  // dragged within the plane through it facing the camera, and never hidden by the sphere.
+  bool in_view_plane = false;
 };
 
 // The point of the unit sphere under a pixel: the first hit of the ray, or, if the ray misses,
@@ -36,7 +39,12 @@ std::optional<Eigen::Vector3d> tangent_plane_point_under(const render::Camera& c
                                                          const Eigen::Vector2d& pixel,
                                                          const Eigen::Vector3d& mu);
 
-// Where a handle goes when dragged to a pixel: along the sphere or within its tangent plane.
+// Where the ray through a pixel meets the plane through `point` facing the camera.
+std::optional<Eigen::Vector3d> view_plane_point_under(const render::Camera& camera, const render::Viewport& viewport,
+                                                      const Eigen::Vector2d& pixel, const Eigen::Vector3d& point);
+
+// Where a handle goes when dragged to a pixel: along the sphere, within its tangent plane, or
+// within the view's plane through it.
 std::optional<Eigen::Vector3d> drag_target(const Handle& handle, const render::Camera& camera,
                                            const render::Viewport& viewport,
                                            const Eigen::Vector2d& pixel);
