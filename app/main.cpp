@@ -21,7 +21,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"figures", "regenerate the paper's figures as PNG + JSON (riemlab figures --help)",
      riemlab::app::run_figures},
-    {"gui", "the interactive explorer (needs a display; see riemlab gui --help)",
+    {"gui", "the interactive explorer, on a figure or your data (--data); needs a display (--help)",
      riemlab::app::run_gui},
     {"render", "render a scene file to a PNG (riemlab render SCENE.json -o OUT.png)",
      riemlab::app::run_render},

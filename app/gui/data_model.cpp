@@ -17,6 +17,19 @@ namespace {
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
+// A figure's heading ("factor 1: ℝ³ (x, y, z)") in the letters of the explorer's ImGui font,
+// which has no ℝ nor most superscripts: "factor 1: R3 (x, y, z)".
+std::string imgui_heading(std::string heading) {
+  static const char* const kSuperscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  const auto replace_all = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = heading.find(from); at != std::string::npos; at = heading.find(from, at + to.size()))
+      heading.replace(at, from.size(), to);
+  };
+  replace_all("ℝ", "R");
+  for (char d = '0'; d <= '9'; ++d) replace_all(kSuperscripts[d - '0'], std::string(1, d));
+  return heading;
+}
+
 }  // namespace
 
 DataModel::DataModel(DataSources sources) : sources_(std::move(sources)), k_(sources_.components) {
@@ -149,7 +162,7 @@ render::Scene DataModel::build() {
   options.condition_at = t_;
   figure_ = show::build_show_figure(shown(), options);
   headings_.clear();
-  for (const json::Value& p : figure_.numbers["panels"].as_array()) headings_.push_back(p["heading"].string());
+  for (const json::Value& p : figure_.numbers["panels"].as_array()) headings_.push_back(imgui_heading(p["heading"].string()));
   view_ = std::clamp(view_, 0, static_cast<int>(figure_.panels.size()) - 1);
   return figure_.panels[static_cast<std::size_t>(view_)];
 }

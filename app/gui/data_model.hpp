@@ -48,6 +48,7 @@ class DataModel final : public SceneModel {
   void save(const std::string& path) const override;
   std::string default_save_name() const override { return "model.json"; }
   bool opens_scene_files() const override { return false; }
+  int view() const override { return view_; }
   bool poll() override;
   bool busy() const override { return job_ != nullptr; }
   void wait() override;

@@ -28,6 +28,7 @@ void Explorer::set_model(std::unique_ptr<SceneModel> model, std::string source) 
   model_ = std::move(model);
   source_ = std::move(source);
   camera_ = home_camera_ = built_.camera;
+  built_view_ = model_->view();
   drag_ = Drag::none;
   teaching_on_ = false;
   teaching_error_.clear();
@@ -76,6 +77,8 @@ void Explorer::rebuild() {
   dirty_ = false;
   try {
     built_ = model_->build();
+    if (model_->view() != built_view_) camera_ = home_camera_ = built_.camera;  // another panel
+    built_view_ = model_->view();
     numbers_ = model_->numbers();
     last_good_ = model_->clone();
     if (!error_.empty() && error_.rfind("could not", 0) != 0) error_.clear();

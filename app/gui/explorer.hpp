@@ -107,6 +107,7 @@ class Explorer {
 
   render::Camera camera_;
   render::Camera home_camera_;
+  int built_view_ = 0;  // SceneModel::view() of built_: another one starts from its own camera
   DisplaySettings display_;
 
   enum class Drag { none, orbit, pan, handle };

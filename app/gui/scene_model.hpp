@@ -80,6 +80,9 @@ class SceneModel {
   // The name the Save field starts with, and whether the Scene section offers scene files to open.
   virtual std::string default_save_name() const { return "scene.json"; }
   virtual bool opens_scene_files() const { return true; }
+  // Which of the model's views build() draws (the data mode's panel): when it changes, the
+  // explorer starts from that view's own camera instead of keeping the one orbited so far.
+  virtual int view() const { return 0; }
 
   // Work between frames (the data mode's refit on a thread of its own): poll() is called every
   // frame and says whether the model changed, so that the explorer rebuilds; busy() while the

@@ -44,7 +44,7 @@ Eigen::MatrixXd covariance_of(const Manifold& output, const Eigen::VectorXd& mea
 
 learn::Reproduction empty_reproduction(const FactorSplit& split, std::size_t steps) {
   learn::Reproduction r{split, Eigen::MatrixXd(split.input().ambient_dim(), static_cast<Eigen::Index>(steps)),
-                        Eigen::MatrixXd(split.output().ambient_dim(), static_cast<Eigen::Index>(steps)), {}, {}};
+                        Eigen::MatrixXd(split.output().ambient_dim(), static_cast<Eigen::Index>(steps)), {}, {}, std::nullopt};
   return r;
 }
 

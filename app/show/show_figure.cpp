@@ -10,6 +10,7 @@
 #include "app/figures/numbers_json.hpp"
 #include "app/figures/panel.hpp"
 #include "app/scenes/camera_json.hpp"
+#include "app/show/show_notes.hpp"
 #include "app/show/show_prepare.hpp"
 
 namespace riemlab::show {
@@ -26,7 +27,7 @@ std::string title(const ShowInput& in) {
                                : "a GMM (K = " + ks + ")";
   std::string on;
   for (int f = 0; f < model.manifold().factor_count(); ++f) on += (f ? " × " : "") + factor_symbol(model.manifold(), f);
-  return std::filesystem::path(in.model_source).filename().string() + ": " + what + " on " + on;
+  return literal_text(std::filesystem::path(in.model_source).filename().string()) + ": " + what + " on " + on;
 }
 
 json::Value model_numbers(const Drawn& d) {
@@ -84,7 +85,7 @@ json::Value header(const ShowInput& in, const Drawn& d, const ShowOptions& o) {
   n.set("models", model_numbers(d));
   if (d.reproduction) {
     json::Value r = learn::reproduction_json(d.reproduction->source);
-    r.set("source", d.reproduction_source);
+    r.set("source", in.reproduction_source);
     n.set("reproduction", std::move(r));
   }
   if (d.conditioned) n.set("conditioned", learn::reproduction_json(d.conditioned->source));

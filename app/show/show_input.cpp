@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "engine/errors.hpp"
@@ -81,7 +82,7 @@ ShowInput read_show_input(const ShowFiles& files) {
   if (files.frames) read_frames(in, *files.frames);
   if (files.reproduction) {
     in.reproduction = read_reproduction(*files.reproduction, m, files.inputs);
-    in.reproduction_source = "the file " + *files.reproduction;
+    in.reproduction_source = "the file " + std::filesystem::path(*files.reproduction).filename().string();
   }
   return in;
 }

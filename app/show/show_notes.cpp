@@ -16,6 +16,15 @@ std::string number_text(double v) {
   return s;
 }
 
+std::string literal_text(std::string_view name) {
+  std::string out;
+  for (const char c : name) {
+    if (c == '_' || c == '^' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string data_note(const Drawn& d) {
   if (d.demonstrations == 0) return "";
   if (d.data_hidden)

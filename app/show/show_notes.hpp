@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/show/show_drawn.hpp"
@@ -14,5 +15,8 @@ std::string models_note(const Drawn& d);        // "purple: the K = 5 components
 std::string reproduction_note(const Drawn& d);  // "orange: GMR (eqs. (19)–(25)) on t ..."
 std::string conditioned_note(const Drawn& d);   // "black: GMR at t = 0.42"
 std::string number_text(double v);              // 3 significant digits, a true minus sign
+// A name from a file (a file name, a column) as a label's text: its '_', '^' and '\\' escaped, so
+// that "reach_gmm.json" is not set with a subscript (render/text_metrics.hpp).
+std::string literal_text(std::string_view name);
 
 }  // namespace riemlab::show

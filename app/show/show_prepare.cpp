@@ -7,6 +7,7 @@
 
 #include "app/show/show_figure.hpp"
 #include "app/show/show_drawn.hpp"
+#include "app/show/show_notes.hpp"
 #include "app/show/show_prepare.hpp"
 #include "engine/errors.hpp"
 
@@ -81,6 +82,8 @@ Drawn prepare_drawn(const ShowInput& in, const ShowOptions& options) {
   const int axis = axis_factor(in);
   Drawn d{m, plan_layout(m, axis), {}, "", {}, {}, 0, 0, {}, in.reproduction_source, {}, {}, false, false, options.marks};
   d.columns = in.data ? in.data->columns : learn::default_columns(m);
+  for (std::string& c : d.columns) c = literal_text(c);
+  d.reproduction_source = literal_text(in.reproduction_source);
   d.axis_name = axis >= 0 ? d.columns[static_cast<std::size_t>(m.point_offset(axis))] : "sample";
   d.local_view = in.model.task_parameterized && in.frames.empty();
   add_models(d, in);

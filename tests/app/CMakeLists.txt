@@ -13,3 +13,9 @@ riemlab_add_test(error_messages_test test_error_messages.cpp LIBS riemlab_gui LA
 riemlab_add_test(learn_commands_test test_learn_commands.cpp LABELS app learn)
 target_compile_definitions(learn_commands_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(learn_commands_test riemlab)
+# riemlab show through the binary: the picture inked per panel, its numbers the engine's, the
+# reproduction drawn where the camera puts it, bad input named; and its layout in-process.
+riemlab_add_test(show_command_test test_show_command.cpp LIBS riemlab_show riemlab_scenes riemlab_render
+                 LABELS app show)
+target_compile_definitions(show_command_test PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
+add_dependencies(show_command_test riemlab)

@@ -17,6 +17,8 @@
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figures.hpp"
 #include "engine/io/json.hpp"
+#include "engine/learn/model_file.hpp"
+#include "engine/learn/reproduce.hpp"
 #include "tests/support/process.hpp"
 #include "tests/gui/conditioned_curve.hpp"
 #include "tests/support/reference.hpp"
@@ -398,4 +400,98 @@ TEST_CASE("a screenshot asked for during a session that cannot be written fails 
   CHECK(fs::exists(dir / "window.png"));
   REQUIRE(fs::exists(dir / "state.json"));
   CHECK_THAT(read_json(dir / "state.json")["error"].as_string(), Catch::Contains("could not write the screenshot"));
+}
+
+// The data mode (docs/gui.md, "Your data") on the bundled reach demonstrations.
+namespace {
+
+std::string reach(const char* name) { return quoted(test::source_path(std::string("assets/demos/") + name)); }
+
+// The model's GMR at input t (eqs. (19)-(25)) as the engine computes it: the output's mean.
+Eigen::VectorXd engine_gmr(const fs::path& model_file, double t) {
+  const learn::Model model = learn::read_model(model_file.string());
+  const int inputs[] = {0};
+  return learn::reproduce(model, inputs, Eigen::MatrixXd::Constant(1, 1, t), {}).means.col(0);
+}
+
+}  // namespace
+
+TEST_CASE("the data mode refits with another K, conditions on the input and saves the model", "[gui][window][data]") {
+  const fs::path dir = work_dir("data_mode");
+  write_file(dir / "events.json", R"([{"frame": 2, "type": "edit", "path": "condition_at", "value": 0.25},
+                                      {"frame": 3, "type": "edit", "path": "components", "value": 5}])");
+  const Run r = gui("--data " + reach("reach.csv") + " --components 3 --frames 8 --events " +
+                        quoted((dir / "events.json").string()) + " --state " + quoted((dir / "state.json").string()) +
+                        " --save-model " + quoted((dir / "model.json").string()) + " --window-screenshot " +
+                        quoted((dir / "window.png").string()),
+                    dir);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const json::Value n = read_json(dir / "state.json")["numbers"];
+  CHECK(n["mode"].string() == "data");
+  CHECK(n["manifold"].string() == "R1xR3xS3");
+  REQUIRE(n["components"].size() == 1);
+  CHECK(n["components"].at(0).integer() == 5);  // refitted
+  CHECK_FALSE(n["fitting"].as_bool());
+  CHECK(n["panels"].size() == 2);
+  CHECK(n["condition_at"].number() == Approx(0.25));
+  // The saved model is the one shown, and the conditioned point is the engine's GMR of it.
+  const learn::Model saved = learn::read_model((dir / "model.json").string());
+  CHECK(saved.gmm().size() == 5);
+  const Eigen::VectorXd expected = engine_gmr(dir / "model.json", 0.25);
+  const std::vector<double> shown = n["conditioned"]["mean"].numbers(7);
+  for (int i = 0; i < 7; ++i) CHECK(shown[static_cast<std::size_t>(i)] == Approx(expected[i]).margin(1e-9));
+  // The window shows the panel and the controls.
+  const Picture p = read_png(dir / "window.png");
+  CHECK(p.width == kWindowWidth);
+  CHECK(non_background_fraction(p) > 0.05);
+  CHECK(red_pixels_in_panel(p) == 0);  // no error shown
+}
+
+TEST_CASE("the data mode moves a TP-GMM's new end frame and the reproduction follows", "[gui][window][data]") {
+  const fs::path dir = work_dir("data_frames");
+  const auto conditioned_at_end = [&](const std::string& events, const std::string& name) {
+    write_file(dir / (name + ".events.json"), events);
+    const Run r = gui("--data " + reach("reach.csv") + " --frames " + reach("reach_frames.json") +
+                          " --components 3 --frames 6 --events " + quoted((dir / (name + ".events.json")).string()) +
+                          " --state " + quoted((dir / (name + ".json")).string()),
+                      dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const json::Value n = read_json(dir / (name + ".json"))["numbers"];
+    CHECK(n["task_parameterized"].as_bool());
+    return n;
+  };
+  const std::string at_end = R"({"frame": 1, "type": "edit", "path": "condition_at", "value": 1.0})";
+  const json::Value before = conditioned_at_end("[" + at_end + "]", "before");
+  REQUIRE(before["new_frames"].size() == 2);
+  std::vector<double> end = before["new_frames"].at(1).numbers(8);
+  end[1] += 0.1;  // the end frame's origin 10 cm along x
+  json::Value b = json::Value::Array{};
+  for (double v : end) b.push_back(v);
+  const json::Value after = conditioned_at_end(
+      "[" + at_end + R"(, {"frame": 2, "type": "edit", "path": "frames[1].b", "value": )" + json::dump(b) + "}]", "after");
+  const std::vector<double> p0 = before["conditioned"]["mean"].numbers(7), p1 = after["conditioned"]["mean"].numbers(7);
+  CHECK(p1[0] - p0[0] == Approx(0.1).margin(0.03));  // the reach ends at the moved frame
+  CHECK(std::abs(p1[1] - p0[1]) < 0.03);
+}
+
+TEST_CASE("the data mode refuses a model on another manifold than the data, naming both", "[gui][window][data]") {
+  const fs::path dir = work_dir("data_mismatch");
+  write_file(dir / "s2.csv", "# manifold: R1xS2\ndemo,t,x,y,z\nd1,0,1,0,0\nd1,1,0,1,0\n");
+  const Run r = gui("--data " + quoted((dir / "s2.csv").string()) + " --model " + reach("reach_frames.json") + " --frames 2", dir);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.output, Catch::Contains("reach_frames.json"));
+  const Run fit = run(quoted(RIEMLAB_BINARY) + " fit " + reach("reach.csv") + " --components 2 --quiet -o " +
+                          quoted((dir / "reach_model.json").string()),
+                      dir / "fit.log");
+  REQUIRE(fit.exit_code == 0);
+  const Run mismatch = gui("--data " + quoted((dir / "s2.csv").string()) + " --model " +
+                               quoted((dir / "reach_model.json").string()) + " --frames 2",
+                           dir);
+  CHECK(mismatch.exit_code == 1);
+  CHECK_THAT(mismatch.output, Catch::Contains("R1xR3xS3") && Catch::Contains("R1xS2"));
+  const Run no_data = gui("--model " + quoted((dir / "reach_model.json").string()), dir);
+  CHECK(no_data.exit_code == 2);
+  CHECK_THAT(no_data.output, Catch::Contains("--data"));
 }
