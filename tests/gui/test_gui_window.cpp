@@ -16,6 +16,7 @@
 
 #include "app/figures/figure_config.hpp"
 #include "app/figures/figures.hpp"
+#include "app/scenes/camera_json.hpp"
 #include "engine/io/json.hpp"
 #include "engine/learn/model_file.hpp"
 #include "engine/learn/reproduce.hpp"
@@ -494,4 +495,43 @@ TEST_CASE("the data mode refuses a model on another manifold than the data, nami
   const Run no_data = gui("--model " + quoted((dir / "reach_model.json").string()), dir);
   CHECK(no_data.exit_code == 2);
   CHECK_THAT(no_data.output, Catch::Contains("--data"));
+}
+
+TEST_CASE("the data mode drags a TP-GMM's end frame by its origin in the orientation panel", "[gui][window][data]") {
+  const fs::path dir = work_dir("data_drag");
+  const std::string setup = R"({"frame": 1, "type": "edit", "path": "panel", "value": 1},
+                               {"frame": 1, "type": "edit", "path": "condition_at", "value": 1.0})";
+  const auto session = [&](const std::string& events, const std::string& name, int frames) {
+    write_file(dir / (name + ".events.json"), "[" + setup + events + "]");
+    const Run r = gui("--data " + reach("reach.csv") + " --frames " + reach("reach_frames.json") + " --components 3 --frames " +
+                          std::to_string(frames) + " --events " + quoted((dir / (name + ".events.json")).string()) +
+                          " --state " + quoted((dir / (name + ".json")).string()),
+                      dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    return read_json(dir / (name + ".json"));
+  };
+  const json::Value before = session("", "before", 4);
+  const render::Camera camera = scenes::camera_from_json(before["camera"]);
+  const std::vector<double> end_frame = before["numbers"]["new_frames"].at(1).numbers(8);
+  const Eigen::Vector3d origin(end_frame[1], end_frame[2], end_frame[3]);
+  const Eigen::Vector2d start = window_pixel(camera, origin), step(10.0, 0.0);
+  std::string events = ",\n" + event(3, "mouse_move", start) + ",\n" + event(4, "mouse_down", start);
+  for (int k = 1; k <= 5; ++k) events += ",\n" + event(4 + k, "mouse_move", start + k * step);
+  events += ",\n" + event(10, "mouse_up", start + 5 * step);
+  const json::Value after = session(events, "after", 13);
+
+  const std::vector<double> moved = after["numbers"]["new_frames"].at(1).numbers(8);
+  const Eigen::Vector3d to(moved[1], moved[2], moved[3]);
+  CHECK((to - origin).norm() > 0.02);
+  CHECK((to - origin).dot(camera.right()) > 0.9 * (to - origin).norm());  // right, as the cursor went
+  CHECK((window_pixel(camera, to) - (start + 5 * step)).norm() < 2.0);    // under the cursor
+  const std::vector<double> start_frame = after["numbers"]["new_frames"].at(0).numbers(8);
+  const std::vector<double> start_before = before["numbers"]["new_frames"].at(0).numbers(8);
+  CHECK(start_frame == start_before);
+  // The reproduction's end followed the frame.
+  const std::vector<double> p0 = before["numbers"]["conditioned"]["mean"].numbers(7);
+  const std::vector<double> p1 = after["numbers"]["conditioned"]["mean"].numbers(7);
+  const Eigen::Vector3d shift(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
+  CHECK((shift - (to - origin)).norm() < 0.3 * (to - origin).norm());
 }
