@@ -88,7 +88,7 @@ TrackingReference regress(const Gmm<Manifold>& gmm, int steps,
     GmrResult<Manifold> g = gmr(Eigen::Matrix<double, 1, 1>(t));
     r.means.push_back(g.gaussian.mean());
     r.covariances.push_back(g.gaussian.covariance());
-    reports.push_back(g.report);
+    reports.push_back(g.mean_report);
   }
   return r;
 }
