@@ -28,6 +28,7 @@ void Explorer::set_model(std::unique_ptr<SceneModel> model, std::string source) 
   model_ = std::move(model);
   source_ = std::move(source);
   camera_ = home_camera_ = built_.camera;
+  built_view_ = model_->view();
   drag_ = Drag::none;
   teaching_on_ = false;
   teaching_error_.clear();
@@ -55,9 +56,13 @@ bool Explorer::open(const std::string& path) {
   }
 }
 
+void SceneModel::save(const std::string& path) const {
+  json::write_file_atomically(path, json::dump(to_json()) + "\n");
+}
+
 bool Explorer::save(const std::string& path) {
   try {
-    json::write_file_atomically(path, json::dump(model_->to_json()) + "\n");
+    model_->save(path);
     report_status("saved " + path);
     return true;
   } catch (const std::exception& e) {
@@ -72,6 +77,8 @@ void Explorer::rebuild() {
   dirty_ = false;
   try {
     built_ = model_->build();
+    if (model_->view() != built_view_) camera_ = home_camera_ = built_.camera;  // another panel
+    built_view_ = model_->view();
     numbers_ = model_->numbers();
     last_good_ = model_->clone();
     if (!error_.empty() && error_.rfind("could not", 0) != 0) error_.clear();
@@ -134,6 +141,7 @@ render::Camera Explorer::shown_camera(const ViewRect& view) const {
 }
 
 void Explorer::frame(const std::vector<InputEvent>& events, const ViewRect& view) {
+  if (model_->poll()) dirty_ = true;  // a refit finished between frames
   draw_panels(view);
   const ImGuiIO& io = ImGui::GetIO();
   for (const InputEvent& e : events) {
