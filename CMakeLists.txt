@@ -2,7 +2,9 @@ cmake_minimum_required(VERSION 3.25)
 project(riemlab VERSION 0.1.0 LANGUAGES CXX)
 
 # riemlab: imitation learning on Riemannian manifolds (Zeestraten et al., RA-L 2017).
-# Layers, each in its own folder: engine (math, no drawing) <- render (OpenGL 3.3 core) <- app.
+# Layers, each in its own folder, each using only those below it (docs/architecture.md):
+#   engine (math, no drawing) <- render (OpenGL 3.3 core) <- scenes (scene files, figures)
+#   <- app (the riemlab program: command line, explorer) and python (the module).
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -67,6 +69,7 @@ include(cmake/precompiled_headers.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(render)
+add_subdirectory(scenes)
 add_subdirectory(app)
 include(cmake/install.cmake)
 

@@ -1,8 +1,6 @@
 # The `riemlab` program: subcommands dispatched from main.cpp. The subcommands themselves are a
 # library, so that the tests and the command-line fuzz target link the same objects the program
 # has instead of compiling them again.
-add_subdirectory(scenes)
-add_subdirectory(figures)
 add_subdirectory(show)
 add_subdirectory(gui)
 add_library(riemlab_commands STATIC

@@ -10,9 +10,9 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
-#include "app/figures/fig_bimanual.hpp"
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figure_renderer.hpp"
+#include "scenes/figures/fig_bimanual.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figure_renderer.hpp"
 #include "engine/bimanual/bimanual_json.hpp"
 #include "engine/bimanual/crossval.hpp"
 #include "engine/bimanual/pouring_csv.hpp"

@@ -3,7 +3,7 @@
 // Regenerates the paper's figures headlessly (OSMesa or EGL, chosen at run time:
 // render/headless_context.hpp; NAME.json records which drew it): for each figure NAME, its configuration
 // SCENES/NAME.json (default: figures/ in riemlab's assets, engine/io/assets.hpp) is read and
-// checked, the figure is built by its pure function (app/figures/), drawn, and written as
+// checked, the figure is built by its pure function (scenes/figures/), drawn, and written as
 // OUT/NAME.png with OUT/NAME.json beside it (the numbers the picture shows). The outputs are
 // checked first (none may be a configuration, a link or a device), then every configuration is
 // read and every figure built and drawn before any file is written, so a bad name or a malformed
@@ -36,11 +36,11 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
-#include "app/figures/convergence.hpp"
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figure_renderer.hpp"
-#include "app/figures/figure_writer.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/convergence.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figure_renderer.hpp"
+#include "scenes/figures/figure_writer.hpp"
+#include "scenes/figures/figures.hpp"
 #include "engine/io/assets.hpp"
 #include "engine/io/output_file.hpp"
 #include "render/headless_context.hpp"

@@ -12,7 +12,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
-#include "app/scenes/scene_file.hpp"
+#include "scenes/scene_file.hpp"
 #include "engine/io/output_file.hpp"
 #include "render/image.hpp"
 #include "render/offscreen_target.hpp"

@@ -10,8 +10,8 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/commands.hpp"
-#include "app/figures/figure_renderer.hpp"
-#include "app/figures/figure_writer.hpp"
+#include "scenes/figures/figure_renderer.hpp"
+#include "scenes/figures/figure_writer.hpp"
 #include "app/show/show_figure.hpp"
 #include "app/show/show_layout.hpp"
 #include "engine/errors.hpp"

@@ -14,7 +14,7 @@
 # input of every compile that reads it, and hashes it, 130-280 MB each time; with pch_external_
 # checksum it hashes NAME.gch.sum instead, when that exists. A cache hit then took 0.01 s instead
 # of 0.93 s (0.65 s of it system time reading the .gch) and a miss 0.4 s less, on a 2-core AMD
-# EPYC VM (app/figures/fig_product.cpp). The sum is BLAKE2 of the .gch's bytes (b2sum, 0.3 s for
+# EPYC VM (scenes/figures/fig_product.cpp). The sum is BLAKE2 of the .gch's bytes (b2sum, 0.3 s for
 # 220 MB), so it changes exactly when the .gch does; a .gch without its .sum (a build stopped
 # between the two) is hashed itself, as without the option. Not forced when the environment sets
 # CCACHE_PCH_EXTSUM or CCACHE_NOPCH_EXTSUM.

@@ -2,7 +2,7 @@
 // world z up) at `distance`, with a perspective (vertical field of view) or orthographic
 // (visible height) projection. Pixels: x to the right, y down, origin at the top-left corner of
 // the viewport, pixel (i, j) covering [i, i+1) x [j, j+1) (its centre is (i + 0.5, j + 0.5)).
-// JSON reading and writing lives with the scene files (app/scenes/camera_json.hpp), so that this
+// JSON reading and writing lives with the scene files (scenes/camera_json.hpp), so that this
 // layer does not depend on the engine.
 #pragma once
 

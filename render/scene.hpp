@@ -1,5 +1,5 @@
 // A scene is plain data: what to draw, with which colour and size. It is built from engine
-// results (app/scenes/ builds one from a scene file) and drawn by a Renderer into whatever
+// results (scenes/ builds one from a scene file) and drawn by a Renderer into whatever
 // framebuffer is bound. Nothing here knows of GL, of the engine or of files.
 //
 // Colours are RGBA in [0, 1]; alpha < 1 makes a primitive translucent. Positions are world
@@ -26,7 +26,7 @@ namespace riemlab::render {
 // is representable in the float precision it is drawn in (GL vertices, uniforms, Dear ImGui's
 // draw lists). docs/scene-format.md, "Limits", lists each with its value and why; readers of
 // scene files and figure configurations refuse what exceeds them with an error naming the field
-// and the limit (app/scenes/scene_limits.hpp), and the drawing code stays bounded for any scene.
+// and the limit (scenes/scene_limits.hpp), and the drawing code stays bounded for any scene.
 
 // Images: memory (4x multisampled colour and depth) and time grow with the pixel count.
 inline constexpr int kMaxImageSide = 8192;

@@ -1,10 +1,10 @@
 #include "app/gui/camera_text.hpp"
 
-#include "app/scenes/camera_json.hpp"
+#include "scenes/camera_json.hpp"
 
 namespace riemlab::gui {
 
-// The scene files' camera object (app/scenes/camera_json.hpp), so it can be pasted into one.
+// The scene files' camera object (scenes/camera_json.hpp), so it can be pasted into one.
 std::string camera_to_json_text(const render::Camera& camera) {
   return json::dump(scenes::camera_to_json(camera));
 }

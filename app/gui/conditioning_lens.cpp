@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/figures/config_reader.hpp"
-#include "app/figures/numbers_json.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/config_reader.hpp"
+#include "scenes/figures/numbers_json.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 
 namespace riemlab::gui {
 namespace {

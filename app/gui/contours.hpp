@@ -1,8 +1,8 @@
-// Contour lines on the sphere: the figures' own (app/figures/sphere_contours.hpp), which the
+// Contour lines on the sphere: the figures' own (scenes/figures/sphere_contours.hpp), which the
 // explorer's display settings draw too.
 #pragma once
 
-#include "app/figures/sphere_contours.hpp"
+#include "scenes/figures/sphere_contours.hpp"
 
 namespace riemlab::gui {
 using figures::evenly_spaced_levels;

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "app/figures/figure_renderer.hpp"
+#include "scenes/figures/figure_renderer.hpp"
 #include "app/show/show_figure.hpp"
 #include "app/show/show_layout.hpp"
 #include "engine/errors.hpp"

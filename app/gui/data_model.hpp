@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figure.hpp"
+#include "scenes/figures/figure.hpp"
 #include "app/gui/fit_job.hpp"
 #include "app/gui/scene_model.hpp"
 #include "app/show/show_input.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/figures/numbers_json.hpp"
+#include "scenes/figures/numbers_json.hpp"
 #include "app/gui/data_model.hpp"
 #include "app/show/show_figure.hpp"
 #include "app/show/show_layout.hpp"

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "app/figures/config_reader.hpp"
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figure_renderer.hpp"
+#include "scenes/figures/config_reader.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figure_renderer.hpp"
 #include "engine/typed/product.hpp"
 #include "engine/manifold/sphere2.hpp"
 

@@ -1,6 +1,6 @@
 // A figure of the paper as an explorable scene: its scene file (assets/figures/NAME.json) is the
 // state; every edit (a dragged mean, a covariance, a switch) changes that file's parameters, and
-// the figure's own builder (app/figures/) rebuilds the panels from them. One panel is shown at a
+// the figure's own builder (scenes/figures/) rebuilds the panels from them. One panel is shown at a
 // time; for a figure whose first two panels are heatmaps (Fig. 3: the true log-likelihood and its
 // approximation) their difference is offered as a third view.
 //
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figures.hpp"
 #include "app/gui/conditioning_lens.hpp"
 #include "app/gui/covariance_2d.hpp"
 #include "app/gui/json_path.hpp"

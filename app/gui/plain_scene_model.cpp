@@ -1,6 +1,6 @@
 #include "app/gui/plain_scene_model.hpp"
 
-#include "app/scenes/scene_file.hpp"
+#include "scenes/scene_file.hpp"
 
 namespace riemlab::gui {
 

@@ -1,5 +1,5 @@
 // A plain scene file (docs/scene-format.md, not a figure) shown as it is: the renderer's own
-// scene-file builder (app/scenes/) makes the scene; nothing is draggable.
+// scene-file builder (scenes/) makes the scene; nothing is draggable.
 #pragma once
 
 #include "app/gui/scene_model.hpp"

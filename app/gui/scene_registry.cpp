@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figures.hpp"
 #include "app/gui/data_model.hpp"
 #include "app/gui/figure_model.hpp"
 #include "app/gui/gui_options.hpp"

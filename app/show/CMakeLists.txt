@@ -1,5 +1,5 @@
 # The figure of `riemlab show`: a fitted model, its data and reproduction, one panel per factor,
-# drawn with the figures' machinery (app/figures/). Used by the command and by the explorer's
+# drawn with the figures' machinery (scenes/figures/). Used by the command and by the explorer's
 # data mode (app/gui/data_model.*).
 add_library(riemlab_show STATIC
   show_input.cpp

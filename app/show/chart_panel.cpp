@@ -1,5 +1,5 @@
 // An R^n factor of a show figure: one chart per coordinate (at most kMaxCoordinates), stacked,
-// against the input (time) or the sample index, on the figures' flat canvas (app/figures/
+// against the input (time) or the sample index, on the figures' flat canvas (scenes/figures/
 // canvas.hpp): the demonstrations, the components as their 1 σ ellipses in (input, coordinate),
 // the joint Gaussian's marginal (eq. (6) on R^2), and the reproduction with its ±2 σ band.
 #include <algorithm>
@@ -7,10 +7,10 @@
 #include <limits>
 #include <numbers>
 
-#include "app/figures/canvas.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/figures/numbers_json.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/canvas.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/numbers_json.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "app/show/show_drawn.hpp"
 #include "app/show/show_notes.hpp"
 #include "render/ticks.hpp"

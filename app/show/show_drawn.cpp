@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "engine/gaussian/condition.hpp"
 
 namespace riemlab::show {

@@ -4,12 +4,12 @@
 
 #include <filesystem>
 
-#include "app/figures/figure_renderer.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/figures/framing.hpp"
-#include "app/figures/numbers_json.hpp"
-#include "app/figures/panel.hpp"
-#include "app/scenes/camera_json.hpp"
+#include "scenes/figures/figure_renderer.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/framing.hpp"
+#include "scenes/figures/numbers_json.hpp"
+#include "scenes/figures/panel.hpp"
+#include "scenes/camera_json.hpp"
 #include "app/show/show_notes.hpp"
 #include "app/show/show_prepare.hpp"
 

@@ -1,13 +1,13 @@
 // The figure of `riemlab show` (docs/commands.md): a fitted model explained at a glance, one
 // panel per factor of its manifold (show_layout.hpp), drawn in the figures' style with the
-// figures' machinery (app/figures/: panels, canvas, framing, style, renderer, SVG writer), and the
+// figures' machinery (scenes/figures/: panels, canvas, framing, style, renderer, SVG writer), and the
 // numbers it shows. The explorer's data mode (app/gui/data_model.hpp) shows the same panels.
 #pragma once
 
 #include <optional>
 #include <string>
 
-#include "app/figures/figure.hpp"
+#include "scenes/figures/figure.hpp"
 #include "app/show/show_input.hpp"
 
 namespace riemlab::show {

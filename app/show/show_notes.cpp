@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/figures/figure_style.hpp"
+#include "scenes/figures/figure_style.hpp"
 
 namespace riemlab::show {
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/figures/figure_style.hpp"
-#include "app/figures/numbers_json.hpp"
-#include "app/figures/panel.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/numbers_json.hpp"
+#include "scenes/figures/panel.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "app/show/show_drawn.hpp"
 #include "app/show/show_notes.hpp"
 

@@ -163,7 +163,7 @@ class Value {
 // Sees the member lookups made on one thread: while installed, every find() on that thread (and
 // so operator[], contains() and the *_or readers, which go through it) reports the object looked
 // into and the key, found or not. For readers that must tell which members a builder used, e.g.
-// to reject unknown keys in figure configurations (app/figures/figure_config.cpp).
+// to reject unknown keys in figure configurations (scenes/figures/figure_config.cpp).
 class LookupObserver {
  public:
   virtual void looked_up(const Value& object, std::string_view key, bool found) = 0;

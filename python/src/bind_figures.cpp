@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figures.hpp"
-#include "app/scenes/camera_json.hpp"
-#include "app/scenes/json_fields.hpp"
-#include "app/scenes/scene_file.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figures.hpp"
+#include "scenes/camera_json.hpp"
+#include "scenes/json_fields.hpp"
+#include "scenes/scene_file.hpp"
 #include "engine/errors.hpp"
 #include "python/src/json_objects.hpp"
 #include "python/src/py_objects.hpp"
@@ -50,7 +50,7 @@ const figures::FigureEntry& entry_named(const std::string& name) {
   return *e;
 }
 
-// figures::build_figure (app/figures/figure_config.cpp), keeping the type of the builder's
+// figures::build_figure (scenes/figures/figure_config.cpp), keeping the type of the builder's
 // exception, so that a bad configuration is a riemlab.DomainError, CovarianceError, ... in Python
 // rather than a RuntimeError; the message is prefixed the same way ("<source>: <figure>: ...").
 figures::Figure build(const figures::FigureEntry& entry, const json::Value& config,

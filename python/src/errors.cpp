@@ -3,7 +3,7 @@
 #include <exception>
 #include <string>
 
-#include "app/scenes/json_fields.hpp"
+#include "scenes/json_fields.hpp"
 #include "engine/errors.hpp"
 #include "engine/io/json.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <functional>
 
-#include "app/figures/figure_renderer.hpp"
+#include "scenes/figures/figure_renderer.hpp"
 
 namespace riemlab::python {
 

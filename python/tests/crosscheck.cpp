@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "app/figures/numbers_json.hpp"
+#include "scenes/figures/numbers_json.hpp"
 #include "engine/io/json.hpp"
 #include "engine/riemlab.hpp"
 

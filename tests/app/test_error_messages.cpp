@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figures.hpp"
 #include "app/gui/figure_model.hpp"
 #include "app/gui/input_event.hpp"
 #include "engine/bimanual/pouring_csv.hpp"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scenes/camera_json.hpp"
+#include "scenes/camera_json.hpp"
 #include "app/show/show_layout.hpp"
 #include "engine/errors.hpp"
 #include "engine/io/json.hpp"

@@ -12,10 +12,11 @@ import sys
 LAYERS = {
     "engine": set(),
     "render": {"engine"},
-    "app": {"engine", "render"},
-    "python": {"engine", "render", "app"},
-    "bench": {"engine", "render", "app"},
-    "tests": {"engine", "render", "app", "python", "bench"},
+    "scenes": {"engine", "render"},
+    "app": {"engine", "render", "scenes"},
+    "python": {"engine", "render", "scenes"},
+    "bench": {"engine", "render", "scenes", "app"},
+    "tests": {"engine", "render", "scenes", "app", "python", "bench"},
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

@@ -11,9 +11,9 @@
 
 #include <Eigen/Core>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figure_renderer.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figure_renderer.hpp"
+#include "scenes/figures/figures.hpp"
 #include "render/image.hpp"
 
 namespace riemlab::figures::test {

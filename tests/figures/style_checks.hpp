@@ -1,4 +1,4 @@
-// Checks of the figures' style (app/figures/figure_style.hpp, docs/figures.md "Style") that the
+// Checks of the figures' style (scenes/figures/figure_style.hpp, docs/figures.md "Style") that the
 // tests apply to every figure: how text writes equations, ranges and numbers, ink at a panel's
 // edges, empty bands across a picture. Plain functions of a text or a picture, so that they can be
 // run on any picture (tests/figures/test_figure_style.cpp runs them on made-up ones too, to show

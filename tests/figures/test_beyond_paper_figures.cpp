@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "tests/figures/figure_fixture.hpp"
 #include "tests/figures/image_checks.hpp"
 #include "tests/support/reference.hpp"

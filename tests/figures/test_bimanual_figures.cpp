@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/fig_bimanual.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/fig_bimanual.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "engine/bimanual/crossval.hpp"
 #include "engine/bimanual/figure_data.hpp"
 #include "engine/bimanual/pose_model.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"

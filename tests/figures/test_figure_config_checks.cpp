@@ -1,14 +1,14 @@
 // Figure configurations are read as strictly as scene files (issue 11): a key the builder never
 // reads is an error naming it and the keys allowed at its place, a misspelt required key is named
 // beside the missing one, arrays are bounded before any work, matrices and covariances are read
-// safely, and a built figure must be drawable (app/figures/figure_config.cpp, config_reader.cpp).
+// safely, and a built figure must be drawable (scenes/figures/figure_config.cpp, config_reader.cpp).
 #include <catch2/catch.hpp>
 
 #include <string>
 
-#include "app/figures/config_reader.hpp"
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/config_reader.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figures.hpp"
 #include "engine/errors.hpp"
 
 using namespace riemlab;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/convergence.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/convergence.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "engine/typed/product.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 #include "render/label_layout.hpp"

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/canvas.hpp"
-#include "app/figures/convergence.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/figures/framing.hpp"
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/canvas.hpp"
+#include "scenes/figures/convergence.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/framing.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "render/label_layout.hpp"
 #include "tests/figures/figure_fixture.hpp"
 #include "tests/figures/image_checks.hpp"

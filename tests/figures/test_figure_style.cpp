@@ -1,4 +1,4 @@
-// The figure style every figure follows (app/figures/figure_style.hpp, docs/figures.md "Style"),
+// The figure style every figure follows (scenes/figures/figure_style.hpp, docs/figures.md "Style"),
 // checked on every figure and on the convergence table: how text writes equations and ranges,
 // the sizes of text, one title and gray headings, nothing cut at a panel's edge, no label over
 // another label, a leader or a line, no empty band across a picture. Each check is shown to fail
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/convergence.hpp"
-#include "app/figures/figure_style.hpp"
-#include "app/scenes/camera_json.hpp"
+#include "scenes/figures/convergence.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/camera_json.hpp"
 #include "render/colorbar_layout.hpp"
 #include "render/label_layout.hpp"
 #include "tests/figures/figure_fixture.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figure_writer.hpp"
+#include "scenes/figures/figure_writer.hpp"
 
 using namespace riemlab;
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/figure_config.hpp"
+#include "scenes/figures/figure_config.hpp"
 #include "render/headless_context.hpp"
 #include "tests/support/process.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/figures/sphere_drawing.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
 #include "render/label_layout.hpp"
 #include "render/text_metrics.hpp"
 #include "tests/figures/figure_fixture.hpp"

@@ -8,9 +8,9 @@
 #include <exception>
 #include <string>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figure_renderer.hpp"
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figure_renderer.hpp"
+#include "scenes/figures/figures.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 #include "tests/fuzz/headless_drawing.hpp"
 

@@ -1,12 +1,12 @@
 // Fuzz target: a scene file (docs/scene-format.md) built into a render::Scene with the engine
-// (app/scenes), then everything the renderer builds from it on the CPU: the flat batches and the
+// (scenes), then everything the renderer builds from it on the CPU: the flat batches and the
 // overlay's draw lists (headless_drawing.hpp). Promises: a bad file is a json::ParseError,
 // json::TypeError or scenes::SceneFileError (what `riemlab render` reports, naming the field); a
 // file that builds is within the limits (scenes::check_drawable) and draws only finite vertices.
 #include <string>
 
-#include "app/scenes/scene_file.hpp"
-#include "app/scenes/scene_limits.hpp"
+#include "scenes/scene_file.hpp"
+#include "scenes/scene_limits.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 #include "tests/fuzz/headless_drawing.hpp"
 

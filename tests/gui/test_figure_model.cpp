@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "app/figures/figures.hpp"
+#include "scenes/figures/figures.hpp"
 #include "app/gui/display_settings.hpp"
 #include "app/gui/figure_model.hpp"
 #include "engine/typed/product.hpp"

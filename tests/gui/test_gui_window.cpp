@@ -14,9 +14,9 @@
 #include <fstream>
 #include <string>
 
-#include "app/figures/figure_config.hpp"
-#include "app/figures/figures.hpp"
-#include "app/scenes/camera_json.hpp"
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/figures.hpp"
+#include "scenes/camera_json.hpp"
 #include "engine/io/json.hpp"
 #include "engine/learn/model_file.hpp"
 #include "engine/learn/reproduce.hpp"
@@ -126,7 +126,7 @@ Eigen::Vector2d window_pixel(const render::Camera& camera, const Eigen::Vector3d
 }
 
 // The camera of the figure's first panel as built (the scene file's camera, framed between the
-// panel's headings and notes: app/figures/framing.hpp), which the explorer starts from.
+// panel's headings and notes: scenes/figures/framing.hpp), which the explorer starts from.
 render::Camera camera_of(const std::string& figure) {
   const json::Value config = figures::load_figure_config(figures::default_figure_dir(), figure);
   return figures::build_figure(*figures::find_figure(figure), config, figure + ".json").panels.at(0).camera;

@@ -12,7 +12,7 @@
 #include <numbers>
 #include <random>
 
-#include "app/scenes/scene_file.hpp"
+#include "scenes/scene_file.hpp"
 #include "render/field_grid.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "app/scenes/sphere_curves.hpp"
+#include "scenes/sphere_curves.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "tests/render/gl_fixture.hpp"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "app/scenes/scene_file.hpp"
+#include "scenes/scene_file.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "tests/render/gl_fixture.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "app/scenes/json_fields.hpp"
+#include "scenes/json_fields.hpp"
 #include "tests/support/reference.hpp"
 
 using namespace riemlab;

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "app/scenes/camera_json.hpp"
-#include "app/scenes/scene_file.hpp"
+#include "scenes/camera_json.hpp"
+#include "scenes/scene_file.hpp"
 #include "tests/support/reference.hpp"
 
 using namespace riemlab;

@@ -1,4 +1,4 @@
-// The limits of scenes (render/scene.hpp, app/scenes/scene_limits.hpp, docs/scene-format.md
+// The limits of scenes (render/scene.hpp, scenes/scene_limits.hpp, docs/scene-format.md
 // "Limits") and the drawing of what lies at their edges: the documented table matches the code,
 // inputs of issue 11 that are drawn are drawn correctly (a flat field, an azimuth of 1e308, a
 // chart line of 500,000 points, labels at the image's edge), and the drawing code stays bounded
@@ -19,8 +19,8 @@
 #include <string>
 
 #include "app/gui/input_event.hpp"
-#include "app/scenes/scene_file.hpp"
-#include "app/scenes/scene_limits.hpp"
+#include "scenes/scene_file.hpp"
+#include "scenes/scene_limits.hpp"
 #include "render/flat_batch.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/overlay.hpp"

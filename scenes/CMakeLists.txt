@@ -1,0 +1,15 @@
+# Scene files (JSON) -> render::Scene, with the engine for the geometry and the heatmap's field.
+add_library(riemlab_scenes STATIC
+  camera_json.cpp
+  chart_json.cpp
+  json_fields.cpp
+  scene_limits.cpp
+  scene_file.cpp
+  sphere_curves.cpp
+  sphere_field.cpp
+)
+target_link_libraries(riemlab_scenes PUBLIC riemlab_engine riemlab_render PRIVATE riemlab_warnings)
+riemlab_use_pch(riemlab_scenes engine)
+
+# The figures: one pure builder per figure, the style, the writer (scenes/figures/).
+add_subdirectory(figures)

@@ -1,0 +1,47 @@
+#include "scenes/figures/fig_bimanual.hpp"
+
+#include <filesystem>
+#include <span>
+
+#include "scenes/figures/figure_config.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
+#include "engine/bimanual/pose_model.hpp"
+#include "engine/bimanual/pouring_csv.hpp"
+#include "engine/errors.hpp"
+
+namespace riemlab::figures {
+
+BimanualData read_bimanual_data(const json::Value& parameters) {
+  BimanualData data;
+  const json::Value* v = parameters.find("data");
+  if (v == nullptr) {
+    data.path = bimanual::bundled_pouring_csv_path();
+  } else {
+    const std::filesystem::path given = v->string();
+    if (given.empty()) throw json::TypeError(v->path() + ": expected a CSV path, got an empty string");
+    // The source root is two levels above assets/figures.
+    data.path = given.is_absolute() ? given.string()
+                                    : (default_figure_dir().parent_path().parent_path() / given).string();
+  }
+  const std::string where = (v ? v->path() : std::string("parameters.data (default)")) + ": '" +
+                            data.path + "'";
+  if (!std::filesystem::is_regular_file(data.path))
+    throw json::TypeError(where + ": no such file (a CSV of demonstrations, docs/bimanual.md)");
+  try {
+    data.demonstrations = bimanual::read_pouring_csv(data.path);
+  } catch (const std::exception& e) {
+    throw json::TypeError(where + ": " + e.what());
+  }
+  return data;
+}
+
+Estimate<bimanual::Bimanual> fit_bimanual_model(const std::vector<bimanual::Demonstration>& demos,
+                                                int excluded) {
+  std::vector<const bimanual::Demonstration*> used;
+  for (const bimanual::Demonstration& d : demos)
+    if (d.id != excluded) used.push_back(&d);
+  if (used.empty()) throw DataError("no demonstration left to fit the pose model to");
+  return bimanual::fit_pose_model(std::span<const bimanual::Demonstration* const>(used));
+}
+
+}  // namespace riemlab::figures

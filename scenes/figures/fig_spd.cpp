@@ -1,0 +1,195 @@
+// spd_gmr, beyond the paper (docs/conventions.md, "SPD matrices"): GMR with an output on the
+// manifold of 2 x 2 symmetric positive definite matrices under the affine-invariant metric (as
+// Jaquier and Calinon's GMR on SPD manifolds, and pbdlib's demo of it). Demonstrations of a
+// stiffness-like profile t -> S(t) in SPD(2) are fitted by a GMM on R x SPD(2) (EM from a
+// time-based initialisation, Sec. III-C); GMR (eqs. 19-25) gives N(S | t), whose mean is drawn as
+// ellipses along time over the demonstrations' ellipses, with the profile the data were drawn
+// from for reference.
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "scenes/figures/canvas.hpp"
+#include "scenes/figures/config_reader.hpp"
+#include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/figures.hpp"
+#include "scenes/figures/numbers_json.hpp"
+#include "scenes/figures/panel.hpp"
+#include "scenes/figures/sphere_drawing.hpp"
+#include "engine/mixture/em.hpp"
+#include "engine/mixture/gmr.hpp"
+#include "engine/mixture/time_based_init.hpp"
+
+namespace riemlab::figures {
+namespace {
+
+using Mat2 = Eigen::Matrix2d;
+
+// The profile the demonstrations follow: eigenvalues from `from` to `to` (geometrically) and the
+// major axis turning by `turn_deg` over t in [0, 1]; each demonstration scales the eigenvalues by
+// exp(noise N(0, 1)) and turns by noise_deg N(0, 1), smoothly in t.
+struct Profile {
+  Eigen::Vector2d from, to;
+  double turn = 0.0;  // radians over [0, 1]
+};
+
+Mat2 profile_at(const Profile& p, double t, double scale_1, double scale_2, double extra_turn) {
+  const double l1 = p.from[0] * std::pow(p.to[0] / p.from[0], t) * scale_1;
+  const double l2 = p.from[1] * std::pow(p.to[1] / p.from[1], t) * scale_2;
+  const double a = p.turn * t + extra_turn;
+  Mat2 r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r * Eigen::Vector2d(l1, l2).asDiagonal() * r.transpose();
+}
+
+Profile read_profile(const json::Value& j) {
+  const std::vector<double> from = j["eigenvalues_from"].numbers(2), to = j["eigenvalues_to"].numbers(2);
+  Profile p{{from[0], from[1]}, {to[0], to[1]}, read_number_in(j["turn_deg"], -360.0, 360.0) * M_PI / 180.0};
+  for (double v : {from[0], from[1], to[0], to[1]})
+    if (!(v >= 1e-3 && v <= 1e3))
+      throw json::TypeError(j.path() + ": eigenvalues in [0.001, 1000], got " + style::number(v, 4));
+  return p;
+}
+
+struct Data {
+  Eigen::MatrixXd points;              // 5 x N: t and the 4 entries of S, row-major
+  std::vector<std::vector<Mat2>> demos;  // per demonstration, at the sample times
+  std::vector<double> times;
+};
+
+Data demonstrate(const json::Value& j, const Profile& profile) {
+  const int count = read_integer_in(j["count"], 1, 50);
+  const int samples = read_integer_in(j["samples"], 3, 200);
+  const double noise = read_number_in(j["noise"], 0.0, 1.0);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(read_integer_in(j["seed"], 0, 1'000'000)));
+  std::normal_distribution<double> normal;
+  Data d;
+  d.points.resize(5, count * samples);
+  for (int i = 0; i < samples; ++i) d.times.push_back(static_cast<double>(i) / (samples - 1));
+  for (int k = 0; k < count; ++k) {
+    const double s1 = noise * normal(rng), s2 = noise * normal(rng), turn = 0.5 * noise * normal(rng);
+    d.demos.emplace_back();
+    for (int i = 0; i < samples; ++i) {
+      const double t = d.times[i];
+      // A smooth per-demonstration variation: strongest mid-way, as demonstrations part and meet.
+      const double w = std::sin(M_PI * t);
+      const Mat2 s = profile_at(profile, t, std::exp(s1 * w), std::exp(s2 * w), turn * w);
+      d.demos.back().push_back(s);
+      d.points.col(k * samples + i) << t, s(0, 0), s(0, 1), s(1, 0), s(1, 1);
+    }
+  }
+  return d;
+}
+
+Mat2 matrix_of(const Eigen::VectorXd& ambient) {
+  Mat2 s;
+  s << ambient[0], ambient[1], ambient[2], ambient[3];
+  return s;
+}
+
+// The ellipse {c + scale S^1/2 u : |u| = 1}, in design pixels (y down).
+std::vector<Eigen::Vector2d> ellipse(const Mat2& s, const Eigen::Vector2d& c, double scale) {
+  const Eigen::SelfAdjointEigenSolver<Mat2> eig(s);
+  const Mat2 root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+                    eig.eigenvectors().transpose();
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < 64; ++i) {
+    const double a = 2.0 * M_PI * i / 64;
+    const Eigen::Vector2d p = root * Eigen::Vector2d(std::cos(a), std::sin(a));
+    out.emplace_back(c.x() + scale * p.x(), c.y() - scale * p.y());
+  }
+  return out;
+}
+
+// The largest eigenvalue over the data: the ellipses' common scale.
+double largest_axis(const Data& d) {
+  double most = 0.0;
+  for (const auto& demo : d.demos)
+    for (const Mat2& s : demo) most = std::max(most, Eigen::SelfAdjointEigenSolver<Mat2>(s).eigenvalues()[1]);
+  return std::sqrt(most);
+}
+
+}  // namespace
+
+Figure build_spd_gmr(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  const Profile profile = read_profile(p["profile"]);
+  const Data data = demonstrate(p["demonstrations"], profile);
+  const Manifold& m = Manifold::parse("R1xSPD2");
+  const int k = read_integer_in(p["components"], 1, 12);
+  const EmFit<Manifold> fit = fit_em(data.points, init_time_based(m, data.points, 0, k));
+  const int steps = read_integer_in(p["steps"], 2, 60);
+  const int input[] = {0};
+  const Gmr<Manifold> gmr(fit.gmm, input);
+
+  constexpr double kWidth = 2048.0, left = 120.0, right = kWidth - 80.0, row = 520.0;
+  Canvas canvas(kWidth, Canvas::kSize);
+  render::Scene& scene = canvas.scene();
+  style::add_title(scene, figure_title(config, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
+  style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
+  const double spacing = (right - left) / std::max(steps - 1, 1);
+  const double scale = 0.45 * spacing / largest_axis(data);
+  const auto x_of = [&](double t) { return left + t * (right - left); };
+
+  for (const auto& demo : data.demos)
+    for (std::size_t i = 0; i < demo.size(); i += std::max<std::size_t>(1, demo.size() / steps))
+      canvas.line(ellipse(demo[i], {x_of(data.times[i]), row}, scale), palette::light_gray, 1.5f, 1, false, true);
+
+  std::vector<ConvergenceReport> reports;
+  json::Value predictions;
+  double most_off_profile = 0.0;
+  const Manifold& spd = Manifold::parse("SPD2");
+  for (int i = 0; i < steps; ++i) {
+    const double t = static_cast<double>(i) / std::max(steps - 1, 1);
+    const GmrResult<Manifold> g = gmr(Eigen::Matrix<double, 1, 1>(t));
+    const Mat2 mean = matrix_of(g.gaussian.mean());
+    const Mat2 truth = profile_at(profile, t, 1.0, 1.0, 0.0);
+    const double off = spd.log(g.gaussian.mean(), Eigen::Map<const Eigen::Vector4d>(truth.data())).norm();
+    most_off_profile = std::max(most_off_profile, off);
+    canvas.line(ellipse(truth, {x_of(t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
+    canvas.line(ellipse(mean, {x_of(t), row}, scale), palette::red, 4.0f, 3, false, true);
+    reports.push_back(g.mean_report);
+    json::Value e;
+    e.set("t", t);
+    e.set("mean", to_json(Eigen::Matrix2d(mean)));
+    e.set("covariance", to_json(g.gaussian.covariance()));
+    e.set("distance_to_profile", off);
+    e.set("report", to_json(g.mean_report));
+    predictions.push_back(std::move(e));
+  }
+  // The time axis.
+  const double axis_y = row + 0.5 * spacing + 60;
+  canvas.line({{left, axis_y}, {right, axis_y}}, palette::black, 2.0f, 2);
+  for (int i = 0; i <= 4; ++i) {
+    const double t = 0.25 * i;
+    canvas.line({{x_of(t), axis_y}, {x_of(t), axis_y + 10}}, palette::black, 2.0f, 2);
+    canvas.text(style::number(t, 2), x_of(t), axis_y + 16, style::kLabelSize, palette::black, 0.5, 0.0);
+  }
+  canvas.text("t", right, axis_y - 10, style::kLabelSize, palette::black, 1.0, 1.0);
+  style::add_notes(scene, {"light gray: the " + std::to_string(data.demos.size()) +
+                           " demonstrations; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
+                           ") of a GMM with K = " + std::to_string(k) +
+                           " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about"},
+                   kWidth);
+
+  Figure fig = make_figure(config, canvas.take(),
+                           "Beyond the paper: GMR with an output on SPD(2) (affine-invariant "
+                           "metric), t -> N(S | t) drawn as ellipses along time.");
+  fig.aspect = kWidth / Canvas::kSize;
+  json::Value em;
+  em.set("steps", fit.report.steps);
+  em.set("converged", fit.report.converged());
+  em.set("summary", fit.report.to_string());
+  fig.numbers.set("em", std::move(em));
+  fig.numbers.set("gmr", std::move(predictions));
+  fig.numbers.set("max_distance_gmr_mean_to_profile", most_off_profile);
+  fig.numbers.set("ellipse_scale_design_pixels", scale);
+  ConvergenceRecord em_record{"EM", "EM of the GMM on R x SPD(2) (M steps)", {fit.report.steps}, {},
+                              fit.report.converged() ? 1 : 0, "EM steps are not Gauss-Newton iterations"};
+  fig.convergence.push_back(std::move(em_record));
+  record_convergence(fig, "GMR", "E[S | t] at every step drawn", reports);
+  return fig;
+}
+
+}  // namespace riemlab::figures

@@ -1,0 +1,30 @@
+// The figures' configurations: scene files of kind "figure" in assets/figures/NAME.json (format:
+// docs/scene-format.md, section "Figure scenes"), the same files the GUI opens.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "scenes/figures/figures.hpp"
+#include "engine/io/json.hpp"
+
+namespace riemlab::figures {
+
+// The figures/ folder of riemlab's assets (engine/io/assets.hpp says where they are looked for).
+// Throws FileError if none is found.
+std::filesystem::path default_figure_dir();
+
+// Reads DIR/NAME.json and checks that it is a figure scene for that figure:
+// {"kind": "figure", "figure": NAME, "parameters": {...}, "camera": {...}}.
+// Throws json::ParseError / json::IoError / json::TypeError naming the file.
+json::Value load_figure_config(const std::filesystem::path& dir, std::string_view name);
+
+// Checks a parsed scene file of kind "figure" (what load_figure_config checks after reading).
+void check_figure_config(const json::Value& config, std::string_view name,
+                         const std::string& source);
+
+// entry.build(config), with any error's message placed in the source (json::located:
+// "<source>:<line>: <path>: <problem>").
+Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source);
+
+}  // namespace riemlab::figures
