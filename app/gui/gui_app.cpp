@@ -266,6 +266,214 @@ const char* no_display_message() {
          "      xvfb-run -a -s \"-screen 0 1280x800x24\" riemlab gui --frames 100 --screenshot view.png\n";
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// One run of the explorer's window: the frame loop and what it keeps from frame to frame. The
+// GL objects (renderer, targets) live here, made after the window's context and ImGui's back end
+// and destroyed before them.
+class Session {
+ public:
+  Session(const GuiOptions& options, Explorer& explorer, render::GlfwWindow& window, ReplaySchedule& replay)
+      : options_(options), explorer_(explorer), window_(window), gl_(window.gl()), replay_(replay),
+        renderer_(gl_), input_(window.handle()) {}
+
+  // Runs frames until the last (--frames), a close or a quit; returns the exit status.
+  int run() {
+    for (int frame = 0;; ++frame)
+      if (!step(frame)) break;
+    if (options_.report_frame_times) print_frame_report();
+    return exit_code_;
+  }
+
+ private:
+  // This frame's input: what was deferred, the window's, the replayed; clicks split over frames.
+  std::vector<InputEvent> gather_events(int frame) {
+    std::vector<InputEvent> events = std::move(deferred_);
+    deferred_.clear();
+    for (InputEvent& e : input_.poll(frame)) events.push_back(std::move(e));
+    for (InputEvent& e : replay_.take(frame)) events.push_back(std::move(e));
+    return split_clicks(std::move(events), deferred_);
+  }
+
+  // A screenshot asked for during the session (S, the View button, an event's command): a failure
+  // shows in the panel and makes the exit status 1; the session goes on.
+  void session_screenshot(const std::string& path, const render::Image& image) {
+    const std::string failure = write_screenshot(path, image);
+    if (failure.empty()) return;
+    explorer_.report_output_failure(failure);
+    exit_code_ = 1;
+  }
+
+  // The scene without the handles' rings (what `riemlab figures` draws), kept as last_view_.
+  void capture_plain_view(const ViewRect& view) {
+    const render::Scene plain = explorer_.scene_to_draw(view.viewport(), false);
+    quality_.draw(renderer_, plain, scene_fingerprint(plain), view.viewport());
+    last_view_ = quality_.target->read_rgba();
+  }
+
+  bool step(int frame) {
+    // Idle (nothing changed for a few frames, no replayed events to come, not driven frame by
+    // frame with --frames): sleep until input arrives.
+    const bool replay_pending = replay_.last_frame() >= frame || !deferred_.empty();
+    if (!options_.frames && !replay_pending && settle_ == 0 && !explorer_.busy()) glfwWaitEventsTimeout(kIdleWaitSeconds);
+    // The last frame of a --frames run shows the outcome of work still running (a refit).
+    if (options_.frames && frame + 1 >= *options_.frames && explorer_.busy()) explorer_.finish_work();
+    const auto start = Clock::now();
+    const double start_cpu = process_cpu_ms();
+    std::vector<InputEvent> events = gather_events(frame);
+    FrameRecord record;
+    record.input = !events.empty();
+
+    const int width = window_.framebuffer_width(), height = window_.framebuffer_height();
+    const ViewRect view = view_rect(width, height);
+    const double dt = std::chrono::duration<double>(start - previous_).count();
+    previous_ = start;
+    render::imgui_gl = &gl_;
+    ImGui_ImplOpenGL3_NewFrame();  // makes the font texture on the first frame
+    platform_.new_frame(width, height, frame == 0 ? 1.0 / 60.0 : dt, events);
+    ImGui::NewFrame();
+    explorer_.frame(events, view);
+    ImGui::Render();
+
+    const OutputRequests requests = explorer_.take_output_requests();
+    const bool last = options_.frames && frame + 1 >= *options_.frames;
+    quality_.fit(gl_, view.width, view.height);
+    if (!requests.view_screenshots.empty() || (last && options_.screenshot)) {
+      capture_plain_view(view);
+      for (const std::string& path : requests.view_screenshots) session_screenshot(path, last_view_);
+    }
+    draw_if_changed(view, width, height, requests, last, start, record);
+    record.total_ms = ms_between(start, Clock::now());
+    record.cpu_ms = process_cpu_ms() - start_cpu;
+    frames_.push_back(record);
+
+    if (last || window_.should_close() || explorer_.quit_requested()) {
+      finish(view);
+      return false;
+    }
+    return true;
+  }
+
+  // Draws the window if what it would show changed (or a window screenshot is due): the view (at
+  // rest the 4x multisampled one; while dragging single-sample, straight into the window), then
+  // the panel over its part.
+  void draw_if_changed(const ViewRect& view, int width, int height, const OutputRequests& requests,
+                       bool last, Clock::time_point start, FrameRecord& record) {
+    const render::Scene scene = explorer_.scene_to_draw(view.viewport(), true);
+    const std::uint64_t view_print = scene_fingerprint(scene);
+    const std::uint64_t panel_print = draw_data_fingerprint(*ImGui::GetDrawData());
+    const bool resting = !explorer_.interacting();
+    const bool wants_window_shot = !requests.window_screenshots.empty() || (last && options_.window_shot);
+    const bool changed = g_window_damaged.exchange(false) || width != shown_width_ ||
+                         height != shown_height_ || view_print != shown_view_ ||
+                         resting != shown_resting_ || panel_print != shown_panel_;
+    const auto ui_done = Clock::now();
+    const double ui_cpu = process_cpu_ms();
+    record.ui_ms = ms_between(start, ui_done);
+    if (!changed && !wants_window_shot) {
+      if (settle_ > 0) --settle_;
+      return;
+    }
+    record.drawn = true;
+    settle_ = kSettleFrames;
+    // The view, in the window's left part: its rows and the view's coincide, so the renderer's
+    // viewport (0, 0, w, h) is the view. The renderer clears the whole window; ImGui then draws
+    // the panel over its part.
+    if (resting) {
+      quality_.draw(renderer_, scene, view_print, view.viewport());
+      quality_.target->blit_to(0, view.x, height - view.y - view.height);
+    } else {
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      renderer_.draw(scene, scene.camera, view.viewport());
+    }
+    if (options_.report_frame_times) gl_.Finish();  // to tell the view's share from the rest
+    const auto view_done = Clock::now();
+    const double view_cpu = process_cpu_ms();
+    draw_panel(view, width, height, panel_print);
+    if (options_.report_frame_times) gl_.Finish();
+    const auto panel_done = Clock::now();
+    record.view_cpu_ms = view_cpu - ui_cpu;
+    record.panel_cpu_ms = process_cpu_ms() - view_cpu;
+    for (const std::string& path : requests.window_screenshots)
+      session_screenshot(path, read_window(gl_, width, height));
+    if (last && options_.window_shot &&
+        !write_screenshot(*options_.window_shot, read_window(gl_, width, height)).empty())
+      exit_code_ = 1;
+    window_.swap_buffers();
+    shown_view_ = view_print;
+    shown_panel_ = panel_print;
+    shown_resting_ = resting;
+    shown_width_ = width;
+    shown_height_ = height;
+    record.view_ms = ms_between(ui_done, view_done);
+    record.panel_ms = ms_between(view_done, panel_done);
+    record.swap_ms = ms_between(panel_done, Clock::now());
+  }
+
+  // ImGui's panel: from its own framebuffer while everything it draws lies in it, else straight.
+  void draw_panel(const ViewRect& view, int width, int height, std::uint64_t panel_print) {
+    ImDrawData& draw_data = *ImGui::GetDrawData();
+    if (inside_panel(draw_data, static_cast<float>(view.width))) {
+      panel_.draw_and_copy(gl_, draw_data, panel_print, view.width, width - view.width, height);
+    } else {
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      gl_.Viewport(0, 0, width, height);
+      render::imgui_gl = &gl_;
+      ImGui_ImplOpenGL3_RenderDrawData(&draw_data);
+    }
+  }
+
+  // At exit: the screenshot of the view, the files asked for, the last message.
+  void finish(const ViewRect& view) {
+    if (options_.screenshot) {
+      if (last_view_.rgba.empty()) capture_plain_view(view);  // closed before the last frame
+      if (!write_screenshot(*options_.screenshot, last_view_).empty()) exit_code_ = 1;
+    }
+    if (!write_exit_files(options_, explorer_, input_)) exit_code_ = 1;
+    if (!explorer_.error().empty()) std::printf("riemlab gui: last message: %s\n", explorer_.error().c_str());
+  }
+
+  void print_frame_report() const {
+    int drawn = 0;
+    for (const FrameRecord& f : frames_) drawn += f.drawn;
+    std::printf("riemlab gui: %zu frames, %d drawn (first %d left out below; window %dx%d, view %dx%d)\n",
+                frames_.size(), drawn, kWarmUpFrames, window_.framebuffer_width(),
+                window_.framebuffer_height(), quality_.target ? quality_.target->width() : 0,
+                quality_.target ? quality_.target->height() : 0);
+    for (const std::string& line : frame_report(frames_, kWarmUpFrames)) std::printf("riemlab gui: %s\n", line.c_str());
+  }
+
+  const GuiOptions& options_;
+  Explorer& explorer_;
+  render::GlfwWindow& window_;
+  const render::GlFunctions& gl_;
+  ReplaySchedule& replay_;
+  ImGuiPlatform platform_;
+  render::Renderer renderer_;
+  GlfwInput input_;
+  QualityView quality_;
+  PanelView panel_;
+  std::vector<FrameRecord> frames_;
+  std::vector<InputEvent> deferred_;
+  render::Image last_view_;
+  // What the window shows: the fingerprints of its view and panel, its size, whether its view is
+  // the resting (4x) one. A frame that would draw the same draws nothing.
+  std::optional<std::uint64_t> shown_view_, shown_panel_;
+  bool shown_resting_ = false;
+  int shown_width_ = -1, shown_height_ = -1;
+  int settle_ = kSettleFrames;
+  Clock::time_point previous_ = Clock::now();
+  int exit_code_ = 0;
+};
+
+}  // namespace
+
 int run_explorer(const GuiOptions& options) {
   if (!render::GlfwWindow::display_available()) {
     std::fputs(no_display_message(), stderr);
@@ -284,180 +492,22 @@ int run_explorer(const GuiOptions& options) {
   Explorer explorer(std::move(model), scene_path);
 
   render::GlfwWindow window(options.width, options.height, "riemlab explorer");
-  const render::GlFunctions& gl = window.gl();
   glfwSwapInterval(options.frames ? 0 : 1);  // driven headless: as fast as it goes
 
   IMGUI_CHECKVERSION();
   ImGuiContext* imgui = ImGui::CreateContext();
   ImGui::SetCurrentContext(imgui);
-  ImGuiPlatform platform;
-  set_style();
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-  glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow*) { g_window_damaged = true; });
+  int exit_code = 0;
   {
-    // The whole GL lifetime (renderer, targets) sits in this scope, before ImGui and the window
-    // are torn down in reverse order of their making.
-    render::Renderer renderer(gl);
-    GlfwInput input(window.handle());
-    QualityView quality;
-    PanelView panel;
-    std::vector<FrameRecord> frames;
-    std::vector<InputEvent> deferred;
-    render::Image last_view;
-    // What the window shows: the fingerprints of its view and panel, its size, whether its view
-    // is the resting (4x) one. A frame that would draw the same draws nothing.
-    std::optional<std::uint64_t> shown_view, shown_panel;
-    bool shown_resting = false;
-    int shown_width = -1, shown_height = -1;
-    int settle = kSettleFrames;
-    auto previous = std::chrono::steady_clock::now();
-    int exit_code = 0;
-    // A screenshot asked for during the session (S, the View button, an event's command): a
-    // failure shows in the panel and makes the exit status 1; the session goes on.
-    const auto session_screenshot = [&](const std::string& path, const render::Image& image) {
-      const std::string failure = write_screenshot(path, image);
-      if (failure.empty()) return;
-      explorer.report_output_failure(failure);
-      exit_code = 1;
-    };
-    using Clock = std::chrono::steady_clock;
-    const auto ms = [](Clock::time_point a, Clock::time_point b) {
-      return std::chrono::duration<double, std::milli>(b - a).count();
-    };
-
-    for (int frame = 0;; ++frame) {
-      // Idle (nothing changed for a few frames, no replayed events to come, not driven frame by
-      // frame with --frames): sleep until input arrives.
-      const bool replay_pending = replay.last_frame() >= frame || !deferred.empty();
-      if (!options.frames && !replay_pending && settle == 0 && !explorer.busy()) glfwWaitEventsTimeout(kIdleWaitSeconds);
-      // The last frame of a --frames run shows the outcome of work still running (a refit).
-      if (options.frames && frame + 1 >= *options.frames && explorer.busy()) explorer.finish_work();
-      const auto start = Clock::now();
-      const double start_cpu = process_cpu_ms();
-      std::vector<InputEvent> events = std::move(deferred);
-      deferred.clear();
-      for (InputEvent& e : input.poll(frame)) events.push_back(std::move(e));
-      for (InputEvent& e : replay.take(frame)) events.push_back(std::move(e));
-      events = split_clicks(std::move(events), deferred);
-      FrameRecord record;
-      record.input = !events.empty();
-
-      const int width = window.framebuffer_width(), height = window.framebuffer_height();
-      const ViewRect view = view_rect(width, height);
-      const double dt = std::chrono::duration<double>(start - previous).count();
-      previous = start;
-      render::imgui_gl = &gl;
-      ImGui_ImplOpenGL3_NewFrame();  // makes the font texture on the first frame
-      platform.new_frame(width, height, frame == 0 ? 1.0 / 60.0 : dt, events);
-      ImGui::NewFrame();
-      explorer.frame(events, view);
-      ImGui::Render();
-
-      const OutputRequests requests = explorer.take_output_requests();
-      const bool last = options.frames && frame + 1 >= *options.frames;
-      quality.fit(gl, view.width, view.height);
-      if (!requests.view_screenshots.empty() || (last && options.screenshot)) {
-        // The scene without the handles' rings: what `riemlab figures` draws.
-        const render::Scene plain = explorer.scene_to_draw(view.viewport(), false);
-        quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
-        last_view = quality.target->read_rgba();
-        for (const std::string& path : requests.view_screenshots)
-          session_screenshot(path, last_view);
-      }
-      const render::Scene scene = explorer.scene_to_draw(view.viewport(), true);
-      const std::uint64_t view_print = scene_fingerprint(scene);
-      const std::uint64_t panel_print = draw_data_fingerprint(*ImGui::GetDrawData());
-      // At rest the view is the 4x multisampled one; while dragging, single-sample, drawn
-      // straight into the window.
-      const bool resting = !explorer.interacting();
-      const bool wants_window_shot = !requests.window_screenshots.empty() || (last && options.window_shot);
-      const bool changed = g_window_damaged.exchange(false) || width != shown_width ||
-                           height != shown_height || view_print != shown_view ||
-                           resting != shown_resting || panel_print != shown_panel;
-      const auto ui_done = Clock::now();
-      const double ui_cpu = process_cpu_ms();
-      record.ui_ms = ms(start, ui_done);
-
-      if (changed || wants_window_shot) {
-        record.drawn = true;
-        settle = kSettleFrames;
-        // The view, in the window's left part: its rows and the view's coincide, so the
-        // renderer's viewport (0, 0, w, h) is the view. The renderer clears the whole window;
-        // ImGui then draws the panel over its part.
-        if (resting) {
-          quality.draw(renderer, scene, view_print, view.viewport());
-          quality.target->blit_to(0, view.x, height - view.y - view.height);
-        } else {
-          gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-          renderer.draw(scene, scene.camera, view.viewport());
-        }
-        if (options.report_frame_times) gl.Finish();  // to tell the view's share from the rest
-        const auto view_done = Clock::now();
-        const double view_cpu = process_cpu_ms();
-        ImDrawData& draw_data = *ImGui::GetDrawData();
-        if (inside_panel(draw_data, static_cast<float>(view.width))) {
-          panel.draw_and_copy(gl, draw_data, panel_print, view.width, width - view.width, height);
-        } else {
-          gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-          gl.Viewport(0, 0, width, height);
-          render::imgui_gl = &gl;
-          ImGui_ImplOpenGL3_RenderDrawData(&draw_data);
-        }
-        if (options.report_frame_times) gl.Finish();
-        const auto panel_done = Clock::now();
-        const double panel_cpu = process_cpu_ms();
-        record.view_cpu_ms = view_cpu - ui_cpu;
-        record.panel_cpu_ms = panel_cpu - view_cpu;
-        for (const std::string& path : requests.window_screenshots)
-          session_screenshot(path, read_window(gl, width, height));
-        if (last && options.window_shot &&
-            !write_screenshot(*options.window_shot, read_window(gl, width, height)).empty())
-          exit_code = 1;
-        window.swap_buffers();
-        shown_view = view_print;
-        shown_panel = panel_print;
-        shown_resting = resting;
-        shown_width = width;
-        shown_height = height;
-        record.view_ms = ms(ui_done, view_done);
-        record.panel_ms = ms(view_done, panel_done);
-        record.swap_ms = ms(panel_done, Clock::now());
-      } else if (settle > 0) {
-        --settle;
-      }
-      record.total_ms = ms(start, Clock::now());
-      record.cpu_ms = process_cpu_ms() - start_cpu;
-      frames.push_back(record);
-
-      if (last || window.should_close() || explorer.quit_requested()) {
-        if (options.screenshot) {
-          if (last_view.rgba.empty()) {  // the window was closed before the last frame
-            const render::Scene plain = explorer.scene_to_draw(view.viewport(), false);
-            quality.draw(renderer, plain, scene_fingerprint(plain), view.viewport());
-            last_view = quality.target->read_rgba();
-          }
-          if (!write_screenshot(*options.screenshot, last_view).empty()) exit_code = 1;
-        }
-        if (!write_exit_files(options, explorer, input)) exit_code = 1;
-        if (!explorer.error().empty()) std::printf("riemlab gui: last message: %s\n", explorer.error().c_str());
-        break;
-      }
-    }
-    if (options.report_frame_times) {
-      int drawn = 0;
-      for (const FrameRecord& f : frames) drawn += f.drawn;
-      std::printf("riemlab gui: %zu frames, %d drawn (first %d left out below; window %dx%d, view %dx%d)\n",
-                  frames.size(), drawn, kWarmUpFrames, window.framebuffer_width(),
-                  window.framebuffer_height(), quality.target ? quality.target->width() : 0,
-                  quality.target ? quality.target->height() : 0);
-      for (const std::string& line : frame_report(frames, kWarmUpFrames)) {
-        std::printf("riemlab gui: %s\n", line.c_str());
-      }
-    }
+    set_style();
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    glfwSetWindowRefreshCallback(window.handle(), [](GLFWwindow*) { g_window_damaged = true; });
+    Session session(options, explorer, window, replay);
+    exit_code = session.run();
     ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext(imgui);
-    return exit_code;
   }
+  ImGui::DestroyContext(imgui);
+  return exit_code;
 }
 
 }  // namespace riemlab::gui
