@@ -39,3 +39,5 @@ riemlab_add_test(render_field_grid_test test_field_grid.cpp LIBS riemlab_scenes 
 riemlab_add_test(render_png_test test_png_encoder.cpp LIBS riemlab_render LABELS render)
 riemlab_add_test(render_ticks_test test_ticks.cpp LIBS riemlab_render LABELS render)
 riemlab_add_test(render_scene_limits_test SANITIZE test_scene_limits.cpp LIBS riemlab_scenes LABELS render)
+# The scene's field list (render/scene_fields.hpp) against the structs themselves.
+riemlab_add_test(render_scene_fields_test test_scene_fields.cpp LIBS riemlab_render LABELS render)
