@@ -233,6 +233,18 @@ void check_figures_arguments(Args args) {
   if (!o.help) (void)select(o);
 }
 
+namespace {
+
+// --list: every figure, the paper's first, then those beyond it.
+int print_list() {
+  for (const figures::FigureEntry& f : figures::registry())
+    std::printf("%-11.*s %.*s\n", static_cast<int>(f.name.size()), f.name.data(),
+                static_cast<int>(f.caption.size()), f.caption.data());
+  return 0;
+}
+
+}  // namespace
+
 int run_figures(Args args) {
   const Options o = parse(args);
   if (o.help) {
@@ -240,12 +252,7 @@ int run_figures(Args args) {
     return 0;
   }
   const std::vector<const figures::FigureEntry*> chosen = select(o);
-  if (o.list) {
-    for (const figures::FigureEntry& f : figures::registry())
-      std::printf("%-6.*s %.*s\n", static_cast<int>(f.name.size()), f.name.data(),
-                  static_cast<int>(f.caption.size()), f.caption.data());
-    return 0;
-  }
+  if (o.list) return print_list();
 
   const auto start = std::chrono::steady_clock::now();
   const fs::path scenes = o.scenes ? *o.scenes : figures::default_figure_dir();

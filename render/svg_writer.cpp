@@ -102,112 +102,138 @@ void SvgWriter::raster(const Image& image, int x, int y) {
            base64(std::string(reinterpret_cast<const char*>(png.data()), png.size())) + "\"/>\n";
 }
 
-void SvgWriter::geometry(const Scene& scene, const Camera& camera, const Viewport& viewport, int x_offset) {
-  // Every primitive as SVG text with its depth; painted back to front (stable for equal depths,
-  // planes before lines before frames before markers, as the renderer draws them).
-  struct Item {
-    double depth;
-    int order;
-    std::string svg;
-  };
-  std::vector<Item> items;
-  const Eigen::Vector3d eye = camera.eye(), forward = camera.forward();
-  const auto depth_of = [&](const Eigen::Vector3d& p) {
+namespace {
+
+// A primitive as SVG text with its depth along the view (painted back to front).
+struct Item {
+  double depth;
+  int order;
+  std::string svg;
+};
+
+// Where the camera puts a world point: its pixel (shifted by the panel's offset) and its depth.
+struct Projection {
+  const Camera& camera;
+  const Viewport& viewport;
+  int x_offset;
+  Eigen::Vector3d eye = camera.eye(), forward = camera.forward();
+
+  double depth_of(const Eigen::Vector3d& p) const {
     return camera.orthographic ? (p - camera.target).dot(forward) : (p - eye).dot(forward);
-  };
-  const auto pixel = [&](const Eigen::Vector3d& p) -> std::optional<Eigen::Vector2d> {
+  }
+  std::optional<Eigen::Vector2d> pixel(const Eigen::Vector3d& p) const {
     auto q = camera.project(p, viewport);
     if (q) q->x() += x_offset;
     return q;
+  }
+};
+
+std::optional<Item> plane_svg(const TangentPlane& plane, const Projection& at) {
+  const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size, v = plane.basis.col(1) * plane.half_size;
+  std::string points;
+  double depth = 0.0;
+  const Eigen::Vector3f corners[4] = {plane.center - u - v, plane.center + u - v, plane.center + u + v,
+                                      plane.center - u + v};
+  for (const Eigen::Vector3f& c : corners) {
+    const auto q = at.pixel(c.cast<double>());
+    if (!q) return std::nullopt;
+    points += number(q->x()) + "," + number(q->y()) + " ";
+    depth += 0.25 * at.depth_of(c.cast<double>());
+  }
+  std::string s = "<polygon points=\"" + points + "\" fill=\"" + colour(plane.fill) + "\"" + opacity("fill-opacity", plane.fill);
+  if (plane.border.w() > 0.0f)
+    s += " stroke=\"" + colour(plane.border) + "\"" + opacity("stroke-opacity", plane.border) + " stroke-width=\"" +
+         number(plane.border_width) + "\"";
+  return Item{depth, 0, s + "/>\n"};
+}
+
+Item polyline_svg(const Polyline& line, const Projection& at) {
+  std::string points;
+  double depth = 0.0;
+  for (const Eigen::Vector3f& p : line.points) {
+    const auto q = at.pixel(p.cast<double>());
+    if (!q) continue;
+    points += number(q->x()) + "," + number(q->y()) + " ";
+    depth += at.depth_of(p.cast<double>()) / static_cast<double>(line.points.size());
+  }
+  const double scale = pixels_per_unit(at.camera, at.viewport, line.points.front().cast<double>());
+  const double width = line.width_unit == WidthUnit::world ? line.width * scale : line.width;
+  std::string s = std::string(line.closed ? "<polygon" : "<polyline") + " points=\"" + points +
+                  "\" fill=\"none\" stroke=\"" + colour(line.color) + "\"" + opacity("stroke-opacity", line.color) +
+                  " stroke-width=\"" + number(width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
+  if (line.dashed)
+    s += " stroke-dasharray=\"" + number(line.dash_length * scale) + " " + number(line.gap_length * scale) + "\"";
+  return Item{depth, 0, s + "/>\n"};
+}
+
+std::string marker_svg(const Marker& m, const Eigen::Vector2d& q) {
+  const double r = 0.5 * m.size, border = std::max(1.0, 0.15 * r);
+  const std::string x = number(q.x()), y = number(q.y());
+  const bool outlined = m.outline.w() > 0.0f;
+  const std::string stroke = outlined ? " stroke=\"" + colour(m.outline) + "\" stroke-width=\"" + number(border) + "\"" : "";
+  const auto polygon = [&](double radius, int sides, double phase) {
+    std::string p = "<polygon points=\"";
+    for (int k = 0; k < sides; ++k) {
+      const double a = phase + 2.0 * std::numbers::pi * k / sides;
+      p += number(q.x() + radius * std::cos(a)) + "," + number(q.y() + radius * std::sin(a)) + " ";
+    }
+    return p + "\" fill=\"" + colour(m.color) + "\"" + opacity("fill-opacity", m.color) + stroke + "/>\n";
   };
+  std::string s;
+  switch (m.shape) {
+    case MarkerShape::disc:
+      s = "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + number(r + (outlined ? 0.5 * border : 0.0)) +
+          "\" fill=\"" + colour(m.color) + "\"" + opacity("fill-opacity", m.color) + stroke + "/>\n";
+      break;
+    case MarkerShape::square: s = polygon(r * std::numbers::sqrt2, 4, std::numbers::pi / 4); break;
+    case MarkerShape::diamond: s = polygon(r, 4, 0.0); break;
+    case MarkerShape::cross: {
+      const double w = 2.0 * std::max(1.0, 0.18 * r), d = r / std::numbers::sqrt2;
+      for (double sign : {1.0, -1.0})
+        s += "<line x1=\"" + number(q.x() - d) + "\" y1=\"" + number(q.y() - sign * d) + "\" x2=\"" +
+             number(q.x() + d) + "\" y2=\"" + number(q.y() + sign * d) + "\" stroke=\"" + colour(m.color) +
+             "\" stroke-width=\"" + number(w) + "\"/>\n";
+      break;
+    }
+    case MarkerShape::ring:
+      s = "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + number(0.775 * r) + "\" fill=\"none\" stroke=\"" +
+          colour(m.color) + "\" stroke-width=\"" + number(0.45 * r) + "\"/>\n";
+      break;
+  }
+  return s;
+}
+
+}  // namespace
+
+void SvgWriter::geometry(const Scene& scene, const Camera& camera, const Viewport& viewport, int x_offset) {
+  // Every primitive as SVG text with its depth; painted back to front (stable for equal depths,
+  // planes before lines before frames before markers, as the renderer draws them).
+  std::vector<Item> items;
+  const Projection at{camera, viewport, x_offset};
   int order = 0;
-  for (const TangentPlane& plane : scene.tangent_planes) {
-    const Eigen::Vector3f u = plane.basis.col(0) * plane.half_size, v = plane.basis.col(1) * plane.half_size;
-    std::string points;
-    double depth = 0.0;
-    bool ok = true;
-    const Eigen::Vector3f corners[4] = {plane.center - u - v, plane.center + u - v, plane.center + u + v,
-                                        plane.center - u + v};
-    for (const Eigen::Vector3f& c : corners) {
-      const auto q = pixel(c.cast<double>());
-      ok = ok && q.has_value();
-      if (q) points += number(q->x()) + "," + number(q->y()) + " ";
-      depth += 0.25 * depth_of(c.cast<double>());
-    }
-    if (!ok) continue;
-    std::string s = "<polygon points=\"" + points + "\" fill=\"" + colour(plane.fill) + "\"" + opacity("fill-opacity", plane.fill);
-    if (plane.border.w() > 0.0f)
-      s += " stroke=\"" + colour(plane.border) + "\"" + opacity("stroke-opacity", plane.border) + " stroke-width=\"" +
-           number(plane.border_width) + "\"";
-    items.push_back({depth, order++, s + "/>\n"});
-  }
-  for (const Polyline& line : scene.polylines) {
-    if (line.points.size() < 2) continue;
-    std::string points;
-    double depth = 0.0;
-    for (const Eigen::Vector3f& p : line.points) {
-      const auto q = pixel(p.cast<double>());
-      if (!q) continue;
-      points += number(q->x()) + "," + number(q->y()) + " ";
-      depth += depth_of(p.cast<double>()) / static_cast<double>(line.points.size());
-    }
-    const double scale = pixels_per_unit(camera, viewport, line.points.front().cast<double>());
-    const double width = line.width_unit == WidthUnit::world ? line.width * scale : line.width;
-    std::string s = std::string(line.closed ? "<polygon" : "<polyline") + " points=\"" + points +
-                    "\" fill=\"none\" stroke=\"" + colour(line.color) + "\"" + opacity("stroke-opacity", line.color) +
-                    " stroke-width=\"" + number(width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"butt\"";
-    if (line.dashed)
-      s += " stroke-dasharray=\"" + number(line.dash_length * scale) + " " + number(line.gap_length * scale) + "\"";
-    items.push_back({depth, order++, s + "/>\n"});
-  }
+  const auto add = [&](Item item) {
+    item.order = order++;
+    items.push_back(std::move(item));
+  };
+  for (const TangentPlane& plane : scene.tangent_planes)
+    if (std::optional<Item> item = plane_svg(plane, at)) add(std::move(*item));
+  for (const Polyline& line : scene.polylines)
+    if (line.points.size() >= 2) add(polyline_svg(line, at));
   for (const Frame& f : scene.frames) {
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d a = f.origin.cast<double>(), b = (f.origin + f.axes.col(k)).cast<double>();
-      const auto pa = pixel(a), pb = pixel(b);
+      const auto pa = at.pixel(a), pb = at.pixel(b);
       if (!pa || !pb) continue;
-      items.push_back({0.5 * (depth_of(a) + depth_of(b)), order++,
-                       "<line x1=\"" + number(pa->x()) + "\" y1=\"" + number(pa->y()) + "\" x2=\"" + number(pb->x()) +
-                           "\" y2=\"" + number(pb->y()) + "\" stroke=\"" + colour(f.colors[static_cast<std::size_t>(k)]) +
-                           "\" stroke-width=\"" + number(f.width) + "\"/>\n"});
+      add({0.5 * (at.depth_of(a) + at.depth_of(b)), 0,
+           "<line x1=\"" + number(pa->x()) + "\" y1=\"" + number(pa->y()) + "\" x2=\"" + number(pb->x()) +
+               "\" y2=\"" + number(pb->y()) + "\" stroke=\"" + colour(f.colors[static_cast<std::size_t>(k)]) +
+               "\" stroke-width=\"" + number(f.width) + "\"/>\n"});
     }
   }
   for (const Marker& m : scene.markers) {
-    const auto q = pixel(m.position.cast<double>());
+    const auto q = at.pixel(m.position.cast<double>());
     if (!q || m.size <= 0.0f) continue;
-    const double r = 0.5 * m.size, border = std::max(1.0, 0.15 * r);
-    const std::string x = number(q->x()), y = number(q->y());
-    const bool outlined = m.outline.w() > 0.0f;
-    const std::string stroke = outlined ? " stroke=\"" + colour(m.outline) + "\" stroke-width=\"" + number(border) + "\"" : "";
-    std::string s;
-    const auto polygon = [&](double radius, int sides, double phase) {
-      std::string p = "<polygon points=\"";
-      for (int k = 0; k < sides; ++k) {
-        const double a = phase + 2.0 * std::numbers::pi * k / sides;
-        p += number(q->x() + radius * std::cos(a)) + "," + number(q->y() + radius * std::sin(a)) + " ";
-      }
-      return p + "\" fill=\"" + colour(m.color) + "\"" + opacity("fill-opacity", m.color) + stroke + "/>\n";
-    };
-    switch (m.shape) {
-      case MarkerShape::disc:
-        s = "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + number(r + (outlined ? 0.5 * border : 0.0)) +
-            "\" fill=\"" + colour(m.color) + "\"" + opacity("fill-opacity", m.color) + stroke + "/>\n";
-        break;
-      case MarkerShape::square: s = polygon(r * std::numbers::sqrt2, 4, std::numbers::pi / 4); break;
-      case MarkerShape::diamond: s = polygon(r, 4, 0.0); break;
-      case MarkerShape::cross: {
-        const double w = 2.0 * std::max(1.0, 0.18 * r), d = r / std::numbers::sqrt2;
-        for (double sign : {1.0, -1.0})
-          s += "<line x1=\"" + number(q->x() - d) + "\" y1=\"" + number(q->y() - sign * d) + "\" x2=\"" +
-               number(q->x() + d) + "\" y2=\"" + number(q->y() + sign * d) + "\" stroke=\"" + colour(m.color) +
-               "\" stroke-width=\"" + number(w) + "\"/>\n";
-        break;
-      }
-      case MarkerShape::ring:
-        s = "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"" + number(0.775 * r) + "\" fill=\"none\" stroke=\"" +
-            colour(m.color) + "\" stroke-width=\"" + number(0.45 * r) + "\"/>\n";
-        break;
-    }
-    items.push_back({depth_of(m.position.cast<double>()), order++, s});
+    add({at.depth_of(m.position.cast<double>()), 0, marker_svg(m, *q)});
   }
   // Far first: the largest depth along the view direction.
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth + 1e-9; });
