@@ -5,6 +5,7 @@
 // time-based initialisation, Sec. III-C); GMR (eqs. 19-25) gives N(S | t), whose mean is drawn as
 // ellipses along time over the demonstrations' ellipses, with the profile the data were drawn
 // from for reference.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -17,6 +18,8 @@
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
+#include "engine/linalg/symmetric_eigen.hpp"
+#include "engine/linalg/symmetric_function.hpp"
 #include "engine/mixture/em.hpp"
 #include "engine/mixture/gmr.hpp"
 #include "engine/mixture/time_based_init.hpp"
@@ -90,9 +93,8 @@ Mat2 matrix_of(const Eigen::VectorXd& ambient) {
 
 // The ellipse {c + scale S^1/2 u : |u| = 1}, in design pixels (y down).
 std::vector<Eigen::Vector2d> ellipse(const Mat2& s, const Eigen::Vector2d& c, double scale) {
-  const Eigen::SelfAdjointEigenSolver<Mat2> eig(s);
-  const Mat2 root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
-                    eig.eigenvectors().transpose();
+  const Mat2 root =
+      spectral_function(symmetric_eigen(Mat2(s)), [](double l) { return std::sqrt(std::max(l, 0.0)); });
   std::vector<Eigen::Vector2d> out;
   for (int i = 0; i < 64; ++i) {
     const double a = 2.0 * M_PI * i / 64;
@@ -106,7 +108,7 @@ std::vector<Eigen::Vector2d> ellipse(const Mat2& s, const Eigen::Vector2d& c, do
 double largest_axis(const Data& d) {
   double most = 0.0;
   for (const auto& demo : d.demos)
-    for (const Mat2& s : demo) most = std::max(most, Eigen::SelfAdjointEigenSolver<Mat2>(s).eigenvalues()[1]);
+    for (const Mat2& s : demo) most = std::max(most, symmetric_eigen(Mat2(s)).values.maxCoeff());
   return std::sqrt(most);
 }
 
