@@ -115,7 +115,8 @@ int run_render(Args args) {
   const std::optional<Options> options = parse(args);
   if (!options) {
     std::fputs(kUsage, stdout);
-    std::fputs(("\n" + render::describe_headless_choice()).c_str(), stdout);
+    std::fputc('\n', stdout);
+    std::fputs(render::describe_headless_choice().c_str(), stdout);
     return 0;
   }
   io::check_outputs({{options->output, "-o"}}, {{options->scene, "the scene file"}});
