@@ -60,7 +60,7 @@ sanitize-ci: deps
 	cmake -S . -B $(SANITIZE_CI_BUILD) -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
 	  -DRIEMLAB_SANITIZE=ON -DRIEMLAB_BUILD_BENCH=OFF -DRIEMLAB_BUILD_PYTHON=OFF
 	cmake --build $(SANITIZE_CI_BUILD) -j $(JOBS) --target riemlab_sanitize_ci
-	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -L '^sanitize$$'
+	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) -L '(^|,)sanitize(,|$$)'
 	cd $(SANITIZE_CI_BUILD) && $(SANITIZE_ENV) ./tests/bimanual/test_bimanual '[csv]' && \
 	  $(SANITIZE_ENV) ./tests/gui/test_gui_parts '[events]'
 

@@ -38,7 +38,7 @@ target_compile_options(riemlab_test_support PRIVATE ${riemlab_test_optimization}
 riemlab_use_pch(riemlab_test_support tests)
 
 # What `make sanitize-ci` (CI's sanitizer stage) builds and runs: every test added with SANITIZE
-# (built by this one target, so that its binaries compile in parallel; run by `ctest -L sanitize`).
+# (built by this one target, so that its binaries compile in parallel; run by `ctest -L '(^|,)sanitize(,|$)'`).
 add_custom_target(riemlab_sanitize_ci)
 
 # riemlab_add_test(NAME SOURCES... [SANITIZE] [LIBS libs...] [LABELS labels...]
@@ -63,7 +63,11 @@ function(riemlab_add_test name)
     add_dependencies(riemlab_sanitize_ci ${name})
   endif()
   if(ARG_LABELS)
-    list(APPEND properties LABELS "${ARG_LABELS}")
+    # One label naming them all, "learn,sanitize": catch_discover_tests hands its properties on
+    # through a command line that drops a list's separators, so a second label would be lost.
+    # `ctest -L` matches a regular expression anywhere in it (-L learn, -L '(^|,)sanitize(,|$)').
+    list(JOIN ARG_LABELS "," labels)
+    list(APPEND properties LABELS "${labels}")
   endif()
   if(ARG_ENVIRONMENT)
     list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")

@@ -125,18 +125,24 @@ Figure build_spd_gmr(const json::Value& config) {
   const int input[] = {0};
   const Gmr<Manifold> gmr(fit.gmm, input);
 
-  constexpr double kWidth = 2048.0, left = 120.0, right = kWidth - 80.0, row = 520.0;
+  // Two rows of ellipses at the `steps` times: the demonstrations (each at its sample nearest the
+  // time) over GMR's mean, each row with the profile dashed; a time axis under them.
+  constexpr double kWidth = 2048.0, kMaxRadius = 170.0;  // the rows fill the height at 5 steps
+  const double reach = (kWidth - 120.0 - 2.0 * kMaxRadius) / std::max(steps - 1, 1);
+  const double radius = std::min(0.47 * reach, kMaxRadius);
+  const double left = 60.0 + radius, right = kWidth - 60.0 - radius;
+  const double spacing = (right - left) / std::max(steps - 1, 1);
+  const double scale = radius / largest_axis(data);
+  const double data_row = style::kTitleBottom + style::kHeadingPitch + 58.0 + radius;
+  const double gmr_row = data_row + 2.0 * radius + 58.0;
+  const double axis_y = gmr_row + radius + 26.0;
   Canvas canvas(kWidth, Canvas::kSize);
   render::Scene& scene = canvas.scene();
   style::add_title(scene, figure_title(config, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
   style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
-  const double spacing = (right - left) / std::max(steps - 1, 1);
-  const double scale = 0.45 * spacing / largest_axis(data);
   const auto x_of = [&](double t) { return left + t * (right - left); };
-
-  for (const auto& demo : data.demos)
-    for (std::size_t i = 0; i < demo.size(); i += std::max<std::size_t>(1, demo.size() / steps))
-      canvas.line(ellipse(demo[i], {x_of(data.times[i]), row}, scale), palette::light_gray, 1.5f, 1, false, true);
+  canvas.text("the demonstrations", left - radius, data_row - radius - 14, style::kLabelSize, style::kSecondaryInk, 0.0, 1.0);
+  canvas.text("GMR's mean E[S | t]", left - radius, gmr_row - radius - 14, style::kLabelSize, style::kSecondaryInk, 0.0, 1.0);
 
   std::vector<ConvergenceReport> reports;
   json::Value predictions;
@@ -149,8 +155,12 @@ Figure build_spd_gmr(const json::Value& config) {
     const Mat2 truth = profile_at(profile, t, 1.0, 1.0, 0.0);
     const double off = spd.log(g.gaussian.mean(), Eigen::Map<const Eigen::Vector4d>(truth.data())).norm();
     most_off_profile = std::max(most_off_profile, off);
-    canvas.line(ellipse(truth, {x_of(t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
-    canvas.line(ellipse(mean, {x_of(t), row}, scale), palette::red, 4.0f, 3, false, true);
+    const std::size_t sample = static_cast<std::size_t>(std::lround(t * static_cast<double>(data.times.size() - 1)));
+    for (const auto& demo : data.demos)
+      canvas.line(ellipse(demo[sample], {x_of(t), data_row}, scale), palette::gray, 1.5f, 1, false, true);
+    for (double row : {data_row, gmr_row})
+      canvas.line(ellipse(truth, {x_of(t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
+    canvas.line(ellipse(mean, {x_of(t), gmr_row}, scale), palette::red, 4.0f, 3, false, true);
     reports.push_back(g.mean_report);
     json::Value e;
     e.set("t", t);
@@ -160,17 +170,15 @@ Figure build_spd_gmr(const json::Value& config) {
     e.set("report", to_json(g.mean_report));
     predictions.push_back(std::move(e));
   }
-  // The time axis.
-  const double axis_y = row + 0.5 * spacing + 60;
   canvas.line({{left, axis_y}, {right, axis_y}}, palette::black, 2.0f, 2);
   for (int i = 0; i <= 4; ++i) {
     const double t = 0.25 * i;
     canvas.line({{x_of(t), axis_y}, {x_of(t), axis_y + 10}}, palette::black, 2.0f, 2);
     canvas.text(style::number(t, 2), x_of(t), axis_y + 16, style::kLabelSize, palette::black, 0.5, 0.0);
   }
-  canvas.text("t", right, axis_y - 10, style::kLabelSize, palette::black, 1.0, 1.0);
-  style::add_notes(scene, {"light gray: the " + std::to_string(data.demos.size()) +
-                           " demonstrations; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
+  canvas.text("t", right + 24, axis_y, style::kLabelSize, palette::black, 0.0, 0.5);
+  style::add_notes(scene, {"gray: the " + std::to_string(data.demos.size()) +
+                           " demonstrations at each time; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
                            ") of a GMM with K = " + std::to_string(k) +
                            " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about"},
                    kWidth);
@@ -187,6 +195,7 @@ Figure build_spd_gmr(const json::Value& config) {
   fig.numbers.set("gmr", std::move(predictions));
   fig.numbers.set("max_distance_gmr_mean_to_profile", most_off_profile);
   fig.numbers.set("ellipse_scale_design_pixels", scale);
+  fig.numbers.set("ellipse_spacing_design_pixels", spacing);
   ConvergenceRecord em_record{"EM", "EM of the GMM on R x SPD(2) (M steps)", {fit.report.steps}, {},
                               fit.report.converged() ? 1 : 0, "EM steps are not Gauss-Newton iterations"};
   fig.convergence.push_back(std::move(em_record));

@@ -199,7 +199,9 @@ Figure build_s2_tracking(const json::Value& config) {
   style::add_notes(scene, {"light gray: the demonstrations; gray: GMR N(x | t) (" + style::eqs(19, 25) +
                            ") of a GMM fitted to them, its mean dashed and 1 σ along it; yellow: the "
                            "LQR trajectory from x₀ at rest with each precision transported from its "
-                           "mean to the state; blue: the same without transport (docs/control.md)"});
+                           "mean to the state; blue: the same without transport (docs/control.md)",
+                           "near the south pole the tangent bases turn quickly from point to point: "
+                           "a precision used where it was not computed pulls the wrong way"});
 
   Figure fig = make_figure(config, std::move(scene),
                            "Beyond the paper: a batch LQR on S^2 tracking GMR's N(x | t), with "
