@@ -300,11 +300,10 @@ int run_figures(Args args) {
     std::vector<figures::Figure> all;
     while (const figures::Figure* fig = builder.next()) {
       draw(*fig);
-      const figures::FigureEntry* entry = figures::find_figure(fig->name);
-      if (entry && !entry->beyond_paper) all.push_back(*fig);  // the table is the paper's claim
+      all.push_back(*fig);
       ++count;
     }
-    // The convergence table of every paper figure drawn, drawn as one more figure (Sec. II-B).
+    // The convergence table of the paper's figures drawn, as one more figure (Sec. II-B).
     convergence.push_back(figures::convergence_figure(all));
     draw(convergence.front());
     // 3. Every figure is built and drawn: files may be written.

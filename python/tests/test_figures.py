@@ -13,7 +13,8 @@ from conftest import SOURCE, assert_identical, read_png
 
 def test_the_figure_list():
     names = [name for name, _ in riemlab.figures()]
-    assert names[:2] == ["fig1a", "fig1b"] and "fig9" in names and len(names) == 16
+    assert names[:2] == ["fig1a", "fig1b"] and names[15] == "fig9" and len(names) == 18
+    assert names[16:] == ["s2_tracking", "spd_gmr"]  # beyond the paper, after its figures
     assert all(caption for _, caption in riemlab.figures())
 
 

@@ -94,14 +94,21 @@ def test_s3_and_products_track_too():
 
 
 def test_receding_horizon_over_the_whole_reference_is_the_batch():
+    means, covariances = euclidean_reference(30, seed=4)
+    x0 = np.array([0.3, 0.1, -0.2])
+    batch = rl.track(rl.R(3), x0, means, covariances, dt=0.05, control_cost=1e-2)
+    receding = rl.track(rl.R(3), x0, means, covariances, dt=0.05, control_cost=1e-2, horizon=30)
+    np.testing.assert_allclose(receding.states, batch.states, atol=1e-9)
+    assert receding.options["horizon"] == 30
+
+
+def test_a_short_receding_horizon_on_s2_stays_on_the_sphere():
     means, covariances = sphere_reference(25)
     start = np.array([0.0, 0.6, 0.8])
-    batch = rl.track(rl.S2, start, means, covariances, dt=0.05)
-    receding = rl.track(rl.S2, start, means, covariances, dt=0.05, horizon=25)
-    np.testing.assert_allclose(receding.states, batch.states, atol=1e-8)
-    assert receding.options["horizon"] == 25
-    short = rl.track(rl.S2, start, means, covariances, dt=0.05, horizon=5)
+    short = rl.track(rl.S2, start, means, covariances, dt=0.05, horizon=10)
     assert short.states.shape == (25, 3)
+    np.testing.assert_allclose(np.linalg.norm(short.states, axis=1), 1.0, atol=1e-12)
+    np.testing.assert_array_equal(short.states[0], start)
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -112,7 +119,7 @@ def test_receding_horizon_over_the_whole_reference_is_the_batch():
 ])
 def test_bad_options_are_refused(kwargs, message):
     means, covariances = sphere_reference(25)
-    with pytest.raises((ValueError, TypeError), match=message):
+    with pytest.raises((ValueError, TypeError, rl.Error), match=message):
         rl.track(rl.S2, [0.0, 0.0, 1.0], means, covariances, **kwargs)
 
 

@@ -4,16 +4,27 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "scenes/figures/canvas.hpp"
 #include "scenes/figures/figure_style.hpp"
+#include "scenes/figures/figures.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
 
 namespace riemlab::figures {
 namespace {
+
+// The table is about the paper's claim: a figure beyond the paper (FigureEntry::beyond_paper)
+// contributes no rows; its iterations are in its own numbers.
+std::span<const ConvergenceRecord> of_the_paper(const Figure& f) {
+  const FigureEntry* entry = find_figure(f.name);
+  if (entry && entry->beyond_paper) return {};
+  return f.convergence;
+}
+
 struct Counts {
   int least = 0, most = 0, within = 0;
   double median = 0.0;
@@ -58,7 +69,7 @@ json::Value convergence_json(std::span<const Figure> figures) {
                       "than 1e-5 (engine/mixture/em.hpp)");
   json::Value rows;
   for (const Figure& f : figures)
-    for (const ConvergenceRecord& r : f.convergence) {
+    for (const ConvergenceRecord& r : of_the_paper(f)) {
       const IterationSummary s = summarize(r);
       json::Value row;
       row.set("figure", f.name);
@@ -132,7 +143,7 @@ Table lay_out(std::span<const Figure> figures) {
   Table t;
   int top = 10;
   for (const Figure& f : figures)
-    for (const ConvergenceRecord& r : f.convergence) {
+    for (const ConvergenceRecord& r : of_the_paper(f)) {
       t.rows.push_back({f.name, &r, summarize(r), {}, "", 0.0, 0.0});
       top = std::max(top, t.rows.back().summary.most);
     }

@@ -23,6 +23,7 @@
 #include "engine/mixture/em.hpp"
 #include "engine/mixture/gmr.hpp"
 #include "engine/mixture/time_based_init.hpp"
+#include "render/ticks.hpp"
 
 namespace riemlab::figures {
 namespace {
@@ -125,25 +126,13 @@ Figure build_spd_gmr(const json::Value& config) {
   const int input[] = {0};
   const Gmr<Manifold> gmr(fit.gmm, input);
 
-  // Two rows of ellipses at the `steps` times: the demonstrations (each at its sample nearest the
-  // time) over GMR's mean, each row with the profile dashed; a time axis under them.
-  constexpr double kWidth = 2048.0, kMaxRadius = 170.0;  // the rows fill the height at 5 steps
-  const double reach = (kWidth - 120.0 - 2.0 * kMaxRadius) / std::max(steps - 1, 1);
-  const double radius = std::min(0.47 * reach, kMaxRadius);
-  const double left = 60.0 + radius, right = kWidth - 60.0 - radius;
-  const double spacing = (right - left) / std::max(steps - 1, 1);
-  const double scale = radius / largest_axis(data);
-  const double data_row = style::kTitleBottom + style::kHeadingPitch + 58.0 + radius;
-  const double gmr_row = data_row + 2.0 * radius + 58.0;
-  const double axis_y = gmr_row + radius + 26.0;
-  Canvas canvas(kWidth, Canvas::kSize);
-  render::Scene& scene = canvas.scene();
-  style::add_title(scene, figure_title(config, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
-  style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
-  const auto x_of = [&](double t) { return left + t * (right - left); };
-  canvas.text("the demonstrations", left - radius, data_row - radius - 14, style::kLabelSize, style::kSecondaryInk, 0.0, 1.0);
-  canvas.text("GMR's mean E[S | t]", left - radius, gmr_row - radius - 14, style::kLabelSize, style::kSecondaryInk, 0.0, 1.0);
-
+  // GMR at the `steps` times, with the profile there and the demonstrations' samples nearest.
+  struct Step {
+    double t;
+    Mat2 mean, truth;
+    std::vector<Mat2> demos;
+  };
+  std::vector<Step> at;
   std::vector<ConvergenceReport> reports;
   json::Value predictions;
   double most_off_profile = 0.0;
@@ -151,24 +140,84 @@ Figure build_spd_gmr(const json::Value& config) {
   for (int i = 0; i < steps; ++i) {
     const double t = static_cast<double>(i) / std::max(steps - 1, 1);
     const GmrResult<Manifold> g = gmr(Eigen::Matrix<double, 1, 1>(t));
-    const Mat2 mean = matrix_of(g.gaussian.mean());
-    const Mat2 truth = profile_at(profile, t, 1.0, 1.0, 0.0);
-    const double off = spd.log(g.gaussian.mean(), Eigen::Map<const Eigen::Vector4d>(truth.data())).norm();
-    most_off_profile = std::max(most_off_profile, off);
+    Step s{t, matrix_of(g.gaussian.mean()), profile_at(profile, t, 1.0, 1.0, 0.0), {}};
     const std::size_t sample = static_cast<std::size_t>(std::lround(t * static_cast<double>(data.times.size() - 1)));
-    for (const auto& demo : data.demos)
-      canvas.line(ellipse(demo[sample], {x_of(t), data_row}, scale), palette::gray, 1.5f, 1, false, true);
-    for (double row : {data_row, gmr_row})
-      canvas.line(ellipse(truth, {x_of(t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
-    canvas.line(ellipse(mean, {x_of(t), gmr_row}, scale), palette::red, 4.0f, 3, false, true);
+    for (const auto& demo : data.demos) s.demos.push_back(demo[sample]);
+    const double off = spd.log(g.gaussian.mean(), Eigen::Map<const Eigen::Vector4d>(s.truth.data())).norm();
+    most_off_profile = std::max(most_off_profile, off);
     reports.push_back(g.mean_report);
     json::Value e;
     e.set("t", t);
-    e.set("mean", to_json(Eigen::Matrix2d(mean)));
+    e.set("mean", to_json(Eigen::Matrix2d(s.mean)));
     e.set("covariance", to_json(g.gaussian.covariance()));
     e.set("distance_to_profile", off);
     e.set("report", to_json(g.mean_report));
     predictions.push_back(std::move(e));
+    at.push_back(std::move(s));
+  }
+
+  // Two rows of ellipses at those times, the demonstrations over GMR's mean, each with the
+  // profile dashed, a time axis under them; each row as tall as its ellipses reach (the
+  // vertical half-extent of {S^1/2 u} is sqrt(S_22)).
+  constexpr double kWidth = 2048.0, kMaxRadius = 186.0;  // the rows fill the height at 5 steps
+  const double reach = (kWidth - 120.0 - 2.0 * kMaxRadius) / std::max(steps - 1, 1);
+  const double radius = std::min(0.47 * reach, kMaxRadius);
+  const double left = 60.0 + radius, right = kWidth - 60.0 - radius;
+  const double spacing = (right - left) / std::max(steps - 1, 1);
+  const double scale = radius / largest_axis(data);
+  double data_extent = 0.0, gmr_extent = 0.0;
+  for (const Step& s : at) {
+    for (const Mat2& d : s.demos) data_extent = std::max(data_extent, scale * std::sqrt(d(1, 1)));
+    data_extent = std::max(data_extent, scale * std::sqrt(s.truth(1, 1)));
+    gmr_extent = std::max({gmr_extent, scale * std::sqrt(s.mean(1, 1)), scale * std::sqrt(s.truth(1, 1))});
+  }
+  const double data_row = style::kTitleBottom + style::kHeadingPitch + 58.0 + data_extent;
+  const double gmr_row = data_row + data_extent + 58.0 + gmr_extent;
+  Canvas canvas(kWidth, Canvas::kSize);
+  render::Scene& scene = canvas.scene();
+  style::add_title(scene, figure_title(config, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
+  style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
+  const auto x_of = [&](double t) { return left + t * (right - left); };
+  canvas.text("the demonstrations", left - radius, data_row - data_extent - 12, style::kLabelSize,
+              style::kSecondaryInk, 0.0, 1.0);
+  canvas.text("GMR's mean E[S | t]", left - radius, gmr_row - gmr_extent - 12, style::kLabelSize,
+              style::kSecondaryInk, 0.0, 1.0);
+  for (const Step& s : at) {
+    for (const Mat2& d : s.demos)
+      canvas.line(ellipse(d, {x_of(s.t), data_row}, scale), palette::gray, 1.5f, 1, false, true);
+    for (double row : {data_row, gmr_row})
+      canvas.line(ellipse(s.truth, {x_of(s.t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
+    canvas.line(ellipse(s.mean, {x_of(s.t), gmr_row}, scale), palette::red, 4.0f, 3, false, true);
+  }
+  // Under the rows, the affine-invariant distance from E[S | t] to the profile over t, on the
+  // time axis above the notes.
+  const double notes_top = style::add_notes(
+      scene, {"gray: the " + std::to_string(data.demos.size()) +
+              " demonstrations at each time; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
+              ") of a GMM with K = " + std::to_string(k) +
+              " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about; below: "
+              "the distance from E[S | t] to the profile, ‖Log_{E[S | t]}(S(t))‖"},
+      kWidth);
+  const double axis_y = notes_top - 72.0, chart_top = gmr_row + gmr_extent + 30.0;
+  std::vector<Eigen::Vector2d> distance;
+  double most = 1e-12;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = 0.01 * i;
+    const Eigen::VectorXd mean = gmr(Eigen::Matrix<double, 1, 1>(t)).gaussian.mean();
+    const Mat2 truth = profile_at(profile, t, 1.0, 1.0, 0.0);
+    const double d = spd.log(mean, Eigen::Map<const Eigen::Vector4d>(truth.data())).norm();
+    distance.emplace_back(t, d);
+    most = std::max(most, d);
+  }
+  const render::Ticks ticks = render::round_ticks(0.0, most, 3);
+  const double top_value = std::max(ticks.values.empty() ? most : ticks.values.back(), most);
+  const auto y_of = [&](double d) { return axis_y - 8.0 - d / top_value * (axis_y - 8.0 - chart_top); };
+  std::vector<Eigen::Vector2d> line;
+  for (const Eigen::Vector2d& p : distance) line.emplace_back(x_of(p.x()), y_of(p.y()));
+  canvas.line(line, palette::red, 3.0f, 2);
+  for (double v : ticks.values) {
+    canvas.line({{left - 12, y_of(v)}, {right, y_of(v)}}, palette::light_gray, 1.0f, 1);
+    canvas.text(style::number(v, ticks.decimals), left - 18, y_of(v), style::kSmallestText, palette::black, 1.0, 0.5);
   }
   canvas.line({{left, axis_y}, {right, axis_y}}, palette::black, 2.0f, 2);
   for (int i = 0; i <= 4; ++i) {
@@ -177,11 +226,6 @@ Figure build_spd_gmr(const json::Value& config) {
     canvas.text(style::number(t, 2), x_of(t), axis_y + 16, style::kLabelSize, palette::black, 0.5, 0.0);
   }
   canvas.text("t", right + 24, axis_y, style::kLabelSize, palette::black, 0.0, 0.5);
-  style::add_notes(scene, {"gray: the " + std::to_string(data.demos.size()) +
-                           " demonstrations at each time; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
-                           ") of a GMM with K = " + std::to_string(k) +
-                           " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about"},
-                   kWidth);
 
   Figure fig = make_figure(config, canvas.take(),
                            "Beyond the paper: GMR with an output on SPD(2) (affine-invariant "

@@ -183,7 +183,9 @@ Figure build_s2_tracking(const json::Value& config) {
   const Demonstrations demos = demonstrate(p["demonstrations"]);
   const Manifold& m = Manifold::parse("R1xS2");
   const int k = read_integer_in(p["components"], 1, 12);
-  const EmFit<Manifold> fit = fit_em(demos.points, init_time_based(m, demos.points, 0, k));
+  EmOptions em_options;
+  em_options.max_steps = 500;  // these curve-like data take over 100 steps to converge
+  const EmFit<Manifold> fit = fit_em(demos.points, init_time_based(m, demos.points, 0, k), em_options);
   const int steps = read_integer_in(p["steps"], 3, 400);
   std::vector<ConvergenceReport> gmr_reports;
   const TrackingReference r = regress(fit.gmm, steps, gmr_reports);

@@ -230,10 +230,11 @@ TEST_CASE("every figure has its own aspect, one title style, and spheres that fi
     if (f.panels.size() == 2) CHECK(f.aspect == Approx(2.0));
     CHECK(f.aspect >= 1.0);
     // The title, "Fig. 3a: ...", top left of the first panel, in one size.
-    const std::string number = std::string(entry.name).substr(3);
+    const std::string prefix =
+        entry.beyond_paper ? std::string("Beyond the paper: ") : "Fig. " + std::string(entry.name).substr(3) + ": ";
     bool titled = false;
     for (const render::Label& l : f.panels[0].labels)
-      titled = titled || (l.text.rfind("Fig. " + number + ": ", 0) == 0 && l.size == style::kTitleSize);
+      titled = titled || (l.text.rfind(prefix, 0) == 0 && l.size == style::kTitleSize);
     CHECK(titled);
     // A sphere fills most of its panel's height (it was a third before).
     const int height = 1024, width = static_cast<int>(std::lround(height * f.aspect));
@@ -289,8 +290,11 @@ TEST_CASE("the convergence table covers every iterative operation and explains w
     INFO(f.name);
     const bool iterative = f.name == "fig3a" || f.name == "fig3b" || f.name == "fig5a" || f.name == "fig5c" ||
                            f.name == "fig6" || f.name == "fig7" || f.name == "fig8a" || f.name == "fig8b" ||
-                           f.name == "fig9";
+                           f.name == "fig9" || f.name == "s2_tracking" || f.name == "spd_gmr";
     CHECK(f.convergence.empty() != iterative);
+    // Beyond the paper: recorded in the figure, left out of the table of the paper's claim.
+    if (find_figure(f.name)->beyond_paper)
+      for (const json::Value& row : table["rows"].as_array()) CHECK(row["figure"].string() != f.name);
   }
   // The table is drawn, as a chart.
   const Figure chart = convergence_figure(figures);

@@ -119,7 +119,9 @@ TEST_CASE("style: no text smaller than the style's smallest, one title, headings
         const bool gray = l.size == style::kHeadingSize && l.color == style::kSecondaryInk;
         CHECK((title || gray));
         titles += title;
-        if (title && f.name != "convergence") CHECK(l.text.rfind("Fig. " + f.name.substr(3) + ": ", 0) == 0);
+        const FigureEntry* entry = find_figure(f.name);
+        const std::string prefix = entry && entry->beyond_paper ? "Beyond the paper: " : "Fig. " + f.name.substr(3) + ": ";
+        if (title && f.name != "convergence") CHECK(l.text.rfind(prefix, 0) == 0);
       }
     CHECK(titles == 1);
   }
