@@ -19,6 +19,9 @@ add_library(riemlab_engine STATIC
   manifold/sphere2_factor.cpp
   manifold/sphere3_factor.cpp
   manifold/spd_factor.cpp
+  manifold/spd_factor_2.cpp
+  manifold/spd_factor_3.cpp
+  manifold/spd_factor_n.cpp
   manifold/batch.cpp
   gaussian/covariance_error.cpp
   gaussian/gaussian.cpp
