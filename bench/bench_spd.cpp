@@ -2,7 +2,8 @@
 // same code from the manifold's name, so that a row of SPD2 or SPD3 reads against its S2 twin.
 //   - Exp and Log of 100,000 points at one base point (batch maps, one thread);
 //   - the weighted MLE (Karcher mean, eq. 7) of 1,000 points;
-//   - GMR at 100 steps (eqs. 19-25), time -> the factor, from a 5-component model fitted by EM.
+//   - GMR at 100 steps (eqs. 19-25), time -> the factor, from a 5-component model fitted by EM;
+//   - the batch LQR of 100 steps tracking that GMR's output (docs/control.md).
 // The points are Exp_c(0.5 z) for standard normal z around a fixed c, the demonstrations a smooth
 // curve Exp_c(sin(3t) u1 + (t^2 - 0.5) u2) with noise of 0.03 per coordinate.
 //
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/control/tracking.hpp"
 #include "engine/riemlab.hpp"
 
 namespace {
@@ -115,6 +117,30 @@ void gmr_100_steps(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * t.cols());
 }
 
+// The batch LQR (engine/control/tracking.hpp, docs/control.md) of 100 steps following that GMR's
+// output from a start point off it, at rest.
+void track_100_steps(benchmark::State& state, const std::string& name) {
+  const M m = M::parse(name);
+  const Eigen::MatrixXd data = curve_demonstrations(m);
+  const Gmm<M> gmm = fit_em(data, init_time_based(M::euclidean(1) * m, data, 0, 5)).gmm;
+  const Gmr<M> gmr(gmm, std::vector<int>{0});
+  TrackingReference reference;
+  for (const auto& g : gmr.batch(Eigen::RowVectorXd::LinSpaced(100, 0.0, 1.0))) {
+    reference.means.push_back(g.gaussian.mean());
+    reference.covariances.push_back(g.gaussian.covariance());
+  }
+  const Eigen::VectorXd start = m.exp(reference.means.front(), Eigen::VectorXd::Constant(m.dim(), 0.1));
+  TrackingOptions options;
+  options.dt = 0.01;
+  int iterations = 0;
+  for (auto _ : state) {
+    const TrackingResult r = track(m, start, reference, options);
+    iterations = r.report.iterations;
+    benchmark::DoNotOptimize(r.states.data());
+  }
+  state.counters["iterations"] = iterations;
+}
+
 // "BM_Spd_<workload>/<manifold>" (appends, no literal + string temporaries: GCC 12's false
 // -Wstringop-overflow in PCH translation units).
 std::string benchmark_name(const char* workload, const std::string& manifold) {
@@ -136,6 +162,9 @@ void register_all() {
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(benchmark_name("Gmr_R1xM_K5_100steps", name).c_str(),
                                  gmr_100_steps, name)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(benchmark_name("Track_LQR_100steps", name).c_str(),
+                                 track_100_steps, name)
         ->Unit(benchmark::kMillisecond);
   }
 }
