@@ -1,4 +1,4 @@
-// What the tests of ../shared/reference/statistics.json share: the tolerances its entries imply
+// What the tests of tests/reference/statistics.json share: the tolerances its entries imply
 // and the readers of its cases.
 //   Log_mu(x) 1e-12 (a closed-form map), log-density 1e-10 (a sum of a few rounded terms),
 //   "tight" results 1e-8: the reference ran Gauss-Newton to |Delta| < 1e-12 and so do we here; two

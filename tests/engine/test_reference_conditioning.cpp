@@ -1,4 +1,4 @@
-// The conditioning entries of ../shared/reference/statistics.json, read at test time, at the
+// The conditioning entries of tests/reference/statistics.json, read at test time, at the
 // tolerances of reference_statistics.hpp: one input factor given, with and without parallel
 // transport (eqs. 16-18). Apart from the other statistics: four product manifolds of conditioning
 // instantiate the engine again each (a minute and 1.6 GB of compiler in one file).

@@ -1,4 +1,4 @@
-// Every case of ../shared/reference/manifold_maps.json, read at test time: the maps of Table I on
+// Every case of tests/reference/manifold_maps.json, read at test time: the maps of Table I on
 // S^2, S^3, R^3 and the product R^3 x S^3 x S^2 x R^1 agree with the independent reference
 // implementation to 1e-12 (they are closed forms: only rounding separates two correct codes).
 // S^3 maps are compared exactly as given, without the quaternion sign freedom: the reference

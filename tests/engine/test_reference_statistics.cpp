@@ -1,4 +1,4 @@
-// The gaussian_logpdf, mle and product entries of ../shared/reference/statistics.json, read at
+// The gaussian_logpdf, mle and product entries of tests/reference/statistics.json, read at
 // test time, at the tolerances of reference_statistics.hpp. The conditioning entries:
 // test_reference_conditioning.cpp.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // The gmr, tp_transform_R1xS2, tpgmm_reproduction_R1xS2 and em_R1xS2 entries of
-// ../shared/reference/statistics.json, read at test time. Tolerances:
+// tests/reference/statistics.json, read at test time. Tolerances:
 //   closed forms (responsibilities, task parameters) 1e-10: a few rounded terms each;
 //   "tight" results 1e-8: the reference ran Gauss-Newton to |Delta| < 1e-12 and so do we here;
 //   "oracle" results 1e-3: the reference library's own loops, stopped at looser thresholds;

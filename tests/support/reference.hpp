@@ -1,4 +1,4 @@
-// Test support: the independent reference numbers in ../shared/reference/, read at test time,
+// Test support: the independent reference numbers in tests/reference/, read at test time,
 // and small converters from JSON arrays to Eigen types.
 #pragma once
 
