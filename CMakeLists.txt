@@ -66,6 +66,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 include(cmake/precompiled_headers.cmake)
+include(cmake/unity_build.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(render)

@@ -55,11 +55,12 @@ target_include_directories(riemlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_engine PUBLIC Eigen3::Eigen Threads::Threads riemlab_files
                       PRIVATE nlohmann_json::nlohmann_json riemlab_warnings)
 riemlab_use_pch(riemlab_engine engine)
+riemlab_unity(riemlab_engine)
 # The I/O code needs neither Eigen nor the engine's templates; with them precompiled, GCC 12 warns
 # falsely (-Warray-bounds) about the std::string operations inlined into json_parse.cpp.
 set_source_files_properties(io/assets.cpp io/csv.cpp io/json_files.cpp io/json_parse.cpp
   io/json_parse_error.cpp io/json_text.cpp io/json_value.cpp io/json_write.cpp
-  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 # The S^2 kernels must be branch-free for GCC to vectorise them (without -fno-math-errno std::sqrt
 # keeps a branch to the errno-setting library call; without -fno-trapping-math a division selected
 # by a condition stays behind a branch), and must not fuse multiply-adds (their AVX-512 build could,
@@ -68,10 +69,13 @@ set_source_files_properties(io/assets.cpp io/csv.cpp io/json_files.cpp io/json_p
 # (Their flags differ from the precompiled headers', which GCC would then refuse with a warning.)
 set_source_files_properties(manifold/simd_sphere2.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math"
-  SKIP_PRECOMPILE_HEADERS ON)
+  SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 # The eigensolvers and the LU need only Eigen, not the engine's precompiled header (measured for
 # the eigensolvers: without it their compiler needs 200 MB and 3 s less, 674 MB against 874 MB).
 set_source_files_properties(linalg/symmetric_eigen.cpp linalg/inverse.cpp PROPERTIES
-  SKIP_PRECOMPILE_HEADERS ON)
+  SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+# Each of these needs 600-780 MB of compiler alone (cmake/unity_build.cmake).
+set_source_files_properties(manifold/spd_factor_2.cpp manifold/spd_factor_3.cpp
+  manifold/spd_factor_n.cpp control/tracking.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_subdirectory(bimanual)
 add_subdirectory(learn)

@@ -10,6 +10,7 @@ add_library(riemlab_scenes STATIC
 )
 target_link_libraries(riemlab_scenes PUBLIC riemlab_engine riemlab_render PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_scenes engine)
+riemlab_unity(riemlab_scenes)
 
 # The figures: one pure builder per figure, the style, the writer (scenes/figures/).
 add_subdirectory(figures)

@@ -31,3 +31,4 @@ target_link_libraries(riemlab_gui
   PUBLIC riemlab_engine riemlab_render_window riemlab_figures riemlab_show riemlab_scenes
   PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_gui engine)
+riemlab_unity(riemlab_gui)

@@ -16,3 +16,4 @@ add_library(riemlab_show STATIC
 target_include_directories(riemlab_show PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_show PUBLIC riemlab_figures riemlab_engine PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_show engine)
+riemlab_unity(riemlab_show)

@@ -1,7 +1,6 @@
 // Demonstrations and their CSV file (demonstrations.hpp).
 #include "engine/learn/demonstrations.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <limits>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "engine/errors.hpp"
 #include "engine/io/csv.hpp"
 #include "engine/io/input_file.hpp"
+#include "engine/learn/number_output.hpp"
 
 namespace riemlab::learn {
 namespace {
@@ -129,13 +129,6 @@ std::string numbered(const char* prefix, long long n) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%s%lld", prefix, n);
   return buffer;
-}
-
-// x in the shortest decimal form that reads back to the same double.
-std::string shortest(double x) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, end);
 }
 
 }  // namespace

@@ -4,21 +4,10 @@
 #include <string>
 
 #include "engine/errors.hpp"
+#include "engine/learn/number_output.hpp"
 
 namespace riemlab::learn {
 namespace {
-
-json::Value array_of(const Eigen::VectorXd& v) {
-  json::Value a = json::Value::Array{};
-  for (double x : v) a.push_back(x);
-  return a;
-}
-
-json::Value rows_of(const Eigen::MatrixXd& m) {
-  json::Value a = json::Value::Array{};
-  for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(array_of(m.row(i).transpose()));
-  return a;
-}
 
 const char* stop_name(EmStop s) {
   switch (s) {

@@ -1,30 +1,14 @@
 // Reproducing a fitted skill (reproduce.hpp).
 #include "engine/learn/reproduce.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "engine/errors.hpp"
+#include "engine/learn/number_output.hpp"
 #include "engine/mixture/tpgmm.hpp"
 
 namespace riemlab::learn {
-namespace {
-
-std::string shortest(double x) {
-  char buffer[32];
-  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, end);
-}
-
-json::Value array_of(ConstVectorRef v) {
-  json::Value a = json::Value::Array{};
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
-}  // namespace
-
 Reproduction reproduce(const Model& model, std::span<const int> inputs, ConstMatrixRef at,
                        const std::vector<TaskParameters<Manifold>>& frames,
                        const GmrOptions& options) {

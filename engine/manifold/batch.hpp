@@ -58,16 +58,6 @@ void for_chunks(std::size_t n, const BatchOptions& options, Body&& body) {
 
 void check_batch_sizes(std::size_t in, std::size_t out, std::string_view operation);
 
-// f() for the point of index i; a DomainError is rethrown naming the operation and the index.
-template <class F>
-auto at_index(std::string_view operation, std::size_t i, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const DomainError& e) {
-    throw DomainError(std::string(operation) + ": point " + std::to_string(i) + ": " + e.what());
-  }
-}
-
 }  // namespace detail
 
 // out.col(i) = Log_g(x.col(i)) (eq. 2).

@@ -5,31 +5,18 @@
 #include "engine/manifold/factor.hpp"
 
 namespace riemlab {
-namespace {
-
-template <class F>
-void at_index(std::string_view operation, Eigen::Index i, F&& f) {
-  try {
-    f();
-  } catch (const DomainError& e) {
-    throw DomainError(std::string(operation) + ": point " + std::to_string(i) + ": " + e.what());
-  }
-}
-
-}  // namespace
-
 void Factor::log_at_many(const double* state, const double* x, double* v, Eigen::Index n,
                          bool check, std::string_view operation, Eigen::Index first) const {
   const int a = ambient_dim(), d = dim();
   for (Eigen::Index i = 0; i < n; ++i)
-    at_index(operation, first + i, [&] { log_at(state, x + a * i, v + d * i, check); });
+    detail::at_index(operation, first + i, [&] { log_at(state, x + a * i, v + d * i, check); });
 }
 
 void Factor::exp_at_many(const double* state, const double* v, double* x, Eigen::Index n,
                          std::string_view operation, Eigen::Index first) const {
   const int a = ambient_dim(), d = dim();
   for (Eigen::Index i = 0; i < n; ++i)
-    at_index(operation, first + i, [&] { exp_at(state, v + d * i, x + a * i); });
+    detail::at_index(operation, first + i, [&] { exp_at(state, v + d * i, x + a * i); });
 }
 
 }  // namespace riemlab

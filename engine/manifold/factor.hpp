@@ -16,6 +16,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/errors.hpp"
+
 namespace riemlab {
 
 class Factor {
@@ -75,5 +77,20 @@ FactorPtr spd_factor(int n);  // SPD(n), 1 <= n <= kMaxSpdSize (manifold.hpp)
 // Names the kinds accept, for error messages: "R<n> (1 <= n <= 1024), S2, S3, SPD<n> (1 <= n <=
 // 16)".
 std::string factor_kinds_help();
+
+namespace detail {
+
+// f() for the point of index i of a batch; a DomainError is rethrown naming the operation and
+// the index (the factors' batch forms and engine/manifold/batch.hpp's).
+template <class F>
+auto at_index(std::string_view operation, long long i, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const DomainError& e) {
+    throw DomainError(std::string(operation) + ": point " + std::to_string(i) + ": " + e.what());
+  }
+}
+
+}  // namespace detail
 
 }  // namespace riemlab

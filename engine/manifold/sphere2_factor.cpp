@@ -29,16 +29,6 @@ struct State {
   }
 };
 
-// f() for the point of index i; a DomainError is rethrown naming the operation and the index.
-template <class F>
-void at_index(std::string_view operation, Eigen::Index i, F&& f) {
-  try {
-    f();
-  } catch (const DomainError& e) {
-    throw DomainError(std::string(operation) + ": point " + std::to_string(i) + ": " + e.what());
-  }
-}
-
 class Sphere2Factor final : public Factor {
  public:
   const std::string& name() const override { return name_; }
@@ -111,7 +101,7 @@ class Sphere2Factor final : public Factor {
       if (!simd::s2_log_block(rotation, x + 3 * b, v + 2 * b, m, check, flags)) continue;
       for (std::size_t j = 0; j < m; ++j)
         if (flags[j] != 0.0)
-          at_index(operation, first + b + j,
+          detail::at_index(operation, first + b + j,
                    [&] { log_at(state, x + 3 * (b + j), v + 2 * (b + j), check); });
     }
   }
@@ -124,7 +114,7 @@ class Sphere2Factor final : public Factor {
       if (!simd::s2_exp_block(rotation, v + 2 * b, x + 3 * b, m, flags)) continue;
       for (std::size_t j = 0; j < m; ++j)
         if (flags[j] != 0.0)
-          at_index(operation, first + b + j,
+          detail::at_index(operation, first + b + j,
                    [&] { exp_at(state, v + 2 * (b + j), x + 3 * (b + j)); });
     }
   }

@@ -10,8 +10,8 @@ namespace riemlab {
 namespace {
 
 using S3 = UnitQuaternion;
-using CPoint = Eigen::Map<const S3::Point>;
-using CTangent = Eigen::Map<const S3::Tangent>;
+using CQuaternion = Eigen::Map<const S3::Point>;
+using CTangent3 = Eigen::Map<const S3::Tangent>;
 
 class Sphere3Factor final : public Factor {
  public:
@@ -21,46 +21,46 @@ class Sphere3Factor final : public Factor {
 
   void origin(double* e) const override { Eigen::Map<S3::Point>{e} = S3::origin(); }
   void exp(const double* g, const double* v, double* x) const override {
-    Eigen::Map<S3::Point>{x} = S3::exp(CPoint(g), CTangent(v));
+    Eigen::Map<S3::Point>{x} = S3::exp(CQuaternion(g), CTangent3(v));
   }
   void log(const double* g, const double* x, double* v) const override {
-    Eigen::Map<S3::Tangent>{v} = S3::log(CPoint(g), CPoint(x));
+    Eigen::Map<S3::Tangent>{v} = S3::log(CQuaternion(g), CQuaternion(x));
   }
   void action(const double* g, const double* h, const double* p, double* out) const override {
-    Eigen::Map<S3::Point>{out} = S3::action(CPoint(g), CPoint(h), CPoint(p));
+    Eigen::Map<S3::Point>{out} = S3::action(CQuaternion(g), CQuaternion(h), CQuaternion(p));
   }
   void transport(const double* g, const double* h, double* r, Eigen::Index ld) const override {
     Eigen::Map<Eigen::Matrix3d, 0, Eigen::OuterStride<>>(r, 3, 3, Eigen::OuterStride<>(ld)) =
-        S3::transport(CPoint(g), CPoint(h));
+        S3::transport(CQuaternion(g), CQuaternion(h));
   }
   double distance(const double* g, const double* h) const override {
-    return S3::distance(CPoint(g), CPoint(h));
+    return S3::distance(CQuaternion(g), CQuaternion(h));
   }
   void project(const double* x, double* out) const override {
-    Eigen::Map<S3::Point>{out} = S3::project(CPoint(x));
+    Eigen::Map<S3::Point>{out} = S3::project(CQuaternion(x));
   }
   void check_point(const double* x, std::string_view context) const override {
-    S3::check_point(CPoint(x), context);
+    S3::check_point(CQuaternion(x), context);
   }
 
   // The state: g, then g^-1 (MapsAt<UnitQuaternion>).
   int prepared_size() const override { return 8; }
   void prepare(const double* g, double* state, std::string_view context) const override {
-    S3::check_point(CPoint(g), context.empty() ? "S3 Log_g: base point g" : context);
-    Eigen::Map<S3::Point>{state} = CPoint(g);
-    Eigen::Map<S3::Point>{state + 4} = S3::inverse(CPoint(g));
+    S3::check_point(CQuaternion(g), context.empty() ? "S3 Log_g: base point g" : context);
+    Eigen::Map<S3::Point>{state} = CQuaternion(g);
+    Eigen::Map<S3::Point>{state + 4} = S3::inverse(CQuaternion(g));
   }
   void log_at(const double* state, const double* x, double* v, bool check) const override {
-    if (check) S3::check_point(CPoint(x), "S3 Log_g: argument q");
-    Eigen::Map<S3::Tangent>{v} = S3::log_e(S3::multiply(CPoint(state + 4), CPoint(x)));
+    if (check) S3::check_point(CQuaternion(x), "S3 Log_g: argument q");
+    Eigen::Map<S3::Tangent>{v} = S3::log_e(S3::multiply(CQuaternion(state + 4), CQuaternion(x)));
   }
   void exp_at(const double* state, const double* v, double* x) const override {
-    const CTangent t(v);
+    const CTangent3 t(v);
     if (!t.allFinite()) {
-      Eigen::Map<S3::Point>{x} = S3::exp(CPoint(state), t);  // raises its DomainError for v
+      Eigen::Map<S3::Point>{x} = S3::exp(CQuaternion(state), t);  // raises its DomainError for v
       return;
     }
-    Eigen::Map<S3::Point>{x} = S3::multiply(CPoint(state), S3::exp_e(t));
+    Eigen::Map<S3::Point>{x} = S3::multiply(CQuaternion(state), S3::exp_e(t));
   }
 
  private:

@@ -30,3 +30,4 @@ add_library(riemlab_figures STATIC
 target_include_directories(riemlab_figures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_figures PUBLIC riemlab_engine riemlab_render riemlab_scenes PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_figures engine)
+riemlab_unity(riemlab_figures)

@@ -27,8 +27,6 @@ namespace {
 using TimeSphere = Product<R1, S2>;
 using Vec3 = Eigen::Vector3d;
 
-const render::Color kYellowOutline = render::rgba(0.35f, 0.27f, 0.0f);
-
 Gaussian<TimeSphere> read_joint(const json::Value& j) {
   TimeSphere::Point mean;
   mean[0] = j["mean"]["t"].number();
@@ -159,7 +157,7 @@ Figure build_fig9(const json::Value& config) {
   // yellow at its first mean, where the sphere has room beside it, the blue at its last.
   if (!yellow.means.empty()) {
     scene.labels.push_back(label("with transport, Λ∥", yellow.means.front(), style::kLabelSize, palette::yellow));
-    scene.labels.back().halo = kYellowOutline;
+    scene.labels.back().halo = style::kYellowOutline;
   }
   if (!blue.means.empty())
     scene.labels.push_back(label("without transport, Λ", blue.means.back(), style::kLabelSize, palette::blue));

@@ -26,8 +26,6 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 constexpr double kDegree = M_PI / 180.0;
-const render::Color kYellowOutline = render::rgba(0.35f, 0.27f, 0.0f);
-
 // The demonstrations' path: azimuth and elevation move linearly from their first to their last
 // value over t in [0, 1], the elevation bowed by bend * sin(pi t); each demonstration draws its
 // five numbers with a normal spread of `noise` degrees.
@@ -171,7 +169,7 @@ void draw(render::Scene& scene, const Demonstrations& demos, const TrackingRefer
   const Eigen::Index mid = tracked.with.states.cols() / 3;
   scene.labels.push_back(label("with transport", Vec3(tracked.with.states.col(mid)),
                                style::kLabelSize, palette::yellow));
-  scene.labels.back().halo = kYellowOutline;
+  scene.labels.back().halo = style::kYellowOutline;
   scene.labels.push_back(label("without", Vec3(tracked.without.states.col(mid / 2)),
                                style::kLabelSize, palette::blue));
 }

@@ -33,6 +33,8 @@ inline constexpr float kNoteGap = 8.0f;          // extra space between two note
 // ---- colours ----
 inline const render::Color kInk = render::rgba(0.05f, 0.05f, 0.05f);
 inline const render::Color kSecondaryInk = render::rgba(0.3f, 0.3f, 0.32f);  // headings, notes
+// The dark halo of a label drawn in yellow over a sphere (the reproduction's label).
+inline const render::Color kYellowOutline = render::rgba(0.35f, 0.27f, 0.0f);
 
 // A diverging colour map for a signed quantity v in [-1, 1] (a correlation, Fig. 8b): blue below
 // 0, white at 0, red above, darker the larger |v| (clamped outside [-1, 1]).
