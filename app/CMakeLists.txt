@@ -18,6 +18,7 @@ add_library(riemlab_commands STATIC
 )
 target_link_libraries(riemlab_commands PUBLIC riemlab_engine riemlab_figures riemlab_show riemlab_gui PRIVATE riemlab_warnings)
 riemlab_use_pch(riemlab_commands engine)
+riemlab_unity(riemlab_commands)
 if(TARGET riemlab_render)
   target_link_libraries(riemlab_commands PUBLIC riemlab_render riemlab_scenes)
 endif()

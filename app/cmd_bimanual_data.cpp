@@ -20,7 +20,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kBimanualDataUsage =
     "usage: riemlab bimanual-data [--out CSV] [--seed N] [--samples N] [--per-location N]\n"
     "\n"
     "Writes synthetic bimanual pouring demonstrations (6 locations; model in docs/bimanual.md).\n"
@@ -43,15 +43,15 @@ bool is_bundled_data(const std::string& path) {
   return assets && std::filesystem::equivalent(path, *assets / "bimanual" / "pouring.csv", error);
 }
 
-struct Arguments {
+struct BimanualDataArguments {
   std::string out_path = "pouring.csv";
   bool out_given = false;
   bimanual::PouringGeneratorOptions options;
   bool help = false;
 };
 
-Arguments parse(Args all) {
-  Arguments o;
+BimanualDataArguments parse_bimanual_data_arguments(Args all) {
+  BimanualDataArguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
@@ -83,12 +83,12 @@ Arguments parse(Args all) {
 
 }  // namespace
 
-void check_bimanual_data_arguments(Args args) { (void)parse(args); }
+void check_bimanual_data_arguments(Args args) { (void)parse_bimanual_data_arguments(args); }
 
 int run_bimanual_data(Args all) {
-  const Arguments parsed = parse(all);
+  const BimanualDataArguments parsed = parse_bimanual_data_arguments(all);
   if (parsed.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kBimanualDataUsage, stdout);
     return 0;
   }
   const std::string& out_path = parsed.out_path;

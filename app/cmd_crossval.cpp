@@ -24,7 +24,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kCrossvalUsage =
     "usage: riemlab crossval [--data CSV] [--out JSON] [--boxplot PNG] [--threads N]\n"
     "\n"
     "Cross-validation of the bimanual pouring model (Sec. IV, Fig. 7): 2 demonstrations at each\n"
@@ -55,14 +55,14 @@ void write_boxplot(const std::string& path, const bimanual::CrossvalResult& resu
   std::printf("wrote %s\n", path.c_str());
 }
 
-struct Arguments {
+struct CrossvalArguments {
   std::string data_path, out_path, boxplot_path;
   bimanual::CrossvalOptions options;
   bool help = false;
 };
 
-Arguments parse(Args all) {
-  Arguments o;
+CrossvalArguments parse_crossval_arguments(Args all) {
+  CrossvalArguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
@@ -124,12 +124,12 @@ void print_report(const bimanual::CrossvalResult& result) {
 
 }  // namespace
 
-void check_crossval_arguments(Args args) { (void)parse(args); }
+void check_crossval_arguments(Args args) { (void)parse_crossval_arguments(args); }
 
 int run_crossval(Args all) {
-  Arguments parsed = parse(all);
+  CrossvalArguments parsed = parse_crossval_arguments(all);
   if (parsed.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kCrossvalUsage, stdout);
     std::printf("\n%s", io::describe_asset_search().c_str());
     return 0;
   }

@@ -20,7 +20,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kDemoDataUsage =
     "usage: riemlab demo-data [--out CSV] [--frames JSON] [--seed N] [--demos N] [--samples N]\n"
     "\n"
     "Writes synthetic demonstrations of a reach on R1xR3xS3 (time, position, orientation) from a\n"
@@ -39,7 +39,7 @@ bool is_bundled(const std::string& path, const char* name) {
   return assets && std::filesystem::equivalent(path, *assets / "demos" / name, error);
 }
 
-struct Arguments {
+struct DemoDataArguments {
   std::string out = "reach.csv";
   bool out_given = false;
   std::string frames;
@@ -48,8 +48,8 @@ struct Arguments {
   bool help = false;
 };
 
-Arguments parse(Args all) {
-  Arguments o;
+DemoDataArguments parse_demo_data_arguments(Args all) {
+  DemoDataArguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
@@ -81,12 +81,12 @@ Arguments parse(Args all) {
 
 }  // namespace
 
-void check_demo_data_arguments(Args args) { (void)parse(args); }
+void check_demo_data_arguments(Args args) { (void)parse_demo_data_arguments(args); }
 
 int run_demo_data(Args all) {
-  const Arguments o = parse(all);
+  const DemoDataArguments o = parse_demo_data_arguments(all);
   if (o.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kDemoDataUsage, stdout);
     return 0;
   }
   if ((!o.out_given && is_bundled(o.out, "reach.csv")) ||

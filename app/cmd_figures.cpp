@@ -54,7 +54,7 @@ namespace fs = std::filesystem;
 // Figures being encoded while the next one is drawn.
 constexpr std::size_t kFiguresEncoding = 2;
 
-struct Options {
+struct FiguresOptions {
   fs::path out = "figures";
   std::optional<fs::path> scenes;  // default: figures::default_figure_dir()
   std::vector<std::string> only;
@@ -79,7 +79,7 @@ double parse_scale(std::string_view option, std::string_view text) {
 
 // The picture's size: --size (or the figure's default, design_height high at its aspect), times
 // --scale.
-std::pair<int, int> picture_size(const Options& o, const figures::Figure& fig) {
+std::pair<int, int> picture_size(const FiguresOptions& o, const figures::Figure& fig) {
   const double w = o.size_given ? o.width : fig.design_height * fig.aspect;
   const double h = o.size_given ? o.height : fig.design_height;
   const int width = static_cast<int>(std::lround(w * o.scale)), height = static_cast<int>(std::lround(h * o.scale));
@@ -110,8 +110,8 @@ void print_usage(std::FILE* out) {
                scenes.c_str(), io::describe_asset_search().c_str(), render::describe_headless_choice().c_str());
 }
 
-Options parse(Args all) {
-  Options o;
+FiguresOptions parse_figures_arguments(Args all) {
+  FiguresOptions o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--out" || a == "-o") {
@@ -155,7 +155,7 @@ std::string known_names() {
   return names;
 }
 
-std::vector<const figures::FigureEntry*> select(const Options& o) {
+std::vector<const figures::FigureEntry*> select(const FiguresOptions& o) {
   std::vector<const figures::FigureEntry*> out;
   if (o.only.empty()) {
     for (const figures::FigureEntry& f : figures::registry()) out.push_back(&f);
@@ -229,7 +229,7 @@ class FigureBuilder {
 }  // namespace
 
 void check_figures_arguments(Args args) {
-  const Options o = parse(args);
+  const FiguresOptions o = parse_figures_arguments(args);
   if (!o.help) (void)select(o);
 }
 
@@ -246,7 +246,7 @@ int print_list() {
 }  // namespace
 
 int run_figures(Args args) {
-  const Options o = parse(args);
+  const FiguresOptions o = parse_figures_arguments(args);
   if (o.help) {
     print_usage(stdout);
     return 0;

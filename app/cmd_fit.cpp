@@ -22,7 +22,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kFitUsage =
     "usage: riemlab fit DEMOS.csv [--manifold M] --components K|KMIN:KMAX -o MODEL.json\n"
     "                   [--init time|kmeans++] [--seed S] [--regularization R]\n"
     "                   [--frames FRAMES.json] [--hold-out DEMO,...] [--max-steps N] [--quiet]\n"
@@ -42,7 +42,7 @@ constexpr const char* kUsage =
     "  --quiet              no progress on standard error\n"
     "  -o, --out MODEL      the model file to write\n";
 
-struct Arguments {
+struct FitArguments {
   std::string data;
   std::optional<std::string> manifold;
   std::optional<std::string> frames;
@@ -89,8 +89,8 @@ std::vector<std::string> split_list(std::string_view text) {
   return out;
 }
 
-Arguments parse(Args all) {
-  Arguments o;
+FitArguments parse_fit_arguments(Args all) {
+  FitArguments o;
   o.fit.em.regularization = Regularization::shrinkage(1e-3);
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
@@ -218,12 +218,12 @@ std::string command_line(Args all) {
 
 }  // namespace
 
-void check_fit_arguments(Args args) { (void)parse(args); }
+void check_fit_arguments(Args args) { (void)parse_fit_arguments(args); }
 
 int run_fit(Args all) {
-  const Arguments o = parse(all);
+  const FitArguments o = parse_fit_arguments(all);
   if (o.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kFitUsage, stdout);
     return 0;
   }
   std::vector<io::NamedFile> inputs{{o.data, "the demonstrations"}};

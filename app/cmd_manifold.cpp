@@ -15,7 +15,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kManifoldUsage =
     "usage: riemlab manifold NAME [--json]\n"
     "\n"
     "Describes the manifold NAME: a product of factors R<n> (1 <= n <= 1024), S2, S3, SPD<n>\n"
@@ -25,14 +25,14 @@ constexpr const char* kUsage =
     "\n"
     "  --json   print the description as JSON\n";
 
-struct Arguments {
+struct ManifoldArguments {
   std::string name;
   bool json = false;
   bool help = false;
 };
 
-Arguments parse(Args all) {
-  Arguments o;
+ManifoldArguments parse_manifold_arguments(Args all) {
+  ManifoldArguments o;
   bool named = false;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
@@ -91,12 +91,12 @@ void print_text(const Manifold& m) {
 
 }  // namespace
 
-void check_manifold_arguments(Args args) { (void)parse(args); }
+void check_manifold_arguments(Args args) { (void)parse_manifold_arguments(args); }
 
 int run_manifold(Args args) {
-  const Arguments o = parse(args);
+  const ManifoldArguments o = parse_manifold_arguments(args);
   if (o.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kManifoldUsage, stdout);
     return 0;
   }
   const Manifold m = Manifold::parse(o.name);

@@ -37,7 +37,7 @@ double process_cpu_ms() {
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-constexpr const char* kUsage =
+constexpr const char* kRenderUsage =
     "usage: riemlab render SCENE.json -o OUT.png [--size WxH] [--bench N]\n"
     "\n"
     "Draws a scene file (format: docs/scene-format.md) offscreen and writes a PNG.\n"
@@ -46,7 +46,7 @@ constexpr const char* kUsage =
     "  --size WxH            image size in pixels (default: the file's \"size\", or 1024x1024)\n"
     "  --bench N             also draw the scene N more times and print the time per frame\n";
 
-struct Options {
+struct RenderOptions {
   std::string scene;
   std::string output;
   std::optional<render::Viewport> size;
@@ -54,8 +54,8 @@ struct Options {
 };
 
 // Returns nothing if help was asked for.
-std::optional<Options> parse(Args all) {
-  Options o;
+std::optional<RenderOptions> parse_render_arguments(Args all) {
+  RenderOptions o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "-h" || a == "--help") return std::nullopt;
@@ -108,13 +108,13 @@ void bench(render::Renderer& renderer, const render::GlFunctions& gl, const rend
 
 }  // namespace
 
-void check_render_arguments(Args args) { (void)parse(args); }
+void check_render_arguments(Args args) { (void)parse_render_arguments(args); }
 
 int run_render(Args args) {
   const auto start = Clock::now();
-  const std::optional<Options> options = parse(args);
+  const std::optional<RenderOptions> options = parse_render_arguments(args);
   if (!options) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kRenderUsage, stdout);
     std::fputc('\n', stdout);
     std::fputs(render::describe_headless_choice().c_str(), stdout);
     return 0;

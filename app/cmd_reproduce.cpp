@@ -23,7 +23,7 @@ namespace riemlab::app {
 
 namespace {
 
-constexpr const char* kUsage =
+constexpr const char* kReproduceUsage =
     "usage: riemlab reproduce MODEL.json [--inputs F,...] (--at VALUES | --at-csv FILE)\n"
     "                         [--frames NEW.json] -o OUT.csv|OUT.json\n"
     "\n"
@@ -47,7 +47,7 @@ constexpr const char* kUsage =
 
 constexpr long long kMaxInputs = 1'000'000;
 
-struct Arguments {
+struct ReproduceArguments {
   std::string model;
   std::vector<int> inputs{0};
   std::optional<std::string> at;
@@ -72,8 +72,8 @@ std::vector<std::string_view> split(std::string_view text, char by) {
   return out;
 }
 
-Arguments parse(Args all) {
-  Arguments o;
+ReproduceArguments parse_reproduce_arguments(Args all) {
+  ReproduceArguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     if (a == "--help" || a == "-h") {
@@ -174,7 +174,7 @@ Eigen::MatrixXd inputs_of_csv(const std::string& path, int width) {
 }
 
 // The controller's time step: --dt, or the inputs' spacing when they are 1-D and evenly spaced.
-double time_step(const Arguments& o, const Eigen::MatrixXd& at) {
+double time_step(const ReproduceArguments& o, const Eigen::MatrixXd& at) {
   if (o.dt) return *o.dt;
   if (at.rows() == 1 && at.cols() >= 2) {
     const double step = at(0, 1) - at(0, 0);
@@ -200,12 +200,12 @@ Eigen::VectorXd start_of(const std::string& text, const Manifold& output) {
 
 }  // namespace
 
-void check_reproduce_arguments(Args args) { (void)parse(args); }
+void check_reproduce_arguments(Args args) { (void)parse_reproduce_arguments(args); }
 
 int run_reproduce(Args all) {
-  const Arguments o = parse(all);
+  const ReproduceArguments o = parse_reproduce_arguments(all);
   if (o.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kReproduceUsage, stdout);
     return 0;
   }
   std::vector<io::NamedFile> inputs{{o.model, "the model"}};

@@ -24,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
+constexpr const char* kShowUsage =
     "usage: riemlab show MODEL.json [--data DEMOS.csv] [--manifold M]\n"
     "                    [--reproduction OUT.csv|OUT.json] [--inputs F,...] [--frames FRAMES.json]\n"
     "                    [--steps N] -o FIG.png [--svg] [--size WxH]\n"
@@ -47,7 +47,7 @@ constexpr const char* kUsage =
     "  --svg                also FIG.svg (text and charts as vectors)\n"
     "  --size WxH           the picture's size (default 1024 per panel a side), 32 to 8192\n";
 
-struct Arguments {
+struct ShowArguments {
   show::ShowFiles files;
   int steps = 100;
   std::string out;
@@ -56,8 +56,8 @@ struct Arguments {
   bool help = false;
 };
 
-Arguments parse(Args all) {
-  Arguments o;
+ShowArguments parse_show_arguments(Args all) {
+  ShowArguments o;
   for (cli::ArgumentReader args(all); !args.done();) {
     const std::string_view a = args.next();
     const auto value = [&] { return std::string(args.value()); };
@@ -118,12 +118,12 @@ std::string sibling(const std::string& png, const char* extension) {
 
 }  // namespace
 
-void check_show_arguments(Args args) { (void)parse(args); }
+void check_show_arguments(Args args) { (void)parse_show_arguments(args); }
 
 int run_show(Args all) {
-  const Arguments o = parse(all);
+  const ShowArguments o = parse_show_arguments(all);
   if (o.help) {
-    std::fputs(kUsage, stdout);
+    std::fputs(kShowUsage, stdout);
     return 0;
   }
   std::vector<io::NamedFile> inputs{{o.files.model, "the model"}};
