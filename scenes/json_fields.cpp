@@ -3,8 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "scenes/scene_limits.hpp"
+#include "engine/errors.hpp"
 #include "engine/typed/gaussian.hpp"
 #include "engine/linalg/symmetric_eigen.hpp"
 
@@ -178,24 +181,33 @@ const json::Value::Array& read_array(const json::Value& v, long long limit) {
   return items;
 }
 
-template <int N>
-Eigen::Matrix<double, N, N> read_covariance(const json::Value& v, std::string_view context) {
-  const Eigen::Matrix<double, N, N> m = read_square<N>(v);
-  Eigen::Matrix<double, N, N> sym;
-  try {
-    sym = checked_covariance(m, context);
-  } catch (const riemlab::Error& e) {
-    fail(v, e.what());
+Eigen::MatrixXd read_matrix(const json::Value& v, int rows, int cols) {
+  const std::vector<std::vector<double>> m = v.matrix();
+  const std::size_t got_cols = m.empty() ? 0 : m.front().size();
+  if (m.size() != static_cast<std::size_t>(rows) || got_cols != static_cast<std::size_t>(cols)) {
+    throw json::TypeError(v.path() + ": expected a " + std::to_string(rows) + " x " +
+                          std::to_string(cols) + " matrix (rows of numbers), got " +
+                          (m.empty() ? std::string("no rows")
+                                     : std::to_string(m.size()) + " x " + std::to_string(got_cols)));
   }
-  const Eigen::Matrix<double, N, 1> eigenvalues = symmetric_eigen<N>(sym).values;
-  if (!(eigenvalues.minCoeff() >= kMinVariance && eigenvalues.maxCoeff() <= kMaxVariance)) {
-    fail(v, "covariance " + format(m) + " has eigenvalues " + format(eigenvalues) +
-                ", outside [" + shown(kMinVariance) + ", " + shown(kMaxVariance) + "]");
-  }
-  return sym;
+  Eigen::MatrixXd out(rows, cols);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) out(i, j) = m[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+  return out;
 }
-template Eigen::Matrix<double, 2, 2> read_covariance<2>(const json::Value&, std::string_view);
-template Eigen::Matrix<double, 3, 3> read_covariance<3>(const json::Value&, std::string_view);
+
+Eigen::MatrixXd read_covariance(const json::Value& v, int d, std::string_view what) {
+  std::string context = v.path();
+  if (!what.empty()) context += ": " + std::string(what);
+  const Eigen::MatrixXd sigma = checked_covariance(read_matrix(v, d, d), context);
+  const Eigen::VectorXd eigenvalues = symmetric_eigen<Eigen::Dynamic>(sigma).values;
+  if (!(eigenvalues.minCoeff() >= kMinVariance && eigenvalues.maxCoeff() <= kMaxVariance)) {
+    throw CovarianceError(context + ": covariance " + format(sigma) + " has eigenvalues " +
+                          format(eigenvalues) + ", outside [" + shown(kMinVariance) + ", " +
+                          shown(kMaxVariance) + "]");
+  }
+  return sigma;
+}
 
 int read_choice(const json::Value& v, std::initializer_list<std::string_view> choices) {
   const std::string s = v.string();

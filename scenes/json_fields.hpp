@@ -50,10 +50,13 @@ Eigen::Vector2d read_range(const json::Value& v);
 std::string read_text(const json::Value& v);
 // The elements of an array of at most `limit` of them (checked before any is read).
 const json::Value::Array& read_array(const json::Value& v, long long limit);
-// A symmetric positive definite N x N matrix whose eigenvalues lie in
-// [kMinVariance, kMaxVariance] (scenes/scene_limits.hpp).
-template <int N>
-Eigen::Matrix<double, N, N> read_covariance(const json::Value& v, std::string_view context);
+// A rows x cols matrix written as rows; json::TypeError naming the path for another shape.
+Eigen::MatrixXd read_matrix(const json::Value& v, int rows, int cols);
+// The one covariance reader of scene files and figure configurations: a d x d matrix written as
+// rows, symmetric positive definite (engine/gaussian/covariance.hpp) with its eigenvalues in
+// [kMinVariance, kMaxVariance] (scene_limits.hpp: it is drawn in float). Throws CovarianceError
+// "<path>: <what>: ..." (without "<what>: " if empty), json::TypeError for another shape.
+Eigen::MatrixXd read_covariance(const json::Value& v, int d, std::string_view what = {});
 // One of `choices`; returns its index.
 int read_choice(const json::Value& v, std::initializer_list<std::string_view> choices);
 

@@ -42,6 +42,16 @@ auto with_path(const json::Value& at, F&& body) {
   }
 }
 
+// read_covariance (json_fields.hpp) with its error as the scene file's; its message names the
+// path already.
+Eigen::MatrixXd scene_covariance(const json::Value& v, int d, std::string_view what) {
+  try {
+    return read_covariance(v, d, what);
+  } catch (const riemlab::Error& e) {
+    throw SceneFileError(e.what());
+  }
+}
+
 class Builder {
  public:
   SceneFile build(const json::Value& doc) {
@@ -140,7 +150,7 @@ class Builder {
       made = with_path(*p, [&] { return riemlab::product(factors, options).gaussian; });
     } else {
       const Eigen::Vector3d mean = read_unit_vector(g["mean"]);
-      const Eigen::Matrix2d cov = read_covariance<2>(g["covariance"], "Gaussian on S2");
+      const Eigen::Matrix2d cov = scene_covariance(g["covariance"], 2, "Gaussian on S2");
       made = with_path(g["covariance"], [&] { return Gaussian<Sphere2>(mean, cov); });
     }
     out_.gaussians.emplace(name, *made);
@@ -430,7 +440,7 @@ class Builder {
     check_members(e, {"center", "covariance", "sigma", "color"});
     render::Ellipsoid out;
     out.center = read_position(e["center"]).cast<float>();
-    const Eigen::Matrix3d checked = read_covariance<3>(e["covariance"], "ellipsoid");
+    const Eigen::Matrix3d checked = scene_covariance(e["covariance"], 3, "ellipsoid");
     const double sigma =
         e.contains("sigma") ? read_positive_at_most(e["sigma"], kMaxContourSigma) : 1.0;
     const double extent =

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "scenes/figures/config_reader.hpp"
+#include "scenes/json_fields.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
 
@@ -33,7 +34,7 @@ std::optional<ConditioningLens> ConditioningLens::from_parameters(const json::Va
   TimeSphere::Point mu;
   mu[0] = (*mean)["t"].number();
   mu.tail<3>() = figures::read_sphere_point((*mean)["x"]);
-  const Eigen::Matrix3d sigma = figures::read_covariance((*joint)["covariance"], 3);
+  const Eigen::Matrix3d sigma = scenes::read_covariance((*joint)["covariance"], 3);
   const std::vector<double> r = range->numbers(2);
   const int steps = std::clamp(static_cast<int>(p.number_or("steps", 13)), 3, 200);
   return ConditioningLens(Gaussian<TimeSphere>(mu, sigma), parallel_transport,

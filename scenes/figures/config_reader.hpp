@@ -1,6 +1,7 @@
 // Typed reading of a figure's parameters from its scene file. Every reader names the JSON path
-// of a bad value in its exception (json::TypeError for a wrong type or length, DomainError or
-// CovarianceError for a value that is not a point or not a covariance).
+// of a bad value in its exception (json::TypeError for a wrong type or length, DomainError for a
+// value that is not a point). Matrices and covariances are read as in scene files:
+// scenes::read_matrix and scenes::read_covariance (scenes/json_fields.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,12 +14,6 @@ namespace riemlab::figures {
 // A point of S^2 written as any non-zero 3-vector: its direction is the point ([1, 0, 1] is 45
 // degrees from the north pole towards x). Throws DomainError for a zero or non-finite vector.
 Eigen::Vector3d read_sphere_point(const json::Value& v);
-
-// A d x d covariance written as rows; must be symmetric positive definite (CovarianceError).
-Eigen::MatrixXd read_covariance(const json::Value& v, int d);
-
-// A rows x cols matrix written as rows.
-Eigen::MatrixXd read_matrix(const json::Value& v, int rows, int cols);
 
 Eigen::VectorXd read_vector(const json::Value& v, int size);
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenes/figures/config_reader.hpp"
+#include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
 #include "scenes/figures/framing.hpp"
@@ -31,7 +32,7 @@ Gaussian<TimeSphere> read_joint(const json::Value& j) {
   TimeSphere::Point mean;
   mean[0] = j["mean"]["t"].number();
   mean.tail<3>() = read_sphere_point(j["mean"]["x"]);
-  return Gaussian<TimeSphere>(mean, Eigen::Matrix3d(read_covariance(j["covariance"], 3)));
+  return Gaussian<TimeSphere>(mean, Eigen::Matrix3d(scenes::read_covariance(j["covariance"], 3)));
 }
 
 // Angle from p to the great circle through a and b.

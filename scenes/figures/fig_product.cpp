@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "scenes/figures/config_reader.hpp"
+#include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
 #include "scenes/figures/framing.hpp"
@@ -42,7 +43,7 @@ const render::Color kApproximationContour = render::rgba(1.0f, 1.0f, 1.0f, 0.95f
 std::vector<Gaussian<S2>> read_gaussians(const json::Value& list) {
   std::vector<Gaussian<S2>> out;
   for (const json::Value& g : list.as_array())
-    out.emplace_back(read_sphere_point(g["mean"]), Eigen::Matrix2d(read_covariance(g["covariance"], 2)));
+    out.emplace_back(read_sphere_point(g["mean"]), Eigen::Matrix2d(scenes::read_covariance(g["covariance"], 2)));
   if (out.size() < 2)
     throw json::TypeError(list.path() + ": a product needs at least two Gaussians, got " +
                           std::to_string(out.size()));

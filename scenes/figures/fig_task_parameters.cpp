@@ -13,6 +13,7 @@
 #include <string>
 
 #include "scenes/figures/config_reader.hpp"
+#include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
 #include "scenes/figures/framing.hpp"
@@ -33,7 +34,7 @@ struct TaskParameterFigure {
 
 TaskParameterFigure read(const json::Value& p) {
   const Gaussian<S2> local(read_sphere_point(p["gaussian"]["mean"]),
-                           Eigen::Matrix2d(read_covariance(p["gaussian"]["covariance"], 2)));
+                           Eigen::Matrix2d(scenes::read_covariance(p["gaussian"]["covariance"], 2)));
   const double angle = p["rotation_deg"].number() * std::numbers::pi / 180.0;
   Eigen::Matrix2d a;
   a << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);

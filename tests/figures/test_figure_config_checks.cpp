@@ -7,6 +7,7 @@
 #include <string>
 
 #include "scenes/figures/config_reader.hpp"
+#include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_config.hpp"
 #include "scenes/figures/figures.hpp"
 #include "engine/errors.hpp"
@@ -91,19 +92,19 @@ TEST_CASE("a figure's lists are bounded before any work", "[figures][config]") {
 TEST_CASE("matrices and covariances of figure parameters are read safely", "[figures][config]") {
   SECTION("a matrix of no rows (issue 11, crash 1)") {
     const json::Value v = json::parse(R"({"c": []})", "f.json");
-    CHECK_THROWS_WITH(figures::read_matrix(v["c"], 2, 2),
+    CHECK_THROWS_WITH(scenes::read_matrix(v["c"], 2, 2),
                       Contains("c: expected a 2 x 2 matrix (rows of numbers), got no rows"));
-    CHECK_THROWS_WITH(figures::read_covariance(v["c"], 3), Contains("got no rows"));
+    CHECK_THROWS_WITH(scenes::read_covariance(v["c"], 3), Contains("got no rows"));
   }
   SECTION("a matrix of empty rows") {
     const json::Value v = json::parse(R"({"c": [[], []]})", "f.json");
-    CHECK_THROWS_WITH(figures::read_matrix(v["c"], 2, 2), Contains("got 2 x 0"));
+    CHECK_THROWS_WITH(scenes::read_matrix(v["c"], 2, 2), Contains("got 2 x 0"));
   }
   SECTION("variances float cannot draw") {
     const json::Value v = json::parse(R"({"tiny": [[1e-300, 0], [0, 1e-300]], "huge": [[1e40, 0], [0, 1]]})");
-    CHECK_THROWS_AS(figures::read_covariance(v["tiny"], 2), CovarianceError);
-    CHECK_THROWS_WITH(figures::read_covariance(v["tiny"], 2),
+    CHECK_THROWS_AS(scenes::read_covariance(v["tiny"], 2), CovarianceError);
+    CHECK_THROWS_WITH(scenes::read_covariance(v["tiny"], 2),
                       Contains("tiny: covariance") && Contains("outside [1e-20, 1e+30]"));
-    CHECK_THROWS_WITH(figures::read_covariance(v["huge"], 2), Contains("outside [1e-20, 1e+30]"));
+    CHECK_THROWS_WITH(scenes::read_covariance(v["huge"], 2), Contains("outside [1e-20, 1e+30]"));
   }
 }
