@@ -8,10 +8,13 @@ add_library(riemlab_gui STATIC
   data_model.cpp
   data_model_state.cpp
   data_panel.cpp
+  difference_panel.cpp
   display_settings.cpp
   explorer.cpp
   fit_job.cpp
   figure_model.cpp
+  figure_panel.cpp
+  figure_parameters.cpp
   frame_times.cpp
   glfw_input.cpp
   gui_app.cpp
@@ -21,6 +24,7 @@ add_library(riemlab_gui STATIC
   json_path.cpp
   panels.cpp
   plain_scene_model.cpp
+  product_teaching.cpp
   scene_fingerprint.cpp
   scene_registry.cpp
   sphere_picking.cpp
