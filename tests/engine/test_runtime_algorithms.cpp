@@ -55,7 +55,7 @@ Eigen::MatrixXd samples(const Gaussian<M>& g, int n, std::mt19937_64& rng) {
 Eigen::MatrixXd schur_complement(const Eigen::MatrixXd& s, std::span<const int> in,
                                  std::span<const int> out) {
   const Eigen::MatrixXd s_ii = s(in, in);
-  return s(out, out) - s(out, in) * s_ii.inverse() * s(in, out);
+  return s(out, out) - s(out, in) * Cholesky<Eigen::Dynamic>(s_ii).solve(s(in, out));
 }
 
 TEST_CASE("MLE on user products: the closed form on R^n, stationarity everywhere",
@@ -127,7 +127,7 @@ TEST_CASE("Conditioning on user products: at the input mean, the Schur complemen
 TEST_CASE("Conditioning on a Euclidean input with transport reaches the closed form",
           "[runtime][condition]") {
   std::mt19937_64 rng(13);
-  for (const std::string& name : {"R1xR3xS3", "R1xR3", "R1xR7", "R1xS2xS3"}) {
+  for (const char* name : {"R1xR3xS3", "R1xR3", "R1xR7", "R1xS2xS3"}) {
     const M m = M::parse(name);
     INFO(name);
     const Gaussian<M> joint(m, random_point(m, rng), random_spd(m.dim(), rng, 0.1));

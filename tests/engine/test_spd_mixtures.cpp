@@ -100,7 +100,7 @@ double log_normal(const M& m, const Gaussian<M>& g, const Eigen::VectorXd& x) {
   const Eigen::VectorXd v = m.log(g.mean(), x);
   const Eigen::MatrixXd s = g.covariance();
   const double det = determinant(2.0 * std::numbers::pi * s);
-  return -0.5 * v.dot(s.inverse() * v) - 0.5 * std::log(det);
+  return -0.5 * v.dot(Cholesky<Eigen::Dynamic>(s).solve(v)) - 0.5 * std::log(det);
 }
 
 TEST_CASE("SPD GMR with an SPD input: responsibilities and the weighted conditionals",

@@ -192,7 +192,7 @@ TEST_CASE("SPD product of Gaussians: the stationarity of eqs. (12)-(15)", "[spd]
 Eigen::MatrixXd schur_complement(const Eigen::MatrixXd& s, const std::vector<int>& in,
                                  const std::vector<int>& out) {
   const Eigen::MatrixXd s_ii = s(in, in);
-  return s(out, out) - s(out, in) * s_ii.inverse() * s(in, out);
+  return s(out, out) - s(out, in) * Cholesky<Eigen::Dynamic>(s_ii).solve(s(in, out));
 }
 
 TEST_CASE("SPD conditioning: Schur complement at the mean, geodesic for a Euclidean input",

@@ -75,14 +75,15 @@ TEST_CASE("Tracking on R^3 equals the closed-form batch LQR to 1e-10", "[control
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(n * steps, n * steps);
   Eigen::VectorXd mu = Eigen::VectorXd::Zero(n * steps);
   for (int t = 0; t < steps; ++t) {
-    q.block(n * t, n * t, d, d) = r.covariances[t].inverse();
+    q.block(n * t, n * t, d, d) = Cholesky<Eigen::Dynamic>(r.covariances[t]).inverse();
     mu.segment(n * t, d) = r.means[t];
   }
   Eigen::VectorXd state0(n);
   state0 << x0, Eigen::Vector3d::Zero();
   const Eigen::MatrixXd lhs =
       su.transpose() * q * su + o.control_cost * Eigen::MatrixXd::Identity(su.cols(), su.cols());
-  const Eigen::VectorXd u = lhs.ldlt().solve(su.transpose() * q * (mu - sx * state0));
+  const Eigen::VectorXd u =
+      Cholesky<Eigen::Dynamic>(lhs).solve(su.transpose() * q * (mu - sx * state0));
   CHECK_THAT(dense(Eigen::Map<const Eigen::VectorXd>(result.controls.data(), result.controls.size())),
              IsNear(u, 1e-10));
   const Eigen::VectorXd x = sx * state0 + su * u;
