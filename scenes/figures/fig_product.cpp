@@ -129,14 +129,11 @@ double true_log_likelihood(const std::vector<Gaussian<S2>>& gs, const Vec3& x) {
   }
 }
 
-// The true log-likelihood on a 240 x 480 grid, evaluated once for all its contours, by the
-// engine's batch kernel (bit for bit the point-by-point values). A grid point at the antipode of
-// a mean, where Log_mu and so eq. (12) are undefined, gets true_log_likelihood's -1e30: that
-// Gaussian is then evaluated point by point.
-SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
-  constexpr int rows = 240;
-  std::vector<Vec3> points;
-  for (const Eigen::Vector3f& x : SphereGrid::points(rows)) points.push_back(x.cast<double>().normalized());
+// The true log-likelihood (eq. 12) at every point by the engine's batch kernel (bit for bit the
+// point-by-point values). At a point at the antipode of a mean, where Log_mu and so eq. (12) are
+// undefined, that Gaussian is evaluated point by point and the point gets -infinity.
+std::vector<double> true_log_likelihood_many(const std::vector<Gaussian<S2>>& gs,
+                                             std::span<const Vec3> points) {
   constexpr double kUndefined = -std::numeric_limits<double>::infinity();
   std::vector<double> sum(points.size(), 0.0), term(points.size());
   constexpr std::size_t kChunk = 4096;  // the points redone one by one around a cut locus
@@ -159,10 +156,35 @@ SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
     }
     for (std::size_t i = 0; i < points.size(); ++i) sum[i] += term[i];
   }
+  return sum;
+}
+
+// The points of the true log-likelihood's grid (240 x 480) and of its samples (for the colour
+// range), normalised in double: the same for every figure, so computed once (the explorer
+// rebuilds the figure at every step of a drag).
+constexpr int kTrueGridRows = 240;
+const std::vector<Vec3>& true_grid_points() {
+  static const std::vector<Vec3> points = [] {
+    std::vector<Vec3> out;
+    for (const Eigen::Vector3f& x : SphereGrid::points(kTrueGridRows))
+      out.push_back(x.cast<double>().normalized());
+    return out;
+  }();
+  return points;
+}
+const std::vector<Vec3>& sample_points() {
+  static const std::vector<Vec3> points = fibonacci_sphere();
+  return points;
+}
+
+// The true log-likelihood on the grid, evaluated once for all its contours; a point without a
+// value gets true_log_likelihood's -1e30.
+SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
+  const std::vector<double> sum = true_log_likelihood_many(gs, true_grid_points());
   std::vector<float> values;
   values.reserve(sum.size());
   for (double v : sum) values.push_back(static_cast<float>(std::max(v, -1e30)));
-  return SphereGrid(rows, std::move(values));
+  return SphereGrid(kTrueGridRows, std::move(values));
 }
 
 using Contours = std::vector<std::vector<Eigen::Vector3f>>;
@@ -209,7 +231,8 @@ ProductFigure compute(const json::Value& p) {
   options.initial = initial;
   Estimate<S2> est = product<S2>(gs, options);
   const double at_mode = product_log_likelihood<S2>(gs, est.gaussian.mean());
-  SphereSamples samples = sample_sphere([&](const Vec3& x) { return product_log_likelihood<S2>(gs, x); });
+  SphereSamples samples =
+      summarise_samples(sample_points(), true_log_likelihood_many(gs, sample_points()));
   Eigen::Vector2d range = default_range(gs, samples, at_mode);
   if (p.contains("heatmap_range")) {
     range = read_vector(p["heatmap_range"], 2);

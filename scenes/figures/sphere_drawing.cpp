@@ -82,36 +82,54 @@ render::FieldTerm field_term(const Gaussian<S2>& g, double constant) {
   return t;
 }
 
-SphereSamples sample_sphere(const std::function<double(const Eigen::Vector3d&)>& f, int count) {
-  SphereSamples s;
-  s.count = count;
-  s.min = std::numeric_limits<double>::infinity();
-  s.max = -std::numeric_limits<double>::infinity();
+std::vector<Eigen::Vector3d> fibonacci_sphere(int count) {
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  std::vector<double> values;
-  values.reserve(count);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
     const double z = 1.0 - (2.0 * i + 1.0) / count;
     const double r = std::sqrt(1.0 - z * z);
-    const Eigen::Vector3d x(r * std::cos(golden * i), r * std::sin(golden * i), z);
-    double value;
-    try {
-      value = f(x);
-    } catch (const DomainError&) {
-      continue;  // a cut locus (antipode of a mean): no value there
-    }
-    values.push_back(value);
+    points.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return points;
+}
+
+SphereSamples summarise_samples(std::span<const Eigen::Vector3d> points,
+                                std::span<const double> values) {
+  SphereSamples s;
+  s.count = static_cast<int>(points.size());
+  s.min = std::numeric_limits<double>::infinity();
+  s.max = -std::numeric_limits<double>::infinity();
+  std::vector<double> kept;
+  kept.reserve(values.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double value = values[i];
+    if (value == -std::numeric_limits<double>::infinity()) continue;
+    kept.push_back(value);
     if (value < s.min) s.min = value;
     if (value > s.max) {
       s.max = value;
-      s.argmax = x;
+      s.argmax = points[i];
     }
   }
-  if (!values.empty()) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    s.median = values[values.size() / 2];
+  if (!kept.empty()) {
+    std::nth_element(kept.begin(), kept.begin() + kept.size() / 2, kept.end());
+    s.median = kept[kept.size() / 2];
   }
   return s;
+}
+
+SphereSamples sample_sphere(const std::function<double(const Eigen::Vector3d&)>& f, int count) {
+  const std::vector<Eigen::Vector3d> points = fibonacci_sphere(count);
+  std::vector<double> values(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    try {
+      values[i] = f(points[i]);
+    } catch (const DomainError&) {
+      values[i] = -std::numeric_limits<double>::infinity();  // a cut locus: no value there
+    }
+  }
+  return summarise_samples(points, values);
 }
 
 }  // namespace riemlab::figures

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -78,5 +79,11 @@ struct SphereSamples {
 };
 SphereSamples sample_sphere(const std::function<double(const Eigen::Vector3d&)>& f,
                             int count = 20000);
+// The points sample_sphere evaluates f at, in its order.
+std::vector<Eigen::Vector3d> fibonacci_sphere(int count = 20000);
+// The summary of values[i] = f(points[i]) (fibonacci_sphere's points), where -infinity marks a
+// point without a value (a cut locus): what sample_sphere returns, from a batch evaluation.
+SphereSamples summarise_samples(std::span<const Eigen::Vector3d> points,
+                                std::span<const double> values);
 
 }  // namespace riemlab::figures
