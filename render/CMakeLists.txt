@@ -107,6 +107,11 @@ target_link_libraries(riemlab_render
          ${riemlab_headless_libraries} PkgConfig::STB riemlab_files
   PRIVATE PkgConfig::PNG riemlab_warnings)
 riemlab_use_pch(riemlab_render eigen)
+riemlab_unity(riemlab_render)
+# The system's OSMesa and EGL headers declare GL prototypes that riemlab's own GL table
+# (gl_functions.hpp) names too: the files including them are compiled alone.
+set_source_files_properties(osmesa_api.cpp osmesa_api_absent.cpp egl_api.cpp egl_api_absent.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The window provider, separate so that offscreen binaries never link GLFW.
 add_library(riemlab_render_window STATIC glfw_window.cpp)
