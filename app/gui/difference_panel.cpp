@@ -2,20 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "scenes/figures/sphere_drawing.hpp"
 
 namespace riemlab::gui {
 namespace {
 
-// The largest |value| of the field on a Fibonacci sphere of 4000 points (at least 1e-6).
+// The largest |value| of the field on 4000 Fibonacci points of the sphere (at least 1e-6).
 float largest_magnitude(const render::SphereField& field) {
   float largest = 1e-6f;
-  constexpr int kSamples = 4000;
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < kSamples; ++i) {
-    const double z = 1.0 - 2.0 * (i + 0.5) / kSamples, r = std::sqrt(1.0 - z * z);
-    const Eigen::Vector3f x(static_cast<float>(r * std::cos(golden * i)),
-                            static_cast<float>(r * std::sin(golden * i)), static_cast<float>(z));
+  for (const Eigen::Vector3d& p : figures::fibonacci_sphere(4000)) {
+    const Eigen::Vector3f x = p.cast<float>();
     float d = 0.0f;
     for (const render::FieldTerm& t : field.terms) {
       const Eigen::Vector3f y = t.rotation.transpose() * x;

@@ -119,17 +119,4 @@ SphereSamples summarise_samples(std::span<const Eigen::Vector3d> points,
   return s;
 }
 
-SphereSamples sample_sphere(const std::function<double(const Eigen::Vector3d&)>& f, int count) {
-  const std::vector<Eigen::Vector3d> points = fibonacci_sphere(count);
-  std::vector<double> values(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    try {
-      values[i] = f(points[i]);
-    } catch (const DomainError&) {
-      values[i] = -std::numeric_limits<double>::infinity();  // a cut locus: no value there
-    }
-  }
-  return summarise_samples(points, values);
-}
-
 }  // namespace riemlab::figures

@@ -3,7 +3,6 @@
 // the sphere. Shared by every figure on S^2.
 #pragma once
 
-#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -77,12 +76,10 @@ struct SphereSamples {
   Eigen::Vector3d argmax = Eigen::Vector3d::UnitZ();
   int count = 0;
 };
-SphereSamples sample_sphere(const std::function<double(const Eigen::Vector3d&)>& f,
-                            int count = 20000);
-// The points sample_sphere evaluates f at, in its order.
+// count near-uniform points of S^2 (a Fibonacci lattice, pole to pole).
 std::vector<Eigen::Vector3d> fibonacci_sphere(int count = 20000);
-// The summary of values[i] = f(points[i]) (fibonacci_sphere's points), where -infinity marks a
-// point without a value (a cut locus): what sample_sphere returns, from a batch evaluation.
+// The summary of values[i] = f(points[i]), where -infinity marks a point without a value (a cut
+// locus), from a batch evaluation.
 SphereSamples summarise_samples(std::span<const Eigen::Vector3d> points,
                                 std::span<const double> values);
 
