@@ -40,6 +40,9 @@ namespace riemlab::render {
 // 6 x 256 x 256 = 393,216 texels (399,384 with the aprons): a texel spans 0.45 degrees at a face's
 // centre (less at its rim).
 inline constexpr int kFieldFaceSize = 256;
+// The explorer's bake while a drag changes the field every frame: 6 x 96 x 96 = 55,296 texels
+// (a seventh of the full bake's work and upload), a texel spanning 1.2 degrees at a face's centre.
+inline constexpr int kDraftFieldFaceSize = 96;
 
 // Where a direction falls on the cube map: its face (0..5) and face coordinates s, t in [0, 1].
 struct CubeCoordinate {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "render/flat_batch.hpp"
@@ -138,8 +139,11 @@ Renderer::Renderer(const GlFunctions& gl)
 }
 
 Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
-  for (std::size_t i = 0; i < fields_.size(); ++i) {
-    if (same_field(fields_[i].field, field)) {
+  // The full bake if there is one, else (interactive) a draft, else a new bake.
+  const int face_size = interactive_ ? kDraftFieldFaceSize : kFieldFaceSize;
+  for (const int wanted : {kFieldFaceSize, face_size}) {
+    for (std::size_t i = 0; i < fields_.size(); ++i) {
+      if (fields_[i].grid.face_size != wanted || !same_field(fields_[i].field, field)) continue;
       std::rotate(fields_.begin() + static_cast<std::ptrdiff_t>(i),
                   fields_.begin() + static_cast<std::ptrdiff_t>(i) + 1, fields_.end());
       return fields_.back();
@@ -153,13 +157,14 @@ Renderer::FieldTexture& Renderer::field_texture(const SphereField& field) {
     gl_.GenTextures(1, &entry.texture);
   }
   entry.field = field;
-  entry.grid = bake_field(field);
+  entry.grid = bake_field(field, face_size);
   ++bakes_;
   gl_.BindTexture(GL_TEXTURE_2D, entry.texture);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
   gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, entry.grid.width, entry.grid.height, 0, GL_RED,
                  GL_FLOAT, entry.grid.values.data());
-  // Bilinear filtering of the values; no mipmaps (a texel is about 3 pixels of a 1024-pixel view).
+  // Bilinear filtering of the values; no mipmaps (a texel is about 3 pixels of a 1024-pixel view,
+  // 8 of a draft's).
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -48,6 +48,12 @@ class Renderer {
   // How many fields have been baked so far (for tests and benchmarks).
   std::uint64_t bakes() const { return bakes_; }
 
+  // Interactive drawing (the explorer while a drag changes the scene every frame): a heatmap
+  // whose field has no bake yet is baked at kDraftFieldFaceSize (field_grid.hpp, a seventh of the
+  // work and upload) instead of kFieldFaceSize; a field already baked at full size keeps it. Off
+  // by default and for every image written.
+  void set_interactive(bool interactive) { interactive_ = interactive; }
+
  private:
   struct SphereUniforms;
   void draw_sphere(const SphereSurface& sphere, const Camera& camera, const Viewport& viewport,
@@ -82,6 +88,7 @@ class Renderer {
   std::unique_ptr<Overlay> overlay_;  // made on first use: ImGui's setup costs time
   std::vector<FieldTexture> fields_;
   std::uint64_t bakes_ = 0;
+  bool interactive_ = false;
 };
 
 }  // namespace riemlab::render

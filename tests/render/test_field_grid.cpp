@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <random>
@@ -244,6 +245,50 @@ TEST_CASE("a field is baked once and kept while it is drawn again", "[render][fi
   renderer.draw(file.scene, file.scene.camera, {64, 64});  // both are kept
   renderer.draw(edited, edited.camera, {64, 64});
   CHECK(renderer.bakes() == 2);
+}
+
+TEST_CASE("while interactive a new field is baked as a draft, at rest in full", "[render][field]") {
+  scenes::SceneFile file = scene_with(R"({"field": "product", "gaussians": ["a", "b", "c"]})");
+  auto& context = test::gl_context();
+  const render::Viewport viewport{256, 256};
+  render::OffscreenTarget target(context.gl(), {viewport.width, viewport.height, 1});
+  render::Renderer renderer(context.gl());
+  renderer.draw(file.scene, file.scene.camera, viewport);
+  const render::Image full = target.read_rgba();
+
+  renderer.set_interactive(true);
+  renderer.draw(file.scene, file.scene.camera, viewport);  // baked in full already: kept
+  CHECK(renderer.bakes() == 1);
+  CHECK(target.read_rgba().rgba == full.rgba);
+  render::Scene edited = file.scene;
+  edited.sphere.heatmap->field.terms[0].constant += 1.0f;
+  renderer.draw(edited, edited.camera, viewport);  // a drag's edit: a draft
+  CHECK(renderer.bakes() == 2);
+  CHECK(renderer.field_grid(edited.sphere.heatmap->field).face_size == render::kDraftFieldFaceSize);
+  renderer.set_interactive(false);
+  renderer.draw(edited, edited.camera, viewport);  // at rest: in full
+  CHECK(renderer.bakes() == 3);
+  CHECK(renderer.field_grid(edited.sphere.heatmap->field).face_size == render::kFieldFaceSize);
+
+  // A draft looks like the full bake: the same colours but for a few pixels of the contours.
+  render::Renderer drafting(context.gl());
+  drafting.set_interactive(true);
+  drafting.draw(file.scene, file.scene.camera, viewport);
+  const render::Image draft = target.read_rgba();
+  REQUIRE(draft.rgba.size() == full.rgba.size());
+  double sum = 0.0;
+  int far_off = 0;
+  for (std::size_t i = 0; i < full.rgba.size(); ++i) {
+    const int d = std::abs(int{draft.rgba[i]} - int{full.rgba[i]});
+    sum += d;
+    far_off += d > 24;
+  }
+  const double mean = sum / static_cast<double>(full.rgba.size());
+  WARN("draft against full: mean channel difference " << mean << ", channels off by more than 24: "
+                                                         << far_off);
+  CHECK(draft.rgba != full.rgba);  // it is a draft
+  CHECK(mean < 0.05);  // measured 0.003 at 256 x 256
+  CHECK(far_off < static_cast<int>(full.rgba.size() / 2000));
 }
 
 TEST_CASE("contour lines are drawn where the field crosses its levels", "[render][field]") {
