@@ -3,8 +3,9 @@
 #   - `riemlab figures`, all 16 at 1024x1024, the whole process (wall and CPU time);
 #   - the explorer under Xvfb at 1280x800 (--report-frame-times): idle (no input: nothing should
 #     be drawn), orbiting the fig3a heatmap (bench/gui_orbit_events.json: a 200-frame drag of the
-#     background) and dragging one of its means (bench/gui_drag_events.json, 100 frames: each one
-#     rebuilds the figure, bakes its field and draws);
+#     background), dragging one of its means (bench/gui_drag_events.json, 100 frames: each one
+#     rebuilds the figure, bakes its field and draws) and dragging fig9's joint mean
+#     (bench/gui_fig9_drag_events.json, 100 frames: each one conditions at 13 inputs, twice);
 #   - the explorer's CPU use while it waits for input, live (no --frames), over 5 seconds.
 # With a second build folder, each row is measured for both, one after the other, in this run.
 #
@@ -17,6 +18,8 @@ builds=("$@")
 scene="$root/assets/figures/fig3a.json"
 events="$here/gui_orbit_events.json"
 drag_events="$here/gui_drag_events.json"
+fig9_scene="$root/assets/figures/fig9.json"
+fig9_drag_events="$here/gui_fig9_drag_events.json"
 xvfb=(xvfb-run -a -s "-screen 0 1280x800x24")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -45,6 +48,9 @@ for build in "${builds[@]}"; do
   echo "gui, dragging a mean of fig3a (100 frames):"
   "${xvfb[@]}" "$bin" gui --scene "$scene" --frames 140 --events "$drag_events" --report-frame-times 2>&1 \
     | grep 'frame' || true
+  echo "gui, dragging the joint mean of fig9 (100 frames):"
+  "${xvfb[@]}" "$bin" gui --scene "$fig9_scene" --frames 140 --events "$fig9_drag_events" \
+    --report-frame-times 2>&1 | grep 'frame' || true
   # Live and idle: CPU time used over 5 s once the window is up.
   "${xvfb[@]}" "$bin" gui --scene "$scene" > "$work/live.log" 2>&1 &
   runner=$!

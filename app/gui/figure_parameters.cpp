@@ -51,12 +51,14 @@ void walk(const json::Value& v, const JsonPath& path, FigureParameters& out) {
   if (!v.is_object()) return;
   const json::Value* mean = v.find("mean");
   const json::Value* cov = v.find("covariance");
-  if (mean && cov && is_numbers(*mean, 3) && is_matrix(*cov, 2)) {
+  // An S^2 Gaussian; any other mean (R x S^2's {"t", "x"} of Fig. 9) is walked for its points.
+  const bool gaussian = mean && cov && is_numbers(*mean, 3) && is_matrix(*cov, 2);
+  if (gaussian) {
     out.gaussians.push_back(
         {child(path, std::string("mean")), child(path, std::string("covariance"))});
   }
   for (const auto& [key, member] : v.as_object()) {
-    if (key == "mean" || key == "covariance") continue;
+    if (gaussian && (key == "mean" || key == "covariance")) continue;
     if (member.is_bool()) out.switches.push_back(child(path, key));
     if (is_point_key(key) && is_numbers(member, 3)) out.points.push_back(child(path, key));
     if (key == "starts" && member.is_array()) {

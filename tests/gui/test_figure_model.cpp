@@ -146,3 +146,32 @@ TEST_CASE("the conditioning figure's transport switch changes the conditioned cu
   REQUIRE(stepper != nullptr);
   CHECK_THAT(stepper->operation(), Catch::Contains("conditioning"));
 }
+
+TEST_CASE("the conditioning figure's joint mean on S^2 can be dragged", "[gui][model]") {
+  // Fig. 9's mean is a point of R x S^2, {"t": ..., "x": [...]}: its S^2 part is a handle.
+  FigureModel model = open_figure("fig9");
+  model.build();
+  const std::vector<Handle> hs = model.handles();
+  REQUIRE(hs.size() == 1);
+  const Handle& x = handle(hs, "parameters.joint.mean.x");
+  CHECK(x.position.norm() == Approx(1.0));
+  const json::Value before = model.numbers()["with_transport"]["means"];
+
+  const Eigen::Vector3d target = Eigen::Vector3d(0.6, 0.3, 0.74).normalized();
+  model.drag_handle(x.id, target);
+  const Eigen::Vector3d written = test::vec<3>(model.to_json()["parameters"]["joint"]["mean"]["x"]);
+  CHECK((written - target).norm() < 1e-5);
+  CHECK(model.to_json()["parameters"]["joint"]["mean"]["t"].number() == 0.0);  // t is kept
+  model.build();
+  // The conditioned means follow: at t = 0 (the input's mean) the conditional mean is x itself.
+  const json::Value after = model.numbers()["with_transport"]["means"];
+  REQUIRE(after.size() == before.size());
+  bool found_t0 = false;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    if (std::abs(after.at(i)["t"].number()) > 1e-9) continue;
+    found_t0 = true;
+    CHECK((test::vec<3>(after.at(i)["mean"]) - written.normalized()).norm() < 1e-9);
+  }
+  CHECK(found_t0);
+  CHECK(test::largest_mean_gap(before, after) > 0.1);
+}

@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -225,6 +226,35 @@ TEST_CASE("a replayed drag moves the mean under the cursor", "[gui][window]") {
   CHECK((test::vec<3>(state["numbers"]["gaussians"].at(0)["mean"]) - moved).norm() < 1e-5);
   CHECK(state["camera"]["azimuth_deg"].number() == Approx(camera.azimuth_deg));
   CHECK(state["numbers"]["product"]["report"]["converged"].as_bool());
+}
+
+TEST_CASE("the benchmarks' drags move the means they time", "[gui][window]") {
+  // bench/app_benchmarks.sh times these frames as "dragging a mean": a drag that missed its handle
+  // would orbit instead and time something else.
+  struct Case {
+    const char* figure;
+    const char* events;
+    std::vector<const char*> mean;  // where the mean is in the scene file
+  };
+  for (const Case& c : {Case{"fig3a", "bench/gui_drag_events.json", {"gaussians", "0", "mean"}},
+                        Case{"fig9", "bench/gui_fig9_drag_events.json", {"joint", "mean", "x"}}}) {
+    const fs::path dir = work_dir(std::string("bench_drag_") + c.figure);
+    const Run r = gui("--scene " + scene(c.figure) + " --frames 140 --events " +
+                          quoted(test::source_path(c.events)) + " --save-scene " +
+                          quoted((dir / "saved.json").string()),
+                      dir);
+    INFO(c.figure << ": " << r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto mean_in = [&](json::Value v) {
+      v = v["parameters"];
+      for (const char* step : c.mean) v = std::isdigit(step[0]) ? v.at(std::stoul(step)) : v[step];
+      return test::vec<3>(v).normalized();
+    };
+    const Eigen::Vector3d before =
+        mean_in(json::parse_file(test::source_path(std::string("assets/figures/") + c.figure + ".json")));
+    const Eigen::Vector3d after = mean_in(read_json(dir / "saved.json"));
+    CHECK((after - before).norm() > 0.2);
+  }
 }
 
 TEST_CASE("dragging the background orbits, the wheel zooms, R resets the view", "[gui][window]") {
