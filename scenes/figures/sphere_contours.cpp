@@ -1,7 +1,9 @@
 #include "scenes/figures/sphere_contours.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -19,6 +21,7 @@ SphereGrid::SphereGrid(const std::function<float(const Eigen::Vector3f&)>& f, in
     : rows_(rows), cols_(2 * rows), value_(static_cast<std::size_t>(rows + 1) * 2 * rows) {
   for (int i = 0; i <= rows_; ++i)
     for (int j = 0; j < cols_; ++j) value_[static_cast<std::size_t>(i) * cols_ + j] = f(point(i, j));
+  find_ring_ranges();
 }
 
 SphereGrid::SphereGrid(int rows, std::vector<float> values)
@@ -26,6 +29,26 @@ SphereGrid::SphereGrid(int rows, std::vector<float> values)
   if (value_.size() != static_cast<std::size_t>(rows + 1) * cols_)
     throw std::invalid_argument("SphereGrid: " + std::to_string(value_.size()) + " values for a grid of " +
                                 std::to_string((rows + 1) * cols_) + " points");
+  find_ring_ranges();
+}
+
+void SphereGrid::find_ring_ranges() {
+  ring_low_.assign(static_cast<std::size_t>(rows_) + 1, std::numeric_limits<float>::infinity());
+  ring_high_.assign(static_cast<std::size_t>(rows_) + 1, -std::numeric_limits<float>::infinity());
+  for (int i = 0; i <= rows_; ++i) {
+    float& low = ring_low_[static_cast<std::size_t>(i)];
+    float& high = ring_high_[static_cast<std::size_t>(i)];
+    for (int j = 0; j < cols_; ++j) {
+      const float v = at(i, j);
+      if (std::isnan(v)) {
+        low = -std::numeric_limits<float>::infinity();
+        high = std::numeric_limits<float>::infinity();
+        break;
+      }
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
 }
 
 std::vector<Eigen::Vector3f> SphereGrid::points(int rows) {
@@ -72,24 +95,28 @@ void SphereGrid::add_contours(float level, std::vector<std::vector<Eigen::Vector
     return id;
   };
   for (int i = 0; i < rows; ++i) {
+    const std::size_t top = static_cast<std::size_t>(i), bottom = top + 1;
+    if (std::min(ring_low_[top], ring_low_[bottom]) > level) continue;     // all above
+    if (std::max(ring_high_[top], ring_high_[bottom]) <= level) continue;  // none above
     for (int j = 0; j < cols; ++j) {
       // Corners counter-clockwise: (i,j), (i,j+1), (i+1,j+1), (i+1,j); edges between them.
       const int ci[4] = {i, i, i + 1, i + 1};
       const int cj[4] = {j, j + 1, j + 1, j};
       bool above[4];
       for (int k = 0; k < 4; ++k) above[k] = at(ci[k], cj[k]) > level;
-      std::vector<std::int64_t> cut;
+      std::int64_t cut[4];
+      std::size_t cuts = 0;
       for (int k = 0; k < 4; ++k) {
         const int n = (k + 1) % 4;
         if (above[k] == above[n]) continue;
         // Canonical orientation: the lower (i, j) first.
-        if (k == 0) cut.push_back(edge(i, j, i, j + 1));
-        if (k == 1) cut.push_back(edge(i, j + 1, i + 1, j + 1));
-        if (k == 2) cut.push_back(edge(i + 1, j, i + 1, j + 1));
-        if (k == 3) cut.push_back(edge(i, j, i + 1, j));
+        if (k == 0) cut[cuts++] = edge(i, j, i, j + 1);
+        if (k == 1) cut[cuts++] = edge(i, j + 1, i + 1, j + 1);
+        if (k == 2) cut[cuts++] = edge(i + 1, j, i + 1, j + 1);
+        if (k == 3) cut[cuts++] = edge(i, j, i + 1, j);
       }
       // Two crossings: one segment; four (a saddle cell): pair them in order.
-      for (std::size_t k = 0; k + 1 < cut.size(); k += 2) {
+      for (std::size_t k = 0; k + 1 < cuts; k += 2) {
         links[cut[k]].push_back(cut[k + 1]);
         links[cut[k + 1]].push_back(cut[k]);
       }

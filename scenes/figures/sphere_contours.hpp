@@ -36,10 +36,14 @@ class SphereGrid {
   Eigen::Vector3f point(int i, int j) const { return point(rows_, i, j); }
   float at(int i, int j) const { return value_[static_cast<std::size_t>(i) * cols_ + (j % cols_)]; }
   void add_contours(float level, std::vector<std::vector<Eigen::Vector3f>>& lines) const;
+  void find_ring_ranges();
 
   int rows_;
   int cols_;
   std::vector<float> value_;
+  // The smallest and largest value of each ring (-inf and +inf for a ring holding a NaN): a row
+  // of cells between two rings that both lie above, or both at or below, a level has no crossing.
+  std::vector<float> ring_low_, ring_high_;
 };
 
 // The polylines where f(x) = level, for each level, on a `rows` x `2 * rows` grid:
