@@ -25,10 +25,13 @@ add_library(riemlab_gui STATIC
   panels.cpp
   plain_scene_model.cpp
   product_teaching.cpp
+  replay_schedule.cpp
   scene_fingerprint.cpp
   scene_registry.cpp
+  session_files.cpp
   sphere_picking.cpp
   teaching.cpp
+  window_layers.cpp
 )
 target_include_directories(riemlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(riemlab_gui

@@ -6,14 +6,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <utility>
 
 #include "app/gui/data_model.hpp"
@@ -21,11 +18,13 @@
 #include "app/gui/frame_times.hpp"
 #include "app/gui/glfw_input.hpp"
 #include "app/gui/imgui_platform.hpp"
+#include "app/gui/replay_schedule.hpp"
 #include "app/gui/scene_fingerprint.hpp"
 #include "app/gui/scene_registry.hpp"
+#include "app/gui/session_files.hpp"
+#include "app/gui/window_layers.hpp"
 #include "render/glfw_window.hpp"
 #include "render/image.hpp"
-#include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 
 namespace riemlab::gui {
@@ -44,80 +43,9 @@ constexpr double kIdleWaitSeconds = 0.5;
 std::atomic<bool> g_window_damaged{false};
 constexpr const char* kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// Replayed events, handed out frame by frame.
-class ReplaySchedule {
- public:
-  explicit ReplaySchedule(std::vector<InputEvent> events) {
-    for (InputEvent& e : events) by_frame_[e.frame].push_back(std::move(e));
-  }
-  std::vector<InputEvent> take(int frame) {
-    auto it = by_frame_.find(frame);
-    if (it == by_frame_.end()) return {};
-    std::vector<InputEvent> events = std::move(it->second);
-    by_frame_.erase(it);
-    return events;
-  }
-  int last_frame() const { return by_frame_.empty() ? -1 : by_frame_.rbegin()->first; }
-
- private:
-  std::map<int, std::vector<InputEvent>> by_frame_;
-};
-
-// Dear ImGui 1.86 samples the mouse buttons once per frame: a press and a release of the same
-// button in one frame would be lost. Such a release, and everything after it, waits a frame.
-std::vector<InputEvent> split_clicks(std::vector<InputEvent> events, std::vector<InputEvent>& later) {
-  std::vector<InputEvent> now;
-  std::set<int> pressed;
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    const InputEvent& e = events[i];
-    if (e.type == EventType::mouse_up && pressed.count(e.button)) {
-      later.insert(later.end(), events.begin() + static_cast<std::ptrdiff_t>(i), events.end());
-      return now;
-    }
-    if (e.type == EventType::mouse_down) pressed.insert(e.button);
-    now.push_back(e);
-  }
-  return now;
-}
-
 ViewRect view_rect(int window_width, int window_height) {
   const int panel = Explorer::panel_width(window_width);
   return {0, 0, std::max(1, window_width - panel), std::max(1, window_height)};
-}
-
-// A 64-bit fingerprint of what ImGui is about to draw (vertices, indices, commands, clip rectangles,
-// textures): equal prints draw equal pixels, so an unchanged panel is not drawn again.
-std::uint64_t draw_data_fingerprint(const ImDrawData& data) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  const auto mix = [&](std::uint64_t word) {
-    h ^= word + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  };
-  const auto bytes = [&](const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    std::size_t i = 0;
-    for (; i + 8 <= n; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, c + i, 8);
-      mix(word);
-    }
-    std::uint64_t tail = 0;
-    std::memcpy(&tail, c + i, n - i);
-    mix(tail ^ (static_cast<std::uint64_t>(n) << 56));
-  };
-  bytes(&data.DisplaySize, sizeof data.DisplaySize);
-  for (int l = 0; l < data.CmdListsCount; ++l) {
-    const ImDrawList& list = *data.CmdLists[l];
-    bytes(list.VtxBuffer.Data, static_cast<std::size_t>(list.VtxBuffer.Size) * sizeof(ImDrawVert));
-    bytes(list.IdxBuffer.Data, static_cast<std::size_t>(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
-    for (const ImDrawCmd& cmd : list.CmdBuffer) {
-      bytes(&cmd.ClipRect, sizeof cmd.ClipRect);
-      mix(reinterpret_cast<std::uintptr_t>(cmd.TextureId));
-      mix((static_cast<std::uint64_t>(cmd.ElemCount) << 32) ^ cmd.IdxOffset ^
-          (static_cast<std::uint64_t>(cmd.VtxOffset) << 16) ^
-          (cmd.UserCallback != nullptr ? 1ull << 63 : 0));
-    }
-  }
-  return h;
 }
 
 void set_style() {
@@ -130,130 +58,6 @@ void set_style() {
   style.Colors[ImGuiCol_WindowBg] = ImVec4(0.95f, 0.95f, 0.96f, 1.0f);
   ImGuiIO& io = ImGui::GetIO();
   if (std::filesystem::exists(kFontFile)) io.Fonts->AddFontFromFileTTF(kFontFile, 16.0f);
-}
-
-// The window's back buffer, rows top-down.
-render::Image read_window(const render::GlFunctions& gl, int width, int height) {
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  gl.ReadBuffer(GL_BACK);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(width) * height * 4);
-  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  render::Image image{width, height, std::vector<std::uint8_t>(bottom_up.size())};
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y) {
-    std::copy_n(bottom_up.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
-                image.rgba.data() + static_cast<std::size_t>(y) * row);
-  }
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  return image;
-}
-
-// Returns why the file could not be written (also said on stderr), or "" when it was.
-std::string write_screenshot(const std::string& path, const render::Image& image) {
-  try {
-    render::write_png(path, image);
-    std::printf("riemlab gui: wrote %s (%dx%d)\n", path.c_str(), image.width, image.height);
-    return {};
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "riemlab gui: could not write the screenshot: %s\n", e.what());
-    return std::string("could not write the screenshot: ") + e.what();
-  }
-}
-
-// The 4x multisampled 3-D view, drawn as `riemlab figures` draws offscreen: screenshots, and the
-// window's view at rest. Holds the fingerprint of the scene it shows, so it is drawn only when
-// that scene changed.
-struct QualityView {
-  std::unique_ptr<render::OffscreenTarget> target;
-  std::optional<std::uint64_t> holds;
-
-  void fit(const render::GlFunctions& gl, int width, int height) {
-    if (target && target->width() == width && target->height() == height) return;
-    render::TargetSpec spec{width, height};
-    spec.samples = 4;
-    target = std::make_unique<render::OffscreenTarget>(gl, spec);
-    holds.reset();
-  }
-  // Draws (if changed) and resolves `scene`; `print` is its fingerprint.
-  void draw(render::Renderer& renderer, const render::Scene& scene, std::uint64_t print,
-            const render::Viewport& viewport) {
-    if (holds == print) return;
-    target->bind();
-    renderer.draw(scene, scene.camera, viewport);
-    target->resolve();
-    holds = print;
-  }
-};
-
-// True if everything ImGui draws lies in the panel, right of x = left (no tooltip, popup or hover
-// label over the view): the panel can then be drawn into its own framebuffer once and copied in
-// while only the view changes.
-bool inside_panel(const ImDrawData& data, float left) {
-  for (int l = 0; l < data.CmdListsCount; ++l) {
-    for (const ImDrawVert& v : data.CmdLists[l]->VtxBuffer) {
-      if (v.pos.x < left) return false;
-    }
-  }
-  return true;
-}
-
-// The panel drawn by ImGui into a framebuffer of its own (single-sample), with the fingerprint of
-// the draw data it holds.
-struct PanelView {
-  std::unique_ptr<render::OffscreenTarget> target;
-  std::optional<std::uint64_t> holds;
-
-  // Draws (if changed) the panel, the window's columns [left, left + width), then copies it in.
-  void draw_and_copy(const render::GlFunctions& gl, ImDrawData& data, std::uint64_t print,
-                     int left, int width, int height) {
-    if (!target || target->width() != width || target->height() != height) {
-      render::TargetSpec spec{width, height};
-      spec.samples = 1;
-      target = std::make_unique<render::OffscreenTarget>(gl, spec);
-      holds.reset();
-    }
-    if (holds != print) {
-      target->bind();
-      const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-      gl.ClearColor(bg.x, bg.y, bg.z, 1.0f);
-      gl.Clear(GL_COLOR_BUFFER_BIT);
-      // ImGui draws the rectangle DisplayPos + [0, DisplaySize] into the bound framebuffer.
-      const ImVec2 pos = data.DisplayPos, size = data.DisplaySize;
-      data.DisplayPos = ImVec2(pos.x + static_cast<float>(left), pos.y);
-      data.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
-      render::imgui_gl = &gl;
-      ImGui_ImplOpenGL3_RenderDrawData(&data);
-      data.DisplayPos = pos;
-      data.DisplaySize = size;
-      holds = print;
-    }
-    target->blit_to(0, left, 0);
-  }
-};
-
-// Writes the files asked for at exit; returns false if one could not be written.
-bool write_exit_files(const GuiOptions& options, Explorer& explorer, const GlfwInput& input) {
-  bool ok = true;
-  const auto attempt = [&](const std::string& what, auto&& write) {
-    try {
-      write();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "riemlab gui: could not write the %s: %s\n", what.c_str(), e.what());
-      ok = false;
-    }
-  };
-  if (options.save_scene) attempt("scene", [&] { explorer.model().save(*options.save_scene); });
-  if (options.save_model) attempt("model", [&] { explorer.model().save(*options.save_model); });
-  if (options.state) {
-    attempt("state", [&] { json::write_file_atomically(*options.state, json::dump(explorer.state()) + "\n"); });
-  }
-  if (options.record) {
-    attempt("recorded events", [&] {
-      json::write_file_atomically(*options.record, json::dump(events_to_json(input.recorded()), 1) + "\n");
-    });
-  }
-  return ok;
 }
 
 }  // namespace
@@ -388,9 +192,11 @@ class Session {
     if (resting) {
       quality_.draw(renderer_, scene, view_print, view.viewport());
       quality_.target->blit_to(0, view.x, height - view.y - view.height);
-    } else {
+    } else {  // a field changed by the drag is baked as a draft (Renderer::set_interactive)
       gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+      renderer_.set_interactive(true);
       renderer_.draw(scene, scene.camera, view.viewport());
+      renderer_.set_interactive(false);
     }
     if (options_.report_frame_times) gl_.Finish();  // to tell the view's share from the rest
     const auto view_done = Clock::now();
