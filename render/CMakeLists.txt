@@ -88,6 +88,7 @@ add_library(riemlab_render STATIC
   gl_functions.cpp
   image.cpp
   label_layout.cpp
+  label_obstacles.cpp
   offscreen_target.cpp
   ${riemlab_headless_sources}
   overlay.cpp
