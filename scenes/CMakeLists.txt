@@ -3,8 +3,13 @@ add_library(riemlab_scenes STATIC
   camera_json.cpp
   chart_json.cpp
   json_fields.cpp
-  scene_limits.cpp
+  scene_builder.cpp
+  scene_curves.cpp
   scene_file.cpp
+  scene_gaussians.cpp
+  scene_limits.cpp
+  scene_markers.cpp
+  scene_surfaces.cpp
   sphere_curves.cpp
   sphere_field.cpp
 )
