@@ -18,6 +18,9 @@ add_library(riemlab_figures STATIC
   fig_maps.cpp
   fig_transport.cpp
   fig_product.cpp
+  product_figure.cpp
+  product_likelihood.cpp
+  product_stationary.cpp
   fig_task_parameters.cpp
   fig_tpgmm.cpp
   fig_conditioning.cpp

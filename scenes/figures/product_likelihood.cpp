@@ -1,0 +1,87 @@
+// The true log-likelihood of Fig. 3's product (eq. 12) at a point and in batches
+// (product_likelihood.hpp).
+#include "scenes/figures/product_likelihood.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "scenes/figures/sphere_drawing.hpp"
+#include "engine/errors.hpp"
+#include "engine/typed/batch.hpp"
+#include "engine/typed/product.hpp"
+
+namespace riemlab::figures::detail {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+constexpr int kTrueGridRows = 240;
+
+}  // namespace
+
+// The true log-likelihood, and a very low value at the antipode of a mean (no logarithm there).
+double true_log_likelihood(const std::vector<Gaussian<S2>>& gs, const Vec3& x) {
+  try {
+    return product_log_likelihood<S2>(gs, x);
+  } catch (const DomainError&) {
+    return -1e30;
+  }
+}
+
+// The true log-likelihood (eq. 12) at every point by the engine's batch kernel (bit for bit the
+// point-by-point values). At a point at the antipode of a mean, where Log_mu and so eq. (12) are
+// undefined, that Gaussian is evaluated point by point and the point gets -infinity.
+std::vector<double> true_log_likelihood_many(const std::vector<Gaussian<S2>>& gs,
+                                             std::span<const Vec3> points) {
+  constexpr double kUndefined = -std::numeric_limits<double>::infinity();
+  std::vector<double> sum(points.size(), 0.0), term(points.size());
+  constexpr std::size_t kChunk = 4096;  // the points redone one by one around a cut locus
+  for (const Gaussian<S2>& g : gs) {
+    for (std::size_t begin = 0; begin < points.size(); begin += kChunk) {
+      const std::size_t n = std::min(kChunk, points.size() - begin);
+      const std::span<const Vec3> chunk(points.data() + begin, n);
+      const std::span<double> out(term.data() + begin, n);
+      try {
+        log_density_many<S2>(g, chunk, out);
+      } catch (const DomainError&) {
+        for (std::size_t i = 0; i < n; ++i) {
+          try {
+            out[i] = g.log_density(chunk[i]);
+          } catch (const DomainError&) {
+            out[i] = kUndefined;
+          }
+        }
+      }
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) sum[i] += term[i];
+  }
+  return sum;
+}
+
+// The points of the grid and of the samples: the same for every figure, so computed once.
+const std::vector<Vec3>& true_grid_points() {
+  static const std::vector<Vec3> points = [] {
+    std::vector<Vec3> out;
+    for (const Eigen::Vector3f& x : SphereGrid::points(kTrueGridRows))
+      out.push_back(x.cast<double>().normalized());
+    return out;
+  }();
+  return points;
+}
+const std::vector<Vec3>& sample_points() {
+  static const std::vector<Vec3> points = fibonacci_sphere();
+  return points;
+}
+
+// The true log-likelihood on the grid, evaluated once for all its contours; a point without a
+// value gets true_log_likelihood's -1e30.
+SphereGrid true_grid(const std::vector<Gaussian<S2>>& gs) {
+  const std::vector<double> sum = true_log_likelihood_many(gs, true_grid_points());
+  std::vector<float> values;
+  values.reserve(sum.size());
+  for (double v : sum) values.push_back(static_cast<float>(std::max(v, -1e30)));
+  return SphereGrid(kTrueGridRows, std::move(values));
+}
+
+}  // namespace riemlab::figures::detail
