@@ -25,8 +25,13 @@ add_library(riemlab_figures STATIC
   fig_tpgmm.cpp
   fig_conditioning.cpp
   fig_bimanual.cpp
-  fig_bimanual_charts.cpp
-  fig_bimanual_poses.cpp
+  fig_bimanual_crossval.cpp
+  crossval_boxplot.cpp
+  fig_bimanual_correlations.cpp
+  fig_bimanual_pose_gaussian.cpp
+  fig_bimanual_reproduction.cpp
+  pose_snapshots.cpp
+  bimanual_new_location.cpp
   fig_tracking.cpp
   fig_spd.cpp
 )

@@ -20,10 +20,10 @@ Figure build_fig4b(const json::Value& config);  // fig_task_parameters.cpp: then
 Figure build_fig5a(const json::Value& config);  // fig_tpgmm.cpp: demonstrations, GMM per frame
 Figure build_fig5b(const json::Value& config);  // fig_tpgmm.cpp: frames moved
 Figure build_fig5c(const json::Value& config);  // fig_tpgmm.cpp: GMR tubes and their product
-Figure build_fig6(const json::Value& config);   // fig_bimanual_poses.cpp: demo and reproduction
-Figure build_fig7(const json::Value& config);   // fig_bimanual_charts.cpp: cross-validation boxplot
-Figure build_fig8a(const json::Value& config);  // fig_bimanual_poses.cpp: mean poses of the hands
-Figure build_fig8b(const json::Value& config);  // fig_bimanual_charts.cpp: correlation matrix
+Figure build_fig6(const json::Value& config);   // fig_bimanual_reproduction.cpp: demo and reproduction
+Figure build_fig7(const json::Value& config);   // fig_bimanual_crossval.cpp: cross-validation boxplot
+Figure build_fig8a(const json::Value& config);  // fig_bimanual_pose_gaussian.cpp: mean poses of the hands
+Figure build_fig8b(const json::Value& config);  // fig_bimanual_correlations.cpp: correlation matrix
 Figure build_fig9(const json::Value& config);   // fig_conditioning.cpp: conditioning +- transport
 // Beyond the paper (docs/figures.md, "Beyond the paper").
 Figure build_s2_tracking(const json::Value& config);  // fig_tracking.cpp: LQR tracking on S^2
