@@ -79,6 +79,8 @@ target_link_libraries(riemlab_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 
 add_library(riemlab_render STATIC
   camera.cpp
+  chart_lines.cpp
+  chart_overlay.cpp
   colorbar_layout.cpp
   colormap.cpp
   field_grid.cpp
@@ -86,6 +88,7 @@ add_library(riemlab_render STATIC
   gl_functions.cpp
   image.cpp
   label_layout.cpp
+  label_obstacles.cpp
   offscreen_target.cpp
   ${riemlab_headless_sources}
   overlay.cpp
