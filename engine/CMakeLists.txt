@@ -16,7 +16,9 @@ add_library(riemlab_engine STATIC
   manifold/factor.cpp
   manifold/factor_kinds.cpp
   manifold/euclidean_factor.cpp
+  manifold/sphere2.cpp
   manifold/sphere2_factor.cpp
+  manifold/sphere3.cpp
   manifold/sphere3_factor.cpp
   manifold/spd_factor.cpp
   manifold/spd_factor_2.cpp

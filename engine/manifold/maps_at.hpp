@@ -45,29 +45,15 @@ class MapsAt<Sphere2> {
   using Tangent = Sphere2::Tangent;
 
   // context names g in the DomainError raised when it is not on S^2.
-  explicit MapsAt(const Point& g, std::string_view context = "S2 Log_g: base point g") : g_(g) {
-    Sphere2::check_point(g, context);
-    rotation_ = Sphere2::rotation_from_origin(g);
-  }
+  explicit MapsAt(const Point& g, std::string_view context = "S2 Log_g: base point g");
 
   const Point& base() const { return g_; }
   const Sphere2::Rotation& rotation() const { return rotation_; }
-  Tangent log(const Point& x) const {
-    Sphere2::check_point(x, "S2 Log_g: argument x");
-    const Point y = rotation_.transpose() * x;
-    if (y.z() < 0.0 && Sphere2::planar_norm(y.x(), y.y()) <= kCutLocusTolerance)
-      return Sphere2::log(g_, x);  // throws its cut-locus DomainError
-    return Sphere2::log_e(y);
-  }
+  Tangent log(const Point& x) const;
   // For an x already validated by the caller (e.g. data checked once on entry); at the cut locus
   // Sphere2::log_e raises its DomainError.
-  Tangent log_unchecked(const Point& x) const {
-    return Sphere2::log_e(rotation_.transpose() * x);
-  }
-  Point exp(const Tangent& v) const {
-    if (!v.allFinite()) return Sphere2::exp(g_, v);  // raises its DomainError for v
-    return rotation_ * Sphere2::exp_e(v);
-  }
+  Tangent log_unchecked(const Point& x) const;
+  Point exp(const Tangent& v) const;
 
  private:
   Point g_;
@@ -81,23 +67,12 @@ class MapsAt<UnitQuaternion> {
   using Point = UnitQuaternion::Point;
   using Tangent = UnitQuaternion::Tangent;
 
-  explicit MapsAt(const Point& g, std::string_view context = "S3 Log_g: base point g")
-      : g_(g), inverse_(UnitQuaternion::inverse(g)) {
-    UnitQuaternion::check_point(g, context);
-  }
+  explicit MapsAt(const Point& g, std::string_view context = "S3 Log_g: base point g");
 
   const Point& base() const { return g_; }
-  Tangent log(const Point& q) const {
-    UnitQuaternion::check_point(q, "S3 Log_g: argument q");
-    return log_unchecked(q);
-  }
-  Tangent log_unchecked(const Point& q) const {
-    return UnitQuaternion::log_e(UnitQuaternion::multiply(inverse_, q));
-  }
-  Point exp(const Tangent& v) const {
-    if (!v.allFinite()) return UnitQuaternion::exp(g_, v);  // raises its DomainError for v
-    return UnitQuaternion::multiply(g_, UnitQuaternion::exp_e(v));
-  }
+  Tangent log(const Point& q) const;
+  Tangent log_unchecked(const Point& q) const;
+  Point exp(const Tangent& v) const;
 
  private:
   Point g_;

@@ -5,6 +5,8 @@
 // Log_e uses the modified arccosine acos* of footnote 2, so Log_g(q) = Log_g(-q). A tangent vector
 // v has |v| = half the rotation angle. The tangent basis at g is Q_g B3 (eq. 5), Q_g the matrix of
 // left multiplication by g.
+// The matrix maps (Q_g, the tangent basis, transport) are compiled once, in sphere3.cpp, as
+// sphere2.hpp's are; the quaternion arithmetic stays inline.
 #pragma once
 
 #include <Eigen/Core>
@@ -41,17 +43,10 @@ struct UnitQuaternion {
   static Point inverse(const Point& q) { return Point(q[0], -q[1], -q[2], -q[3]); }
 
   // Q_g: the matrix of left multiplication, g * p = Q_g p.
-  static Eigen::Matrix4d left_matrix(const Point& g) {
-    Eigen::Matrix4d m;
-    m << g[0], -g[1], -g[2], -g[3],  //
-        g[1], g[0], -g[3], g[2],     //
-        g[2], g[3], g[0], -g[1],     //
-        g[3], -g[2], g[1], g[0];
-    return m;
-  }
+  static Eigen::Matrix4d left_matrix(const Point& g);
 
   // The tangent basis at g, Q_g B3 (eq. 5).
-  static Basis tangent_basis(const Point& g) { return left_matrix(g).rightCols<3>(); }
+  static Basis tangent_basis(const Point& g);
 
   // Exp_e(v) = (cos|v|, sin|v| v/|v|) (Table I).
   static Point exp_e(const Tangent& v) {
@@ -96,21 +91,7 @@ struct UnitQuaternion {
   // When dot(g, h) < 0 the acos* logarithm aims the geodesic at -h; the transported vectors then
   // live at -h, whose basis is -Q_h B3, so R is computed against -h (docs/conventions.md: the
   // printed eq. (4) would give -R, an improper matrix).
-  static Matrix transport(const Point& g, const Point& h) {
-    check_point(g, "S3 transport: point g");
-    check_point(h, "S3 transport: point h");
-    const Basis bg = tangent_basis(g);
-    const Point target = g.dot(h) < 0.0 ? Point(-h) : h;
-    const Tangent v = log_e(multiply(inverse(g), target));
-    const double m = v.norm();
-    Basis moved = bg;  // R_par Q_g B3
-    if (m > 0.0) {
-      const Point u = bg * (v / m);
-      const Eigen::RowVector3d ub = u.transpose() * bg;
-      moved += (-std::sin(m) * g + (std::cos(m) - 1.0) * u) * ub;
-    }
-    return tangent_basis(target).transpose() * moved;
-  }
+  static Matrix transport(const Point& g, const Point& h);
 
   // Geodesic distance |Log_g(h)|, in [0, pi/2]: half the angle of the relative rotation.
   static double distance(const Point& g, const Point& h) { return log(g, h).norm(); }
@@ -126,11 +107,12 @@ struct UnitQuaternion {
 
   static void check_point(const Point& x, std::string_view context) {
     const double n = x.norm();
-    if (!(std::abs(n - 1.0) <= kPointTolerance))
-      throw DomainError(std::string(context) + ": " + format(x) +
-                        " is not a unit quaternion: its norm is " + format(n) +
-                        " (must be 1 within " + format(kPointTolerance) + ")");
+    if (!(std::abs(n - 1.0) <= kPointTolerance)) throw_not_a_point(x, n, context);
   }
+
+ private:
+  // check_point's DomainError, out of line (its message formats the point).
+  [[noreturn]] static void throw_not_a_point(const Point& x, double norm, std::string_view context);
 };
 
 using S3 = UnitQuaternion;
