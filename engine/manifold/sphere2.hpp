@@ -6,7 +6,7 @@
 // not unique, R_e^{-e} is the rotation by pi about the x axis, diag(1, -1, -1).
 // The maps that multiply 3 x 3 matrices are compiled once, in sphere2.cpp: defined here they cost
 // every translation unit that includes the engine about 2 s of Eigen instantiation
-// (docs/development.md, "Where a translation unit's time goes"). The small ones stay inline.
+// (docs/development.md, "Build time"). The small ones stay inline.
 #pragma once
 
 #include <Eigen/Core>

@@ -168,8 +168,7 @@ ProductFigure compute_product_figure(const json::Value& p) {
   options.initial = initial;
   Estimate<S2> est = product<S2>(gs, options);
   const double at_mode = product_log_likelihood<S2>(gs, est.gaussian.mean());
-  SphereSamples samples =
-      summarise_samples(sample_points(), true_log_likelihood_many(gs, sample_points()));
+  SphereSamples samples = summarise_samples(sample_points(), true_log_likelihood_at_samples(gs));
   Eigen::Vector2d range = default_range(gs, samples, at_mode);
   if (p.contains("heatmap_range")) {
     range = read_vector(p["heatmap_range"], 2);

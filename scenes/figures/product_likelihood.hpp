@@ -23,6 +23,9 @@ double true_log_likelihood(const std::vector<Gaussian<S2>>& gs, const Eigen::Vec
 // point at the antipode of a mean.
 std::vector<double> true_log_likelihood_many(const std::vector<Gaussian<S2>>& gs,
                                              std::span<const Eigen::Vector3d> points);
+// The same at sample_points(). Here and in true_grid each Gaussian's term is kept (the last few,
+// per thread), so that a rebuild after one mean moved evaluates only that Gaussian again.
+std::vector<double> true_log_likelihood_at_samples(const std::vector<Gaussian<S2>>& gs);
 
 // The points of the true log-likelihood's grid (240 x 480) and of its samples (for the colour
 // range), normalised in double; made once.
