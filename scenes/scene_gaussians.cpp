@@ -85,6 +85,16 @@ TangentPlaneLook tangent_plane_look(const json::Value& g) {
   return plane;
 }
 
+// A closed contour line drawn in the Gaussian's colour and width.
+render::Polyline contour_line(std::vector<Eigen::Vector3f> points, const GaussianLook& look) {
+  render::Polyline line;
+  line.points = std::move(points);
+  line.closed = true;
+  line.color = look.color;
+  line.width = look.width;
+  return line;
+}
+
 }  // namespace
 
 void SceneBuilder::gaussian(const json::Value& g, int index) {
@@ -163,12 +173,7 @@ void SceneBuilder::draw_tangent_plane(const json::Value& g, const Gaussian<Spher
   scene().tangent_planes.push_back(p);
   for (double k : contours) {
     count_line_points(g, kContourSamples);
-    render::Polyline line;
-    line.points = tangent_contour(gaussian, k, kContourSamples);
-    line.closed = true;
-    line.color = look.color;
-    line.width = look.width;
-    scene().polylines.push_back(std::move(line));
+    scene().polylines.push_back(contour_line(tangent_contour(gaussian, k, kContourSamples), look));
   }
 }
 
@@ -176,11 +181,7 @@ void SceneBuilder::draw_sphere_contours(const json::Value& g, const Gaussian<Sph
                                         const GaussianLook& look, bool dashed) {
   for (double k : look.contours) {
     count_line_points(g, kContourSamples);
-    render::Polyline line;
-    line.points = sphere_contour(gaussian, k, kContourSamples);
-    line.closed = true;
-    line.color = look.color;
-    line.width = look.width;
+    render::Polyline line = contour_line(sphere_contour(gaussian, k, kContourSamples), look);
     line.dashed = dashed;
     line.dash_length = 0.04f;
     line.gap_length = 0.03f;
