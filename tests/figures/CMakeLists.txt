@@ -14,7 +14,8 @@ riemlab_add_test(figures_bimanual_test test_bimanual_figures.cpp LIBS riemlab_fi
 riemlab_add_test(figures_label_test test_label_layout.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_defects_test test_figure_defects.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_style_test test_figure_style.cpp LIBS riemlab_figures LABELS figures)
-riemlab_add_test(figures_fixes_test test_figure_fixes.cpp LIBS riemlab_figures LABELS figures)
+riemlab_add_test(figures_fixes_test test_figure_fixes.cpp test_product_likelihood.cpp LIBS riemlab_figures
+                 LABELS figures)
 riemlab_add_test(figures_writer_queue_test test_figure_writer_queue.cpp LIBS riemlab_figures LABELS figures)
 riemlab_add_test(figures_config_checks_test SANITIZE test_figure_config_checks.cpp LIBS riemlab_figures LABELS figures)
 # The figures beyond the paper (s2_tracking, spd_gmr), checked as the paper's are.
