@@ -29,11 +29,19 @@ std::optional<ColorbarLayout> colorbar_layout(const Scene& scene, const Viewport
   const float right_margin = std::max(c.font * 3.0f, widest + c.font * 0.9f);
   c.x1 = w - right_margin;
   c.x0 = c.x1 - bar_w;
+  for (int i = 0; i < kColorbarStrips; ++i) {
+    const float n = kColorbarStrips;
+    c.strips.push_back({c.top + (c.bottom - c.top) * i / n, c.top + (c.bottom - c.top) * (i + 1) / n + 0.5f,
+                        1.0f - static_cast<float>(i) / n, 1.0f - static_cast<float>(i + 1) / n});
+  }
+  c.ink = rgba(0.1f, 0.1f, 0.1f);
+  c.tick_end = c.x1 + c.font * 0.35f;
+  c.text_x = c.x1 + c.font * 0.5f;
   c.box = Eigen::AlignedBox2f(Eigen::Vector2f(c.x0, c.top), Eigen::Vector2f(c.x1, c.bottom));
   for (double v : values) {
     const float t = static_cast<float>((v - heatmap.low) / (static_cast<double>(heatmap.high) - heatmap.low));
     ColorbarTick tick{v, c.bottom - t * (c.bottom - c.top), tick_label(v, decimals)};
-    c.box.extend(Eigen::Vector2f(c.x1 + 0.5f * c.font + metrics.width(tick.text, c.font), tick.y + 0.5f * c.font));
+    c.box.extend(Eigen::Vector2f(c.text_x + metrics.width(tick.text, c.font), tick.y + 0.5f * c.font));
     c.box.extend(Eigen::Vector2f(c.x1, tick.y - 0.5f * c.font));
     c.ticks.push_back(std::move(tick));
   }

@@ -204,21 +204,16 @@ void Overlay::draw_colorbar(ImDrawList& list, const Scene& scene, const Viewport
   const std::optional<ColorbarLayout> c = colorbar_layout(scene, viewport);
   if (!c) return;
   const Heatmap& heatmap = *scene.sphere.heatmap;
-  const int strips = 64;
-  for (int i = 0; i < strips; ++i) {
-    const float t_top = 1.0f - static_cast<float>(i) / strips;
-    const float t_bottom = 1.0f - static_cast<float>(i + 1) / strips;
-    const float y0 = c->top + (c->bottom - c->top) * i / strips, y1 = c->top + (c->bottom - c->top) * (i + 1) / strips;
-    const ImU32 c_top = to_u32(colormap(heatmap.colormap, t_top));
-    const ImU32 c_bottom = to_u32(colormap(heatmap.colormap, t_bottom));
-    list.AddRectFilledMultiColor(ImVec2(c->x0, y0), ImVec2(c->x1, y1 + 0.5f), c_top, c_top, c_bottom,
-                                 c_bottom);
+  for (const ColorbarStrip& s : c->strips) {
+    const ImU32 top = to_u32(colormap(heatmap.colormap, s.t_top));
+    const ImU32 bottom = to_u32(colormap(heatmap.colormap, s.t_bottom));
+    list.AddRectFilledMultiColor(ImVec2(c->x0, s.y0), ImVec2(c->x1, s.y1), top, top, bottom, bottom);
   }
-  const Color ink = rgba(0.1f, 0.1f, 0.1f);
+  const Color ink = c->ink;
   list.AddRect(ImVec2(c->x0, c->top), ImVec2(c->x1, c->bottom), to_u32(ink), 0.0f, 0, 1.0f);
   for (const ColorbarTick& tick : c->ticks) {
-    list.AddLine(ImVec2(c->x1, tick.y), ImVec2(c->x1 + c->font * 0.35f, tick.y), to_u32(ink), 1.0f);
-    text(list, c->font, c->x1 + c->font * 0.5f, tick.y, ink, tick.text.c_str(), 0.0f, 0.5f);
+    list.AddLine(ImVec2(c->x1, tick.y), ImVec2(c->tick_end, tick.y), to_u32(ink), 1.0f);
+    text(list, c->font, c->text_x, tick.y, ink, tick.text.c_str(), 0.0f, 0.5f);
   }
   if (!heatmap.colorbar_label.empty())
     text(list, c->font, c->title_x, c->title_bottom, ink, heatmap.colorbar_label.c_str(), 0.5f, 1.0f);

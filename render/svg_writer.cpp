@@ -255,27 +255,24 @@ void SvgWriter::overlay(const Scene& scene, const Camera& camera, const Viewport
              (std::string(anchor) != "start" ? std::string(" text-anchor=\"") + anchor + "\"" : std::string()) + ">" +
              escaped(s) + "</text>\n";
   };
-  // The colour bar, as Overlay::draw_colorbar draws it.
+  // The colour bar (colorbar_layout.hpp, as the overlay draws it), each strip in its mid colour.
   if (const std::optional<ColorbarLayout> c = colorbar_layout(scene, viewport, metrics)) {
     const Heatmap& h = *scene.sphere.heatmap;
-    const float fs = c->font, bar_w = c->x1 - c->x0, top = c->top, bottom = c->bottom;
+    const float fs = c->font, bar_w = c->x1 - c->x0;
     const float x0 = x_offset + c->x0, x1 = x_offset + c->x1;
-    constexpr int strips = 64;
-    for (int i = 0; i < strips; ++i) {
-      const Eigen::Vector3f col = colormap(h.colormap, 1.0f - (i + 0.5f) / strips);
-      const float y0 = top + (bottom - top) * i / strips, y1 = top + (bottom - top) * (i + 1) / strips;
-      body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(y0) + "\" width=\"" + number(bar_w) + "\" height=\"" +
-               number(y1 - y0 + 0.5) + "\" fill=\"" + colour(rgba(col.x(), col.y(), col.z())) + "\"/>\n";
+    for (const ColorbarStrip& s : c->strips) {
+      const Eigen::Vector3f col = colormap(h.colormap, 0.5f * (s.t_top + s.t_bottom));
+      body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(s.y0) + "\" width=\"" + number(bar_w) + "\" height=\"" +
+               number(s.y1 - s.y0) + "\" fill=\"" + colour(rgba(col.x(), col.y(), col.z())) + "\"/>\n";
     }
-    const Color ink = rgba(0.1f, 0.1f, 0.1f);
-    body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(top) + "\" width=\"" + number(bar_w) + "\" height=\"" +
-             number(bottom - top) + "\" fill=\"none\" stroke=\"" + colour(ink) + "\" stroke-width=\"1\"/>\n";
+    body_ += "<rect x=\"" + number(x0) + "\" y=\"" + number(c->top) + "\" width=\"" + number(bar_w) + "\" height=\"" +
+             number(c->bottom - c->top) + "\" fill=\"none\" stroke=\"" + colour(c->ink) + "\" stroke-width=\"1\"/>\n";
     for (const ColorbarTick& tick : c->ticks) {
-      body_ += "<line x1=\"" + number(x1) + "\" y1=\"" + number(tick.y) + "\" x2=\"" + number(x1 + fs * 0.35f) +
-               "\" y2=\"" + number(tick.y) + "\" stroke=\"" + colour(ink) + "\" stroke-width=\"1\"/>\n";
-      text(tick.text, x1 + fs * 0.5f, tick.y - 0.5f * fs, fs, ink);
+      body_ += "<line x1=\"" + number(x1) + "\" y1=\"" + number(tick.y) + "\" x2=\"" + number(x_offset + c->tick_end) +
+               "\" y2=\"" + number(tick.y) + "\" stroke=\"" + colour(c->ink) + "\" stroke-width=\"1\"/>\n";
+      text(tick.text, x_offset + c->text_x, tick.y - 0.5f * fs, fs, c->ink);
     }
-    if (!h.colorbar_label.empty()) text(h.colorbar_label, x_offset + c->title_x, c->title_bottom - fs, fs, ink, "middle");
+    if (!h.colorbar_label.empty()) text(h.colorbar_label, x_offset + c->title_x, c->title_bottom - fs, fs, c->ink, "middle");
   }
   const std::vector<PlacedLabel> placed = layout_labels(scene, camera, viewport, metrics);
   for (std::size_t i = 0; i < placed.size(); ++i) {
