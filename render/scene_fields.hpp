@@ -1,183 +1,216 @@
-// The fields of every struct of a render::Scene (scene.hpp), listed once: for_each_field(x, f)
-// calls f(name, field) for each field of x in declaration order. What walks a whole scene (the
-// explorer's change detection, app/gui/scene_fingerprint.cpp) uses it, so that a field added to
-// a struct is seen once it is listed here; tests/render/test_scene_fields.cpp fails until it is
-// (it counts each struct's fields as an aggregate and compares with this list).
+// The fields of every struct of a render::Scene (scene.hpp), listed once with what values each may
+// hold: for_each_field(x, f) calls f(name, field, bound) for each field of x in declaration order.
+// What walks a whole scene uses it: the explorer's change detection (app/gui/scene_fingerprint.cpp)
+// and the check that a scene is within its limits (scenes/scene_limits.cpp), so that a field added
+// to a struct is hashed and checked once it is listed here; tests/render/test_scene_fields.cpp
+// fails until it is (it counts each struct's fields as an aggregate and compares with this list).
 #pragma once
+
+#include <limits>
 
 #include "render/scene.hpp"
 
 namespace riemlab::render {
 
+// What a field may hold beyond what its type says (every colour's channels lie in [0, 1] and every
+// text has at most kMaxTextBytes, whatever its bound): a number, or each number of a vector,
+// matrix or list, within [low, high] (within), in (0, high] (positive_at_most) or within +-high
+// (magnitude); a list at most max_count long. Conditions between fields (a width whose unit is
+// another field, a range's two ends) are checked by scenes/scene_limits.cpp.
+struct FieldBound {
+  enum class Kind { none, within, positive_at_most, magnitude };
+  Kind kind = Kind::none;
+  double low = 0.0, high = 0.0;
+  long long max_count = std::numeric_limits<long long>::max();
+};
+
+inline constexpr FieldBound kFree{};
+constexpr FieldBound within(double low, double high) { return {FieldBound::Kind::within, low, high}; }
+constexpr FieldBound positive_at_most(double high) {
+  return {FieldBound::Kind::positive_at_most, 0.0, high};
+}
+constexpr FieldBound magnitude(double high) { return {FieldBound::Kind::magnitude, -high, high}; }
+constexpr FieldBound at_most(long long count, FieldBound each = kFree) {
+  each.max_count = count;
+  return each;
+}
+// A point of the scene, a pixel position, a unit-length column (of a rotation or a basis).
+inline constexpr FieldBound kWorld = magnitude(kMaxWorldCoordinate);
+inline constexpr FieldBound kPixel = magnitude(kMaxPixelCoordinate);
+inline constexpr FieldBound kUnitEntries = magnitude(1.0 + 1e-3);
+inline constexpr FieldBound kPixelSize = positive_at_most(kMaxPixelSize);
+inline constexpr FieldBound kFontSize = positive_at_most(kMaxFontSize);
+inline constexpr FieldBound kChartValue = magnitude(kMaxRangeMagnitude);
+
 template <class F>
 void for_each_field(const Camera& x, F&& f) {
-  f("azimuth_deg", x.azimuth_deg);
-  f("elevation_deg", x.elevation_deg);
-  f("distance", x.distance);
-  f("target", x.target);
-  f("fov_deg", x.fov_deg);
-  f("orthographic", x.orthographic);
-  f("ortho_height", x.ortho_height);
+  f("azimuth_deg", x.azimuth_deg, within(-360.0, 360.0));
+  f("elevation_deg", x.elevation_deg, within(-90.0, 90.0));
+  f("distance", x.distance, within(kMinCameraDistance, kMaxCameraDistance));
+  f("target", x.target, kWorld);
+  f("fov_deg", x.fov_deg, within(kMinFovDeg, kMaxFovDeg));
+  f("orthographic", x.orthographic, kFree);
+  f("ortho_height", x.ortho_height, within(kMinOrthoHeight, kMaxOrthoHeight));
 }
 
 template <class F>
 void for_each_field(const FieldTerm& x, F&& f) {
-  f("rotation", x.rotation);
-  f("precision", x.precision);
-  f("constant", x.constant);
+  f("rotation", x.rotation, kUnitEntries);
+  f("precision", x.precision, magnitude(kMaxFieldMagnitude));
+  f("constant", x.constant, magnitude(kMaxFieldMagnitude));
 }
 
 template <class F>
 void for_each_field(const SphereField& x, F&& f) {
-  f("combine", x.combine);
-  f("terms", x.terms);
+  f("combine", x.combine, kFree);
+  f("terms", x.terms, at_most(kMaxFieldTerms));
 }
 
 template <class F>
 void for_each_field(const Heatmap& x, F&& f) {
-  f("field", x.field);
-  f("colormap", x.colormap);
-  f("low", x.low);
-  f("high", x.high);
-  f("colorbar", x.colorbar);
-  f("colorbar_label", x.colorbar_label);
-  f("contour_levels", x.contour_levels);
-  f("contour_color", x.contour_color);
-  f("contour_width", x.contour_width);
+  f("field", x.field, kFree);
+  f("colormap", x.colormap, kFree);
+  f("low", x.low, kFree);
+  f("high", x.high, kFree);
+  f("colorbar", x.colorbar, kFree);
+  f("colorbar_label", x.colorbar_label, kFree);
+  f("contour_levels", x.contour_levels, kFree);
+  f("contour_color", x.contour_color, kFree);
+  f("contour_width", x.contour_width, within(0.0, kMaxPixelSize));
 }
 
 template <class F>
 void for_each_field(const SphereSurface& x, F&& f) {
-  f("visible", x.visible);
-  f("color", x.color);
-  f("heatmap", x.heatmap);
+  f("visible", x.visible, kFree);
+  f("color", x.color, kFree);
+  f("heatmap", x.heatmap, kFree);
 }
 
 template <class F>
 void for_each_field(const Polyline& x, F&& f) {
-  f("points", x.points);
-  f("color", x.color);
-  f("width", x.width);
-  f("width_unit", x.width_unit);
-  f("closed", x.closed);
-  f("dashed", x.dashed);
-  f("dash_length", x.dash_length);
-  f("gap_length", x.gap_length);
+  f("points", x.points, kWorld);
+  f("color", x.color, kFree);
+  f("width", x.width, kFree);
+  f("width_unit", x.width_unit, kFree);
+  f("closed", x.closed, kFree);
+  f("dashed", x.dashed, kFree);
+  f("dash_length", x.dash_length, kFree);
+  f("gap_length", x.gap_length, kFree);
 }
 
 template <class F>
 void for_each_field(const Marker& x, F&& f) {
-  f("position", x.position);
-  f("color", x.color);
-  f("size", x.size);
-  f("shape", x.shape);
-  f("outline", x.outline);
+  f("position", x.position, kWorld);
+  f("color", x.color, kFree);
+  f("size", x.size, kPixelSize);
+  f("shape", x.shape, kFree);
+  f("outline", x.outline, kFree);
 }
 
 template <class F>
 void for_each_field(const TangentPlane& x, F&& f) {
-  f("center", x.center);
-  f("basis", x.basis);
-  f("half_size", x.half_size);
-  f("fill", x.fill);
-  f("border", x.border);
-  f("border_width", x.border_width);
+  f("center", x.center, kWorld);
+  f("basis", x.basis, kUnitEntries);
+  f("half_size", x.half_size, positive_at_most(kMaxWorldCoordinate));
+  f("fill", x.fill, kFree);
+  f("border", x.border, kFree);
+  f("border_width", x.border_width, within(0.0, kMaxPixelSize));
 }
 
 template <class F>
 void for_each_field(const Frame& x, F&& f) {
-  f("origin", x.origin);
-  f("axes", x.axes);
-  f("width", x.width);
-  f("colors", x.colors);
+  f("origin", x.origin, kWorld);
+  f("axes", x.axes, kWorld);
+  f("width", x.width, kPixelSize);
+  f("colors", x.colors, kFree);
 }
 
 template <class F>
 void for_each_field(const Ellipsoid& x, F&& f) {
-  f("center", x.center);
-  f("transform", x.transform);
-  f("color", x.color);
+  f("center", x.center, kWorld);
+  f("transform", x.transform, kWorld);
+  f("color", x.color, kFree);
 }
 
 template <class F>
 void for_each_field(const Label& x, F&& f) {
-  f("text", x.text);
-  f("anchor_world", x.anchor_world);
-  f("pixel", x.pixel);
-  f("offset", x.offset);
-  f("color", x.color);
-  f("size", x.size);
-  f("hide_behind_sphere", x.hide_behind_sphere);
-  f("placement", x.placement);
-  f("halo", x.halo);
+  f("text", x.text, kFree);
+  f("anchor_world", x.anchor_world, kWorld);
+  f("pixel", x.pixel, kPixel);
+  f("offset", x.offset, kPixel);
+  f("color", x.color, kFree);
+  f("size", x.size, kFontSize);
+  f("hide_behind_sphere", x.hide_behind_sphere, kFree);
+  f("placement", x.placement, kFree);
+  f("halo", x.halo, kFree);
 }
 
 template <class F>
 void for_each_field(const ChartLine& x, F&& f) {
-  f("points", x.points);
-  f("color", x.color);
-  f("width", x.width);
+  f("points", x.points, kChartValue);
+  f("color", x.color, kFree);
+  f("width", x.width, kPixelSize);
 }
 
 template <class F>
 void for_each_field(const ChartBox& x, F&& f) {
-  f("x", x.x);
-  f("half_width", x.half_width);
-  f("whisker_low", x.whisker_low);
-  f("q1", x.q1);
-  f("median", x.median);
-  f("q3", x.q3);
-  f("whisker_high", x.whisker_high);
-  f("outliers", x.outliers);
-  f("fill", x.fill);
-  f("stroke", x.stroke);
+  f("x", x.x, kChartValue);
+  f("half_width", x.half_width, kChartValue);
+  f("whisker_low", x.whisker_low, kChartValue);
+  f("q1", x.q1, kChartValue);
+  f("median", x.median, kChartValue);
+  f("q3", x.q3, kChartValue);
+  f("whisker_high", x.whisker_high, kChartValue);
+  f("outliers", x.outliers, kChartValue);
+  f("fill", x.fill, kFree);
+  f("stroke", x.stroke, kFree);
 }
 
 template <class F>
 void for_each_field(const ChartMatrix& x, F&& f) {
-  f("rows", x.rows);
-  f("cols", x.cols);
-  f("values", x.values);
-  f("colormap", x.colormap);
-  f("low", x.low);
-  f("high", x.high);
-  f("row_labels", x.row_labels);
-  f("col_labels", x.col_labels);
-  f("show_values", x.show_values);
+  f("rows", x.rows, within(0, kMaxMatrixSide));
+  f("cols", x.cols, within(0, kMaxMatrixSide));
+  f("values", x.values, kChartValue);
+  f("colormap", x.colormap, kFree);
+  f("low", x.low, kFree);
+  f("high", x.high, kFree);
+  f("row_labels", x.row_labels, at_most(kMaxMatrixSide));
+  f("col_labels", x.col_labels, at_most(kMaxMatrixSide));
+  f("show_values", x.show_values, kFree);
 }
 
 template <class F>
 void for_each_field(const Chart& x, F&& f) {
-  f("origin", x.origin);
-  f("size", x.size);
-  f("title", x.title);
-  f("x_label", x.x_label);
-  f("y_label", x.y_label);
-  f("x_range", x.x_range);
-  f("y_range", x.y_range);
-  f("x_ticks", x.x_ticks);
-  f("y_ticks", x.y_ticks);
-  f("x_tick_labels", x.x_tick_labels);
-  f("lines", x.lines);
-  f("boxes", x.boxes);
-  f("matrix", x.matrix);
-  f("background", x.background);
-  f("axis_color", x.axis_color);
-  f("font_size", x.font_size);
+  f("origin", x.origin, kPixel);
+  f("size", x.size, kPixel);
+  f("title", x.title, kFree);
+  f("x_label", x.x_label, kFree);
+  f("y_label", x.y_label, kFree);
+  f("x_range", x.x_range, kFree);
+  f("y_range", x.y_range, kFree);
+  f("x_ticks", x.x_ticks, within(0, kMaxChartTicks));
+  f("y_ticks", x.y_ticks, within(0, kMaxChartTicks));
+  f("x_tick_labels", x.x_tick_labels, at_most(kMaxChartCategories));
+  f("lines", x.lines, kFree);
+  f("boxes", x.boxes, at_most(kMaxChartBoxes));
+  f("matrix", x.matrix, kFree);
+  f("background", x.background, kFree);
+  f("axis_color", x.axis_color, kFree);
+  f("font_size", x.font_size, kFontSize);
 }
 
 template <class F>
 void for_each_field(const Scene& x, F&& f) {
-  f("background", x.background);
-  f("camera", x.camera);
-  f("sphere", x.sphere);
-  f("polylines", x.polylines);
-  f("markers", x.markers);
-  f("tangent_planes", x.tangent_planes);
-  f("frames", x.frames);
-  f("ellipsoids", x.ellipsoids);
-  f("labels", x.labels);
-  f("charts", x.charts);
+  f("background", x.background, kFree);
+  f("camera", x.camera, kFree);
+  f("sphere", x.sphere, kFree);
+  f("polylines", x.polylines, at_most(kMaxPolylines));
+  f("markers", x.markers, at_most(kMaxMarkers));
+  f("tangent_planes", x.tangent_planes, at_most(kMaxTangentPlanes));
+  f("frames", x.frames, at_most(kMaxFrames));
+  f("ellipsoids", x.ellipsoids, at_most(kMaxEllipsoids));
+  f("labels", x.labels, at_most(kMaxLabels));
+  f("charts", x.charts, at_most(kMaxCharts));
 }
 
 }  // namespace riemlab::render

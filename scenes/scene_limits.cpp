@@ -3,9 +3,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include <Eigen/LU>
 
+#include "render/scene_fields.hpp"
 #include "scenes/json_fields.hpp"
 
 namespace riemlab::scenes {
@@ -46,108 +50,97 @@ std::string number(double x) {
   return buffer;
 }
 
-std::string indexed(const std::string& base, std::size_t i) {
-  return base + "[" + std::to_string(i) + "]";
-}
+// Where a value sits in the scene, e.g. polylines[3].points[7]: a chain of the walk's own frames,
+// written out only for the message of a value that fails.
+struct Path {
+  const Path* parent = nullptr;
+  std::string_view name;  // a field's name; empty for the index-th element of a list
+  std::size_t index = 0;
 
-// Walks a scene, throwing at the first value beyond the limits.
+  Path field(std::string_view n) const { return {this, n, 0}; }
+  Path element(std::size_t i) const { return {this, {}, i}; }
+  std::string text() const {
+    std::string out = parent ? parent->text() : std::string();
+    if (name.empty()) return parent ? out + "[" + std::to_string(index) + "]" : out;
+    return out.empty() ? std::string(name) : out + "." + std::string(name);
+  }
+};
+
+template <class T>
+concept HasFields = requires(const T& x) { for_each_field(x, [](const char*, const auto&, const FieldBound&) {}); };
+template <class T>
+concept Dense = std::is_base_of_v<Eigen::DenseBase<T>, T>;
+template <class T>
+struct IsList : std::false_type {};
+template <class T>
+struct IsList<std::vector<T>> : std::true_type {};
+template <class T, std::size_t N>
+struct IsList<std::array<T, N>> : std::true_type {};
+
+// Walks a scene by its field list (render/scene_fields.hpp), checking each value against its
+// type (colours, texts) and its bound, and each struct's conditions between fields (below);
+// throws at the first value beyond the limits.
 class Checker {
  public:
   explicit Checker(std::string where) : where_(std::move(where)) {}
 
-  void scene(const Scene& s) {
-    color("background", s.background);
-    camera(s.camera);
-    sphere(s.sphere);
-    count("polylines", s.polylines.size(), kMaxPolylines);
-    long long points = 0;
-    for (std::size_t i = 0; i < s.polylines.size(); ++i) {
-      points += static_cast<long long>(s.polylines[i].points.size());
-      polyline(indexed("polylines", i), s.polylines[i]);
-    }
-    if (points > kMaxLinePoints) {
-      fail("polylines", std::to_string(points) + " points over all polylines, at most " +
-                            std::to_string(kMaxLinePoints));
-    }
-    count("markers", s.markers.size(), kMaxMarkers);
-    for (std::size_t i = 0; i < s.markers.size(); ++i) marker(indexed("markers", i), s.markers[i]);
-    count("tangent_planes", s.tangent_planes.size(), kMaxTangentPlanes);
-    for (std::size_t i = 0; i < s.tangent_planes.size(); ++i) {
-      plane(indexed("tangent_planes", i), s.tangent_planes[i]);
-    }
-    count("frames", s.frames.size(), kMaxFrames);
-    for (std::size_t i = 0; i < s.frames.size(); ++i) frame(indexed("frames", i), s.frames[i]);
-    count("ellipsoids", s.ellipsoids.size(), kMaxEllipsoids);
-    for (std::size_t i = 0; i < s.ellipsoids.size(); ++i) {
-      ellipsoid(indexed("ellipsoids", i), s.ellipsoids[i]);
-    }
-    count("labels", s.labels.size(), kMaxLabels);
-    for (std::size_t i = 0; i < s.labels.size(); ++i) label(indexed("labels", i), s.labels[i]);
-    count("charts", s.charts.size(), kMaxCharts);
-    long long chart_points = 0;
-    for (std::size_t i = 0; i < s.charts.size(); ++i) {
-      for (const ChartLine& l : s.charts[i].lines) chart_points += static_cast<long long>(l.points.size());
-      chart(indexed("charts", i), s.charts[i]);
-    }
-    if (chart_points > kMaxChartPoints) {
-      fail("charts", std::to_string(chart_points) + " points over all chart lines, at most " +
-                         std::to_string(kMaxChartPoints));
+  template <class T>
+  void check(const Path& path, const T& x, const FieldBound& bound) {
+    if constexpr (std::is_same_v<T, Color>) {
+      for (int i = 0; i < 4; ++i) {
+        if (!(x[i] >= 0.0f && x[i] <= 1.0f)) fail(path, "colour channels must lie in [0, 1]");
+      }
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      text(path, x);
+    } else if constexpr (std::is_same_v<T, bool> || std::is_enum_v<T>) {
+      // any value of its type
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      value(path, static_cast<double>(x), bound, "");
+    } else if constexpr (Dense<T>) {
+      for (Eigen::Index i = 0; i < x.size(); ++i) value(path, static_cast<double>(x.reshaped()(i)), bound, "entry ");
+    } else if constexpr (IsList<T>::value) {
+      count(path, x.size(), bound.max_count);
+      FieldBound each = bound;
+      each.max_count = kFree.max_count;
+      for (std::size_t i = 0; i < x.size(); ++i) check(path.element(i), x[i], each);
+    } else if constexpr (requires { x.has_value(); }) {
+      if (x) check(path, *x, bound);
+    } else {
+      static_assert(HasFields<T>, "a scene struct without a field list in render/scene_fields.hpp");
+      for_each_field(x, [&](const char* name, const auto& v, const FieldBound& b) { check(path.field(name), v, b); });
+      between_fields(path, x);
     }
   }
 
  private:
-  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw SceneFileError(where_ + path + ": " + problem);
+  [[noreturn]] void fail(const Path& path, const std::string& problem) const {
+    throw SceneFileError(where_ + path.text() + ": " + problem);
   }
 
-  void count(const std::string& path, std::size_t n, long long limit) const {
+  void count(const Path& path, std::size_t n, long long limit) const {
     if (static_cast<long long>(n) > limit) {
       fail(path, std::to_string(n) + " elements, at most " + std::to_string(limit));
     }
   }
 
-  void within(const std::string& path, double x, double low, double high) const {
-    if (!(x >= low && x <= high)) {
-      fail(path, number(x) + " is outside [" + number(low) + ", " + number(high) + "]");
-    }
+  void value(const Path& path, double x, const FieldBound& b, const char* what) const {
+    using Kind = FieldBound::Kind;
+    if (b.kind == Kind::within && !(x >= b.low && x <= b.high))
+      fail(path, what + number(x) + " is outside [" + number(b.low) + ", " + number(b.high) + "]");
+    if (b.kind == Kind::positive_at_most && !(x > 0.0 && x <= b.high))
+      fail(path, what + number(x) + " is outside (0, " + number(b.high) + "]");
+    if (b.kind == Kind::magnitude && !(std::abs(x) <= b.high))
+      fail(path, what + number(x) + " is beyond +-" + number(b.high));
   }
 
-  void positive_at_most(const std::string& path, double x, double high) const {
-    if (!(x > 0.0 && x <= high)) fail(path, number(x) + " is outside (0, " + number(high) + "]");
-  }
-
-  template <class Derived>
-  void bounded(const std::string& path, const Eigen::MatrixBase<Derived>& v, double limit) const {
-    for (Eigen::Index i = 0; i < v.size(); ++i) {
-      const double x = v.reshaped()(i);
-      if (!(std::abs(x) <= limit)) {
-        fail(path, "entry " + number(x) + " is beyond +-" + number(limit));
-      }
-    }
-  }
-
-  void position(const std::string& path, const Eigen::Vector3f& p) const {
-    bounded(path, p, kMaxWorldCoordinate);
-  }
-
-  void pixel(const std::string& path, const Eigen::Vector2f& p) const {
-    bounded(path, p, kMaxPixelCoordinate);
-  }
-
-  void color(const std::string& path, const Color& c) const {
-    for (int i = 0; i < 4; ++i) {
-      if (!(c[i] >= 0.0f && c[i] <= 1.0f)) fail(path, "colour channels must lie in [0, 1]");
-    }
-  }
-
-  void text(const std::string& path, const std::string& t) const {
+  void text(const Path& path, const std::string& t) const {
     if (t.size() > static_cast<std::size_t>(kMaxTextBytes)) {
       fail(path, "a text of " + std::to_string(t.size()) + " bytes, at most " +
                      std::to_string(kMaxTextBytes));
     }
   }
 
-  void range(const std::string& path, double low, double high) const {
+  void range(const Path& path, double low, double high) const {
     if (!drawable_range(low, high)) {
       std::string message = "[";  // (in steps: GCC 12 warns -Wrestrict on "[" + std::string)
       message += number(low) + ", " + number(high) + "] is not a range that can be drawn: " +
@@ -158,147 +151,55 @@ class Checker {
     }
   }
 
-  void camera(const Camera& c) const {
-    within("camera.azimuth_deg", c.azimuth_deg, -360.0, 360.0);
-    within("camera.elevation_deg", c.elevation_deg, -90.0, 90.0);
-    within("camera.distance", c.distance, kMinCameraDistance, kMaxCameraDistance);
-    bounded("camera.target", c.target, kMaxWorldCoordinate);
-    within("camera.fov_deg", c.fov_deg, kMinFovDeg, kMaxFovDeg);
-    within("camera.ortho_height", c.ortho_height, kMinOrthoHeight, kMaxOrthoHeight);
-  }
+  // The conditions between fields of one struct; none for most.
+  template <class T>
+  void between_fields(const Path&, const T&) const {}
 
-  void sphere(const SphereSurface& s) const {
-    color("sphere.color", s.color);
-    if (!s.heatmap) return;
-    const Heatmap& h = *s.heatmap;
-    count("sphere.heatmap.terms", h.field.terms.size(), kMaxFieldTerms);
-    for (std::size_t i = 0; i < h.field.terms.size(); ++i) {
-      const FieldTerm& t = h.field.terms[i];
-      const std::string at = indexed("sphere.heatmap.terms", i);
-      bounded(at + ".rotation", t.rotation, 1.0 + 1e-3);
-      bounded(at + ".precision", t.precision, kMaxFieldMagnitude);
-      if (!(std::abs(t.constant) <= kMaxFieldMagnitude)) {
-        fail(at + ".constant", number(t.constant) + " is beyond +-" + number(kMaxFieldMagnitude));
-      }
+  void between_fields(const Path& path, const Scene& s) const {
+    long long points = 0, chart_points = 0;
+    for (const Polyline& l : s.polylines) points += static_cast<long long>(l.points.size());
+    if (points > kMaxLinePoints) {
+      fail(path.field("polylines"), std::to_string(points) + " points over all polylines, at most " +
+                                        std::to_string(kMaxLinePoints));
     }
-    range("sphere.heatmap.range", h.low, h.high);
-    text("sphere.heatmap.label", h.colorbar_label);
+    for (const Chart& c : s.charts)
+      for (const ChartLine& l : c.lines) chart_points += static_cast<long long>(l.points.size());
+    if (chart_points > kMaxChartPoints) {
+      fail(path.field("charts"), std::to_string(chart_points) + " points over all chart lines, at most " +
+                                     std::to_string(kMaxChartPoints));
+    }
   }
 
-  void polyline(const std::string& path, const Polyline& l) const {
-    for (std::size_t i = 0; i < l.points.size(); ++i) position(indexed(path + ".points", i), l.points[i]);
-    color(path + ".color", l.color);
-    positive_at_most(path + ".width", l.width,
-                     l.width_unit == WidthUnit::pixels ? kMaxPixelSize : kMaxWorldCoordinate);
+  void between_fields(const Path& path, const Heatmap& h) const { range(path.field("range"), h.low, h.high); }
+
+  void between_fields(const Path& path, const Polyline& l) const {
+    const double widest = l.width_unit == WidthUnit::pixels ? kMaxPixelSize : kMaxWorldCoordinate;
+    value(path.field("width"), l.width, positive_at_most(widest), "");
     if (l.dashed) {
-      within(path + ".dash", l.dash_length, 1e-30, kMaxWorldCoordinate);
-      within(path + ".gap", l.gap_length, 1e-30, kMaxWorldCoordinate);
+      value(path.field("dash_length"), l.dash_length, within(1e-30, kMaxWorldCoordinate), "");
+      value(path.field("gap_length"), l.gap_length, within(1e-30, kMaxWorldCoordinate), "");
     }
   }
 
-  void marker(const std::string& path, const Marker& m) const {
-    position(path + ".position", m.position);
-    color(path + ".color", m.color);
-    color(path + ".outline", m.outline);
-    positive_at_most(path + ".size", m.size, kMaxPixelSize);
-  }
-
-  void plane(const std::string& path, const TangentPlane& p) const {
-    position(path + ".center", p.center);
-    bounded(path + ".basis", p.basis, 1.0 + 1e-3);
-    positive_at_most(path + ".half_size", p.half_size, kMaxWorldCoordinate);
-    color(path + ".fill", p.fill);
-    color(path + ".border", p.border);
-    within(path + ".border_width", p.border_width, 0.0, kMaxPixelSize);
-  }
-
-  void frame(const std::string& path, const Frame& f) const {
-    position(path + ".origin", f.origin);
-    bounded(path + ".axes", f.axes, kMaxWorldCoordinate);
-    positive_at_most(path + ".width", f.width, kMaxPixelSize);
-    for (std::size_t k = 0; k < 3; ++k) color(indexed(path + ".colors", k), f.colors[k]);
-  }
-
-  void ellipsoid(const std::string& path, const Ellipsoid& e) const {
-    position(path + ".center", e.center);
-    bounded(path + ".transform", e.transform, kMaxWorldCoordinate);
+  void between_fields(const Path& path, const Ellipsoid& e) const {
     // Its normals are drawn with the inverse transpose of the transform.
     const Eigen::Matrix3d t = e.transform.cast<double>();
     const double det = t.determinant();
     if (!(std::abs(det) > 0.0) || !t.inverse().allFinite() ||
         !(t.inverse().cwiseAbs().maxCoeff() <= kMaxFieldMagnitude)) {
-      fail(path + ".transform", "is singular (determinant " + number(det) + ")");
+      fail(path.field("transform"), "is singular (determinant " + number(det) + ")");
     }
-    color(path + ".color", e.color);
   }
 
-  void label(const std::string& path, const Label& l) const {
-    text(path + ".text", l.text);
-    if (l.anchor_world) position(path + ".at", *l.anchor_world);
-    pixel(path + ".pixel", l.pixel);
-    pixel(path + ".offset", l.offset);
-    color(path + ".color", l.color);
-    positive_at_most(path + ".size", l.size, kMaxFontSize);
-  }
+  void between_fields(const Path& path, const ChartMatrix& m) const { range(path.field("range"), m.low, m.high); }
 
-  void chart(const std::string& path, const Chart& c) const {
-    pixel(path + ".origin", c.origin);
-    pixel(path + ".size", c.size);
-    if (!(c.size.x() > 0.0f && c.size.y() > 0.0f)) fail(path + ".size", "must be positive");
-    text(path + ".title", c.title);
-    text(path + ".x_label", c.x_label);
-    text(path + ".y_label", c.y_label);
-    range(path + ".x_range", c.x_range.x(), c.x_range.y());
-    range(path + ".y_range", c.y_range.x(), c.y_range.y());
-    within(path + ".x_ticks", c.x_ticks, 0, kMaxChartTicks);
-    within(path + ".y_ticks", c.y_ticks, 0, kMaxChartTicks);
-    count(path + ".x_tick_labels", c.x_tick_labels.size(), kMaxChartCategories);
-    for (std::size_t i = 0; i < c.x_tick_labels.size(); ++i) {
-      text(indexed(path + ".x_tick_labels", i), c.x_tick_labels[i]);
-    }
-    for (std::size_t i = 0; i < c.lines.size(); ++i) {
-      const ChartLine& l = c.lines[i];
-      const std::string at = indexed(path + ".lines", i);
-      for (std::size_t j = 0; j < l.points.size(); ++j) {
-        bounded(indexed(at + ".points", j), l.points[j], kMaxRangeMagnitude);
-      }
-      color(at + ".color", l.color);
-      positive_at_most(at + ".width", l.width, kMaxPixelSize);
-    }
-    count(path + ".boxes", c.boxes.size(), kMaxChartBoxes);
+  void between_fields(const Path& path, const Chart& c) const {
+    if (!(c.size.x() > 0.0f && c.size.y() > 0.0f)) fail(path.field("size"), "must be positive");
+    range(path.field("x_range"), c.x_range.x(), c.x_range.y());
+    range(path.field("y_range"), c.y_range.x(), c.y_range.y());
     std::size_t outliers = 0;
-    for (std::size_t i = 0; i < c.boxes.size(); ++i) {
-      const ChartBox& b = c.boxes[i];
-      const std::string at = indexed(path + ".boxes", i);
-      const Eigen::Matrix<float, 7, 1> values =
-          (Eigen::Matrix<float, 7, 1>() << b.x, b.half_width, b.whisker_low, b.q1, b.median, b.q3,
-           b.whisker_high).finished();
-      bounded(at, values, kMaxRangeMagnitude);
-      for (float o : b.outliers) {
-        if (!(std::abs(o) <= kMaxRangeMagnitude)) fail(at + ".outliers", number(o) + " is too large");
-      }
-      outliers += b.outliers.size();
-      color(at + ".fill", b.fill);
-      color(at + ".stroke", b.stroke);
-    }
-    count(path + ".boxes[].outliers", outliers, kMaxChartOutliers);
-    if (c.matrix) {
-      const ChartMatrix& m = *c.matrix;
-      const std::string at = path + ".matrix";
-      within(at + ".rows", m.rows, 0, kMaxMatrixSide);
-      within(at + ".cols", m.cols, 0, kMaxMatrixSide);
-      for (float v : m.values) {
-        if (!(std::abs(v) <= kMaxRangeMagnitude)) fail(at + ".values", number(v) + " is too large");
-      }
-      range(at + ".range", m.low, m.high);
-      count(at + ".row_labels", m.row_labels.size(), kMaxMatrixSide);
-      count(at + ".col_labels", m.col_labels.size(), kMaxMatrixSide);
-      for (const std::string& s : m.row_labels) text(at + ".row_labels", s);
-      for (const std::string& s : m.col_labels) text(at + ".col_labels", s);
-    }
-    color(path + ".background", c.background);
-    color(path + ".axis_color", c.axis_color);
-    positive_at_most(path + ".font_size", c.font_size, kMaxFontSize);
+    for (const ChartBox& b : c.boxes) outliers += b.outliers.size();
+    count(path.field("boxes[].outliers"), outliers, kMaxChartOutliers);
   }
 
   std::string where_;
@@ -309,7 +210,7 @@ class Checker {
 std::span<const NamedLimit> all_limits() { return kLimits; }
 
 void check_drawable(const render::Scene& scene, const std::string& where) {
-  Checker(where).scene(scene);
+  Checker(where).check(Path{}, scene, kFree);
 }
 
 }  // namespace riemlab::scenes

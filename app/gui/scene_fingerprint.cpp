@@ -13,7 +13,9 @@ namespace riemlab::gui {
 namespace {
 
 template <class T>
-concept HasFields = requires(const T& x) { render::for_each_field(x, [](const char*, const auto&) {}); };
+concept HasFields = requires(const T& x) {
+  render::for_each_field(x, [](const char*, const auto&, const render::FieldBound&) {});
+};
 
 // FNV-1a over every field of a scene, as render/scene_fields.hpp lists them: numbers and enums by
 // their bytes, matrices entry by entry, strings, vectors and arrays with their sizes, optionals
@@ -54,7 +56,7 @@ class Fnv1a {
   }
   template <HasFields T>
   void add(const T& x) {
-    render::for_each_field(x, [this](const char*, const auto& field) { add(field); });
+    render::for_each_field(x, [this](const char*, const auto& field, const render::FieldBound&) { add(field); });
   }
   std::uint64_t value() const { return hash_; }
 

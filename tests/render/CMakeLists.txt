@@ -39,5 +39,7 @@ riemlab_add_test(render_field_grid_test test_field_grid.cpp LIBS riemlab_scenes 
 riemlab_add_test(render_png_test test_png_encoder.cpp LIBS riemlab_render LABELS render)
 riemlab_add_test(render_ticks_test test_ticks.cpp LIBS riemlab_render LABELS render)
 riemlab_add_test(render_scene_limits_test SANITIZE test_scene_limits.cpp LIBS riemlab_scenes LABELS render)
-# The scene's field list (render/scene_fields.hpp) against the structs themselves.
-riemlab_add_test(render_scene_fields_test test_scene_fields.cpp LIBS riemlab_render LABELS render)
+# The scene's field list (render/scene_fields.hpp) against the structs themselves, and the limits
+# check that walks it.
+riemlab_add_test(render_scene_fields_test UNITY test_scene_fields.cpp test_scene_bounds.cpp
+                 LIBS riemlab_scenes LABELS render)

@@ -28,7 +28,7 @@ constexpr int aggregate_fields() {
 template <class T>
 int listed_fields() {
   int n = 0;
-  for_each_field(T{}, [&](const char*, const auto&) { ++n; });
+  for_each_field(T{}, [&](const char*, const auto&, const FieldBound&) { ++n; });
   return n;
 }
 
