@@ -11,6 +11,11 @@
 #                  and the replayed fuzz inputs, built at -O1 in build-sanitize-ci/
 BUILD ?= build
 JOBS  ?= $(shell nproc)
+# Every build directory made here is configured for Ninja (cmake reads CMAKE_GENERATOR): on a
+# fresh clone `make test`'s build took 437 s against 514 s with CMake's Makefiles, which spend
+# CPU on each of the ~100 targets' recursive makes (docs/development.md, "Build time"). An
+# existing build directory keeps the generator it was made with.
+export CMAKE_GENERATOR ?= Ninja
 
 .PHONY: all deps build run test bench sanitize sanitize-ci fuzz bless clean
 

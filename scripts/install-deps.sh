@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config     # toolchain
+  build-essential cmake ninja-build pkg-config  # toolchain
   ccache time                          # compiler cache (used when installed), build-times.sh
   libeigen3-dev nlohmann-json3-dev     # engine (nlohmann-json: the JSON reader and writer)
   libglfw3-dev libgl-dev libimgui-dev libstb-dev libcgal-dev  # renderer, GUI
