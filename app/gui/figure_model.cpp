@@ -61,16 +61,20 @@ double FigureModel::ellipse_sigma_scale() const {
 
 std::vector<std::string> FigureModel::view_names() const {
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < figure_.panels.size(); ++i) {
-    names.push_back(panel_title(figure_.panels[i], static_cast<int>(i)));
+  for (std::size_t i = 0; i < figure_->panels.size(); ++i) {
+    names.push_back(panel_title(figure_->panels[i], static_cast<int>(i)));
   }
-  if (has_difference(figure_)) names.push_back("difference: true - approximation");
+  if (has_difference(*figure_)) names.push_back("difference: true - approximation");
   return names;
 }
 
 render::Scene FigureModel::build() {
-  figure_ = figures::build_figure(*entry_, config_, std::string(entry_->name));
-  if (figure_.panels.empty()) throw Error(std::string(entry_->name) + ": the figure has no panel");
+  // The explorer keeps its own camera and takes the panel's only when it shows another panel, so
+  // a rebuild for the panel it shows (every step of a drag) leaves the framing out.
+  const bool frame = framed_view_ != view_;
+  figure_ = std::make_shared<const figures::Figure>(figures::build_figure(
+      *entry_, config_, std::string(entry_->name), frame ? figures::Framing::frame : figures::Framing::skip));
+  if (figure_->panels.empty()) throw Error(std::string(entry_->name) + ": the figure has no panel");
   teaching_ = product_teaching(entry_->name, config_, parameters_);
   lens_.reset();
   if (const json::Value* p = config_.find("parameters")) {
@@ -82,10 +86,11 @@ render::Scene FigureModel::build() {
   }
   const int views = static_cast<int>(view_names().size());
   view_ = std::clamp(view_, 0, views - 1);
-  render::Scene scene = view_ == static_cast<int>(figure_.panels.size())
-                            ? difference_panel(figure_)
-                            : figure_.panels[static_cast<std::size_t>(view_)];
+  render::Scene scene = view_ == static_cast<int>(figure_->panels.size())
+                            ? difference_panel(*figure_)
+                            : figure_->panels[static_cast<std::size_t>(view_)];
   if (lens_) lens_->draw(scene);
+  if (frame) framed_view_ = view_;
   return scene;
 }
 
@@ -179,8 +184,8 @@ bool FigureModel::set_toggle(std::string_view name, std::optional<bool> value) {
     view_ = 1;
     return true;
   }
-  if (name == "heatmap=difference" && has_difference(figure_)) {
-    view_ = static_cast<int>(figure_.panels.size());
+  if (name == "heatmap=difference" && has_difference(*figure_)) {
+    view_ = static_cast<int>(figure_->panels.size());
     return true;
   }
   for (const JsonPath& p : parameters_.switches) {
@@ -213,8 +218,9 @@ std::string FigureModel::edit(const std::string& path_text, const json::Value& v
 
 json::Value FigureModel::numbers() const {
   json::Value out = json::Value::Object{};
-  for (const auto& [key, v] : figure_.numbers.as_object()) {
-    if (key == "figure" || key == "caption" || key == "configuration") continue;
+  for (const auto& [key, v] : figure_->numbers.as_object()) {
+    // (the cameras: the explorer has its own, and frames the figure's only for a new panel)
+    if (key == "figure" || key == "caption" || key == "configuration" || key == "cameras") continue;
     out.set(key, v);
   }
   if (lens_) out.set("explorer_conditioning", lens_->numbers());

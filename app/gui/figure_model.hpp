@@ -7,6 +7,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,8 +54,11 @@ class FigureModel final : public SceneModel {
   const figures::FigureEntry* entry_;
   FigureParameters parameters_;
   std::map<std::string, EllipseParameters> ellipses_;  // by covariance path
-  figures::Figure figure_;
+  // The built figure, shared (not copied) by clones: the explorer keeps a clone of the last
+  // model that built, and a figure with its panels is large.
+  std::shared_ptr<const figures::Figure> figure_ = std::make_shared<const figures::Figure>();
   int view_ = 0;
+  std::optional<int> framed_view_;  // the panel whose framing figure_ holds
   std::optional<TeachingStepper> teaching_;
   // Conditioning scenes (Fig. 9): the explorer's curve with transport on or off, and input t.
   std::optional<ConditioningLens> lens_;

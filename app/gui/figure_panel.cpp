@@ -11,10 +11,10 @@ namespace riemlab::gui {
 
 bool FigureModel::edit_parameters() {
   bool changed = false;
-  if (figure_.panels.size() > 1) {
+  if (figure_->panels.size() > 1) {
     const std::vector<std::string> names = view_names();
     const char* shown = names[static_cast<std::size_t>(std::clamp(view_, 0, static_cast<int>(names.size()) - 1))].c_str();
-    if (ImGui::BeginCombo(has_difference(figure_) ? "heatmap (H)" : "panel", shown)) {
+    if (ImGui::BeginCombo(has_difference(*figure_) ? "heatmap (H)" : "panel", shown)) {
       for (int i = 0; i < static_cast<int>(names.size()); ++i) {
         if (ImGui::Selectable(names[static_cast<std::size_t>(i)].c_str(), i == view_)) {
           view_ = i;

@@ -58,9 +58,7 @@ figures::Figure build(const figures::FigureEntry& entry, const json::Value& conf
   const std::string prefix = source + ": " + std::string(entry.name) + ": ";
   try {
     figures::Figure figure = entry.build(config);
-    json::Value cameras;
-    for (const render::Scene& panel : figure.panels) cameras.push_back(scenes::camera_to_json(panel.camera));
-    figure.numbers.set("cameras", std::move(cameras));
+    figures::finish_figure(figure);
     return figure;
   } catch (const DomainError& e) {
     throw DomainError(prefix + e.what());

@@ -14,7 +14,6 @@
 #include "scenes/figures/fig_bimanual.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -146,7 +145,7 @@ Figure build_fig8a(const json::Value& config) {
   fig.numbers.set("left_drawn", hand_numbers(s.left, length, sigma));
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
   fig.aspect = 2.0;
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {fit.report},
                      kBimanualMleNote);
   return fig;

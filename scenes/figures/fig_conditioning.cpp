@@ -14,7 +14,6 @@
 #include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -194,7 +193,7 @@ Figure build_fig9(const json::Value& config) {
                      without_reports,
                      "without transport the fixed point is not the closed form and the loop converges linearly, the "
                      "slower the further t is from μ_t (it can fail to converge)");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   return fig;
 }
 

@@ -9,7 +9,6 @@
 #include "scenes/figures/config_reader.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -66,7 +65,7 @@ Figure build_fig1a(const json::Value& config) {
   Figure fig = make_figure(config, std::move(scene),
                            "Exp and Log between S^2 and its tangent space at g "
                            "(red: geodesics on the sphere, blue: their images in T_g).");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("tangent_basis_at_g", to_json(S2::tangent_basis(g)));
   fig.numbers.set("points", std::move(points));
@@ -98,7 +97,7 @@ Figure build_fig1b(const json::Value& config) {
   Figure fig = make_figure(config, std::move(scene),
                            "The action A_g^h(p_g) moves p_g to p_h along a geodesic "
                            "(dashed) so that d(p_h, h) = d(p_g, g) (black lines).");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("p_g", to_json(pg));

@@ -23,7 +23,6 @@
 #include "scenes/figures/config_reader.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/product_figure.hpp"
@@ -61,7 +60,7 @@ Figure build_fig3a(const json::Value& config) {
       "the product's Gauss-Newton converges linearly, not quadratically: its weights, the transported precisions, "
       "are the curvature of " + style::eq(12) + " only along the geodesics from the means, so each step leaves a "
       "fraction of the error, and it takes a few more than 5 steps to |Δ| < 10⁻⁶, more to 10⁻¹⁰";
-  frame_panels(fig, {0, 1});
+  fig.framing = {{0, 1}};
   return fig;
 }
 
@@ -201,7 +200,7 @@ Figure build_fig3b(const json::Value& config) {
   left_notes.insert(left_notes.end(), far_side.begin(), far_side.end());
   style::add_notes(fig.panels[0], left_notes);
   style::add_notes(fig.panels[1], {"contours: solid the true log-likelihood, dashed the approximation"});
-  frame_panels(fig, {0, 1});
+  fig.framing = {{0, 1}};
   return fig;
 }
 

@@ -16,7 +16,6 @@
 #include "scenes/json_fields.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -87,7 +86,7 @@ Figure build_fig4a(const json::Value& config) {
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the rotation A in T_e (gray: the "
                            "Gaussian, blue: rotated by A).");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   for (auto& [k, v] : n.as_object()) fig.numbers.set(k, v);
@@ -126,7 +125,7 @@ Figure build_fig4b(const json::Value& config) {
   Figure fig = make_figure(config, std::move(scene),
                            "Task parameters on S^2: the result of (a) moved to b, "
                            "the covariance transported from b to mu_A,b (eqs. 26-27).");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   json::Value n = common_numbers(f);
   n.set("rotated_gaussian", to_json(rotated));
   n.set("moved_gaussian", to_json(moved));

@@ -13,7 +13,6 @@
 #include "scenes/figures/config_reader.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -165,7 +164,7 @@ Figure build_fig5a(const json::Value& config) {
     frames.push_back(std::move(f));
   }
   fig.aspect = 2.0;
-  frame_panels(fig, {0, 1});
+  fig.framing = {{0, 1}};
   ConvergenceRecord em;
   em.operation = "EM";
   em.what = "EM of the K = 3 GMM in each frame (M steps; each a weighted MLE per component)";
@@ -204,7 +203,7 @@ Figure build_fig5b(const json::Value& config) {
   style::add_notes(scene, {"each GMM moved with its frame by " + style::eqs(26, 27) +
                            ": start red, end blue; black: each frame's first axis"});
   fig.panels.push_back(std::move(scene));
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   fig.numbers.set("new_frames", std::move(frames));
   fig.numbers.set("global_models", std::move(models));
   return fig;
@@ -257,7 +256,7 @@ Figure build_fig5c(const json::Value& config) {
   style::add_notes(scene, {"GMR P_j(x | t) in each frame (" + style::eqs(19, 25) + "): start red, end blue; their "
                            "product at each t (" + style::eqs(12, 15) + "): yellow"});
   fig.panels.push_back(std::move(scene));
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   std::vector<ConvergenceReport> gmr_reports, product_reports;
   for (const auto& frame : gmr)
     for (const auto& step : frame) gmr_reports.push_back(step.mean_report);

@@ -12,7 +12,6 @@
 #include "scenes/figures/config_reader.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -226,7 +225,7 @@ Figure build_s2_tracking(const json::Value& config) {
                      "with transported precisions");
   record_convergence(fig, "LQR", "the tracking trajectory without transport", {tracked.without.report},
                      "without transport the linearisation is inexact: more iterations");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   return fig;
 }
 

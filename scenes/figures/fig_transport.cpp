@@ -11,7 +11,6 @@
 #include "scenes/figures/config_reader.hpp"
 #include "scenes/figures/figure_style.hpp"
 #include "scenes/figures/figures.hpp"
-#include "scenes/figures/framing.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/panel.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -64,7 +63,7 @@ Figure build_fig2a(const json::Value& config) {
   Figure fig = make_figure(config, std::move(scene),
                            "Tangent bases R_e^g B2 (red: first, green: second basis "
                            "vector) aligned with respect to e along geodesics from e.");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   fig.numbers.set("basis_at_e", to_json(S2::tangent_basis(e)));
   fig.numbers.set("points", std::move(points));
   return fig;
@@ -107,7 +106,7 @@ Figure build_fig2b(const json::Value& config) {
                            "Misalignment of the bases of T_g and T_h (same coordinates "
                            "p in gray) and the parallel transport compensating it "
                            "(orange).");
-  frame_panels(fig, {0});
+  fig.framing = {{0}};
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("h", to_json(h));
   fig.numbers.set("basis_at_g", to_json(bg));

@@ -5,6 +5,7 @@
 // assets/figures/NAME.json; docs/scene-format.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ struct Figure {
   // it): 1024, more for the convergence table, which grows with its rows and notes.
   double design_height = 1024.0;
   std::vector<ConvergenceRecord> convergence;
+  // The panels build_figure frames into their free areas once the builder is done (framing.hpp's
+  // frame_panels; with same_area their areas share one vertical extent), if any.
+  struct Framing {
+    std::vector<int> panels;
+    bool same_area = true;
+  };
+  std::optional<Framing> framing;
 };
 
 // A figure's configuration: the parsed scene file (already checked to be of kind "figure" for

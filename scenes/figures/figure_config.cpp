@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "scenes/camera_json.hpp"
+#include "scenes/figures/framing.hpp"
 #include "scenes/scene_limits.hpp"
 #include "engine/io/assets.hpp"
 
@@ -227,7 +228,16 @@ void check_list_lengths(const json::Value& v, const std::string& source) {
 
 }  // namespace
 
-Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source) {
+void finish_figure(Figure& figure, Framing framing) {
+  if (figure.framing && framing == Framing::frame)
+    frame_panels(figure, figure.framing->panels, figure.framing->same_area);
+  json::Value cameras;
+  for (const render::Scene& panel : figure.panels) cameras.push_back(scenes::camera_to_json(panel.camera));
+  figure.numbers.set("cameras", std::move(cameras));
+}
+
+Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source,
+                    Framing framing) {
   if (const json::Value* p = config.is_object() ? config.find("parameters") : nullptr) {
     check_list_lengths(*p, source);
   }
@@ -236,9 +246,7 @@ Figure build_figure(const FigureEntry& entry, const json::Value& config, const s
   Figure figure;
   try {
     figure = entry.build(config);
-    json::Value cameras;
-    for (const render::Scene& panel : figure.panels) cameras.push_back(scenes::camera_to_json(panel.camera));
-    figure.numbers.set("cameras", std::move(cameras));
+    finish_figure(figure, framing);
   } catch (const std::exception& e) {
     // "<file>:<line>: <path>: <problem>": the GUI passes the figure's name as the source.
     std::string message = json::located(source, e);

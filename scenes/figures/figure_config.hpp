@@ -23,8 +23,17 @@ json::Value load_figure_config(const std::filesystem::path& dir, std::string_vie
 void check_figure_config(const json::Value& config, std::string_view name,
                          const std::string& source);
 
-// entry.build(config), with any error's message placed in the source (json::located:
-// "<source>:<line>: <path>: <problem>").
-Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source);
+// Whether build_figure frames the figure's panels (Figure::framing): the explorer, which keeps
+// its own camera, needs their framed cameras only when it switches to a panel.
+enum class Framing { frame, skip };
+
+// What build_figure does once the builder returned: frames the panels (Figure::framing, unless
+// skipped) and records their cameras in the numbers ("cameras").
+void finish_figure(Figure& figure, Framing framing = Framing::frame);
+
+// entry.build(config) and finish_figure, with any error's message placed in the source
+// (json::located: "<source>:<line>: <path>: <problem>").
+Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source,
+                    Framing framing = Framing::frame);
 
 }  // namespace riemlab::figures
