@@ -309,6 +309,7 @@ render::Scene Explorer::scene_to_draw(const render::Viewport& view, bool decorat
     ring.color = active ? render::rgba(1.0f, 0.85f, 0.1f) : render::rgba(0.15f, 0.15f, 0.15f, 0.9f);
     scene.markers.push_back(ring);
   }
+  if (drag_label_) scene.labels.push_back(*drag_label_);
   return scene;
 }
 

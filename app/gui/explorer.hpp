@@ -96,7 +96,14 @@ class Explorer {
   void draw_display_section();
   void draw_numbers_section();
   void draw_teaching_section();
-  void draw_hover_label(const ViewRect& view) const;
+  // The label of the handle under the cursor, or of the one dragged: its text and where it goes
+  // (window pixels). Drawn by ImGui, or while dragged put in the view's scene (drag_label_).
+  struct HandleLabel {
+    std::string text;
+    float x = 0.0f, y = 0.0f;
+  };
+  std::optional<HandleLabel> handle_label(const ViewRect& view) const;
+  void draw_hover_label(const ViewRect& view);
 
   std::unique_ptr<SceneModel> model_;
   std::unique_ptr<SceneModel> last_good_;
@@ -116,6 +123,7 @@ class Explorer {
   std::string drag_handle_;
   double last_x_ = 0.0, last_y_ = 0.0;
   double mouse_x_ = -1.0, mouse_y_ = -1.0;
+  std::optional<render::Label> drag_label_;  // the dragged handle's, drawn with the view
 
   bool teaching_on_ = false;
   std::string teaching_error_;

@@ -38,6 +38,10 @@ constexpr int kSettleFrames = 3;
 // Idle, the loop sleeps in glfwWaitEventsTimeout until input arrives, waking at most this often
 // (ImGui's timers: a text cursor's blink, tooltips).
 constexpr double kIdleWaitSeconds = 0.5;
+// While the view is dragged (a handle, an orbit), the panel beside it is drawn again at most this
+// often: its live numbers and the dragged mean's fields change at every step of a drag, and
+// under a software renderer drawing ImGui's panel costs about 3 ms (docs/development.md).
+constexpr auto kDragPanelInterval = std::chrono::milliseconds(100);
 
 // Set by GLFW when the window's contents were lost (exposed, resized): redraw even if unchanged.
 std::atomic<bool> g_window_damaged{false};
@@ -201,7 +205,7 @@ class Session {
     if (options_.report_frame_times) gl_.Finish();  // to tell the view's share from the rest
     const auto view_done = Clock::now();
     const double view_cpu = process_cpu_ms();
-    draw_panel(view, width, height, panel_print);
+    const std::uint64_t panel_shown = draw_panel(view, width, height, panel_print);
     if (options_.report_frame_times) gl_.Finish();
     const auto panel_done = Clock::now();
     record.view_cpu_ms = view_cpu - ui_cpu;
@@ -213,7 +217,7 @@ class Session {
       exit_code_ = 1;
     window_.swap_buffers();
     shown_view_ = view_print;
-    shown_panel_ = panel_print;
+    shown_panel_ = panel_shown;
     shown_resting_ = resting;
     shown_width_ = width;
     shown_height_ = height;
@@ -222,17 +226,24 @@ class Session {
     record.swap_ms = ms_between(panel_done, Clock::now());
   }
 
-  // ImGui's panel: from its own framebuffer while everything it draws lies in it, else straight.
-  void draw_panel(const ViewRect& view, int width, int height, std::uint64_t panel_print) {
+  // ImGui's panel: from its own framebuffer while everything it draws lies in it (while the view
+  // is dragged, redrawn there at most every kDragPanelInterval), else straight. Returns the
+  // fingerprint of the panel shown.
+  std::uint64_t draw_panel(const ViewRect& view, int width, int height, std::uint64_t panel_print) {
     ImDrawData& draw_data = *ImGui::GetDrawData();
     if (inside_panel(draw_data, static_cast<float>(view.width))) {
-      panel_.draw_and_copy(gl_, draw_data, panel_print, view.width, width - view.width, height);
-    } else {
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      gl_.Viewport(0, 0, width, height);
-      render::imgui_gl = &gl_;
-      ImGui_ImplOpenGL3_RenderDrawData(&draw_data);
+      const auto now = Clock::now();
+      const bool keep = explorer_.interacting() && panel_.holds && now - panel_drawn_at_ < kDragPanelInterval;
+      const std::uint64_t print = keep ? *panel_.holds : panel_print;
+      if (panel_.holds != print) panel_drawn_at_ = now;
+      panel_.draw_and_copy(gl_, draw_data, print, view.width, width - view.width, height);
+      return print;
     }
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.Viewport(0, 0, width, height);
+    render::imgui_gl = &gl_;
+    ImGui_ImplOpenGL3_RenderDrawData(&draw_data);
+    return panel_print;
   }
 
   // At exit: the screenshot of the view, the files asked for, the last message.
@@ -275,6 +286,7 @@ class Session {
   int shown_width_ = -1, shown_height_ = -1;
   int settle_ = kSettleFrames;
   Clock::time_point previous_ = Clock::now();
+  Clock::time_point panel_drawn_at_;  // when the panel's framebuffer was last drawn
   int exit_code_ = 0;
 };
 

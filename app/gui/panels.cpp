@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
 
 #include "app/gui/explorer.hpp"
@@ -239,8 +240,8 @@ void Explorer::draw_teaching_section() {
   }
 }
 
-void Explorer::draw_hover_label(const ViewRect& view) const {
-  if (!view.contains(mouse_x_, mouse_y_)) return;
+std::optional<Explorer::HandleLabel> Explorer::handle_label(const ViewRect& view) const {
+  if (!view.contains(mouse_x_, mouse_y_)) return std::nullopt;
   const Eigen::Vector2d pixel(mouse_x_ - view.x, mouse_y_ - view.y);
   const std::vector<Handle> handles = all_handles();
   std::optional<std::size_t> picked;
@@ -251,17 +252,37 @@ void Explorer::draw_hover_label(const ViewRect& view) const {
   } else if (drag_ == Drag::none) {
     picked = pick_handle(handles, shown_camera(view), view.viewport(), pixel);
   }
-  if (!picked) return;
+  if (!picked) return std::nullopt;
   const Handle& h = handles[*picked];
   char text[160];
   std::snprintf(text, sizeof text, "%s (%.3f, %.3f, %.3f)", h.label.c_str(), h.position.x(),
                 h.position.y(), h.position.z());
+  return HandleLabel{text, static_cast<float>(mouse_x_) + 14.0f, static_cast<float>(mouse_y_) + 10.0f};
+}
+
+void Explorer::draw_hover_label(const ViewRect& view) {
+  drag_label_.reset();
+  const std::optional<HandleLabel> label = handle_label(view);
+  if (!label) return;
+  if (drag_ == Drag::handle) {
+    // The dragged handle's label is drawn by the view, which a drag redraws anyway; drawn by
+    // ImGui over the view it would make the panel's layer unusable (window_layers.hpp).
+    render::Label l;
+    l.text = label->text;
+    l.pixel = Eigen::Vector2f(label->x - static_cast<float>(view.x), label->y - static_cast<float>(view.y));
+    l.offset = Eigen::Vector2f::Zero();
+    l.size = 16.0f;
+    l.color = render::rgba(0.08f, 0.08f, 0.08f);
+    l.halo = render::rgba(1.0f, 1.0f, 0.94f, 0.95f);
+    drag_label_ = std::move(l);
+    return;
+  }
   ImDrawList* list = ImGui::GetForegroundDrawList();
-  const ImVec2 at(static_cast<float>(mouse_x_) + 14.0f, static_cast<float>(mouse_y_) + 10.0f);
-  const ImVec2 size = ImGui::CalcTextSize(text);
+  const ImVec2 at(label->x, label->y);
+  const ImVec2 size = ImGui::CalcTextSize(label->text.c_str());
   list->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
                       IM_COL32(255, 255, 240, 230), 3.0f);
-  list->AddText(at, IM_COL32(20, 20, 20, 255), text);
+  list->AddText(at, IM_COL32(20, 20, 20, 255), label->text.c_str());
 }
 
 }  // namespace riemlab::gui
