@@ -6,7 +6,10 @@
 // fails until it is (it counts each struct's fields as an aggregate and compares with this list).
 #pragma once
 
+#include <array>
 #include <limits>
+#include <type_traits>
+#include <vector>
 
 #include "render/scene.hpp"
 
@@ -41,6 +44,14 @@ inline constexpr FieldBound kUnitEntries = magnitude(1.0 + 1e-3);
 inline constexpr FieldBound kPixelSize = positive_at_most(kMaxPixelSize);
 inline constexpr FieldBound kFontSize = positive_at_most(kMaxFontSize);
 inline constexpr FieldBound kChartValue = magnitude(kMaxRangeMagnitude);
+
+// For the walkers of the list: whether a field is a list of values (std::vector, std::array).
+template <class T>
+struct IsFieldList : std::false_type {};
+template <class T>
+struct IsFieldList<std::vector<T>> : std::true_type {};
+template <class T, std::size_t N>
+struct IsFieldList<std::array<T, N>> : std::true_type {};
 
 template <class F>
 void for_each_field(const Camera& x, F&& f) {

@@ -70,12 +70,6 @@ template <class T>
 concept HasFields = requires(const T& x) { for_each_field(x, [](const char*, const auto&, const FieldBound&) {}); };
 template <class T>
 concept Dense = std::is_base_of_v<Eigen::DenseBase<T>, T>;
-template <class T>
-struct IsList : std::false_type {};
-template <class T>
-struct IsList<std::vector<T>> : std::true_type {};
-template <class T, std::size_t N>
-struct IsList<std::array<T, N>> : std::true_type {};
 
 // Walks a scene by its field list (render/scene_fields.hpp), checking each value against its
 // type (colours, texts) and its bound, and each struct's conditions between fields (below);
@@ -98,7 +92,7 @@ class Checker {
       value(path, static_cast<double>(x), bound, "");
     } else if constexpr (Dense<T>) {
       for (Eigen::Index i = 0; i < x.size(); ++i) value(path, static_cast<double>(x.reshaped()(i)), bound, "entry ");
-    } else if constexpr (IsList<T>::value) {
+    } else if constexpr (IsFieldList<T>::value) {
       count(path, x.size(), bound.max_count);
       FieldBound each = bound;
       each.max_count = kFree.max_count;

@@ -46,12 +46,6 @@ Scene one_of_each() {
   return s;
 }
 
-template <class T>
-struct IsList : std::false_type {};
-template <class T>
-struct IsList<std::vector<T>> : std::true_type {};
-template <class T, std::size_t N>
-struct IsList<std::array<T, N>> : std::true_type {};
 
 // Walks a scene over the field list and counts what it can break: every number with a bound
 // (set to NaN), every colour (a channel set to 2), every list with a length limit (grown past
@@ -76,7 +70,7 @@ class Breaker {
       if (bounded && here(path)) x = -1;
     } else if constexpr (std::is_base_of_v<Eigen::DenseBase<T>, T>) {
       if (bounded && here(path)) x(0, 0) = std::nanf("");
-    } else if constexpr (IsList<T>::value) {
+    } else if constexpr (IsFieldList<T>::value) {
       REQUIRE(!x.empty());  // one_of_each holds one of everything
       FieldBound each = bound;
       each.max_count = kFree.max_count;
