@@ -26,7 +26,7 @@ if(RIEMLAB_SANITIZE)
                     "Mesa's allocations as leaks in <unknown module>")
   endif()
 endif()
-riemlab_add_test(test_gui_window test_gui_window.cpp LIBS riemlab_gui
+riemlab_add_test(test_gui_window UNITY test_gui_window.cpp test_gui_data_mode.cpp LIBS riemlab_gui
                  ENVIRONMENT "${gui_window_environment}")
 target_compile_definitions(test_gui_window PRIVATE RIEMLAB_BINARY="$<TARGET_FILE:riemlab>")
 add_dependencies(test_gui_window riemlab)
