@@ -1,4 +1,4 @@
-riemlab_add_test(test_json SANITIZE test_json.cpp)
+riemlab_add_test(test_json SANITIZE UNITY test_json.cpp test_json_parse.cpp)
 riemlab_add_test(test_files test_files.cpp)
 
 # The engine's math, one binary per topic (each well under 10 s in Release).
