@@ -1,31 +1,21 @@
 // Tests of riemlab::json's parser: every error message names the source, line, column and what
 // was wrong; mutated documents give a value or such an error; values know their line.
-#include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <bit>
-#include <catch2/catch.hpp>
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <filesystem>
 #include <limits>
 #include <random>
-#include <stdexcept>
 #include <string>
 
 #include "engine/io/json.hpp"
 #include "tests/engine/json_test_support.hpp"
 
 using riemlab::json::dump;
-using riemlab::json::IoError;
 using riemlab::json::parse;
-using riemlab::json::parse_file;
 using riemlab::json::ParseError;
 using riemlab::json::TypeError;
 using riemlab::json::Value;
-namespace fs = std::filesystem;
 using namespace riemlab::json_test;
 
 TEST_CASE("parse errors name source, line, column and what was wrong", "[json]") {

@@ -6,6 +6,7 @@
 
 #include "engine/learn/model_file.hpp"
 #include "engine/learn/reproduce.hpp"
+#include "scenes/camera_json.hpp"
 #include "tests/gui/gui_window_driver.hpp"
 
 using namespace riemlab;
