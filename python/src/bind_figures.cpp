@@ -57,8 +57,9 @@ figures::Figure build(const figures::FigureEntry& entry, const json::Value& conf
                       const std::string& source) {
   const std::string prefix = source + ": " + std::string(entry.name) + ": ";
   try {
-    figures::Figure figure = entry.build(config);
+    figures::Figure figure = entry.read(config)->build();
     figures::finish_figure(figure);
+    figures::record_configuration(figure, config);
     return figure;
   } catch (const DomainError& e) {
     throw DomainError(prefix + e.what());

@@ -19,10 +19,20 @@ using namespace riemlab::bimanual;
 
 }  // namespace
 
-NewLocation reproduce_at_new_location(const json::Value& p, const BimanualData& data) {
+NewLocationPlace read_new_location(const json::Value& p) {
+  NewLocationPlace where;
+  if (const json::Value* v = p.find("new_location")) where.place = read_vector(*v, 3);
+  if (p.contains("new_location_seed")) {
+    where.seed = read_integer_in(p["new_location_seed"], 0, 1 << 30);
+    where.seed_given = true;
+  }
+  return where;
+}
+
+NewLocation reproduce_at_new_location(const NewLocationPlace& where, const BimanualData& data) {
   NewLocation n;
-  if (const json::Value* v = p.find("new_location")) n.place = read_vector(*v, 3);
-  if (p.contains("new_location_seed")) n.seed = read_integer_in(p["new_location_seed"], 0, 1 << 30);
+  n.place = where.place;
+  n.seed = where.seed;
   n.demo = generate_pouring_demonstration_at(n.place, static_cast<std::uint64_t>(n.seed), 1000, -1);
   const Estimate<Bimanual> full = fit_bimanual_model(data.demonstrations);
   const RightOrientationModel full_model(full.gaussian);

@@ -13,6 +13,17 @@
 
 namespace riemlab::figures::detail {
 
+// Where: parameters.new_location (a position in metres, not a point of S^2) and the generator's
+// seed parameters.new_location_seed.
+struct NewLocationPlace {
+  Eigen::Vector3d place{0.92, -0.30, 0.10};
+  int seed = 6;
+  bool seed_given = false;  // the file gave new_location_seed
+};
+
+// parameters.new_location and parameters.new_location_seed, each optional.
+NewLocationPlace read_new_location(const json::Value& p);
+
 struct NewLocation {
   Eigen::Vector3d place{0.92, -0.30, 0.10};
   int seed = 6;
@@ -23,8 +34,8 @@ struct NewLocation {
   double beyond = 0.0;        // metres outside the demonstrated locations' bounding box
 };
 
-// The reproduction at parameters.new_location (generator seed parameters.new_location_seed).
-NewLocation reproduce_at_new_location(const json::Value& p, const BimanualData& data);
+// The reproduction at where.place (generator seed where.seed).
+NewLocation reproduce_at_new_location(const NewLocationPlace& where, const BimanualData& data);
 
 // Its numbers for the figure's JSON.
 json::Value new_location_numbers(const NewLocation& n);

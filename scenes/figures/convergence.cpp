@@ -281,9 +281,9 @@ Figure convergence_figure(std::span<const Figure> figures) {
   for (std::size_t k = 0; k < t.rows.size(); ++k) row_layout.push_back(draw_row(canvas, t, k));
   json::Value footnotes = draw_footnotes(canvas, t);
 
-  json::Value config;
-  config.set("figure", "convergence");
-  Figure fig = make_figure(config, canvas.take(),
+  FigureHeader header;
+  header.name = "convergence";
+  Figure fig = make_figure(header, canvas.take(),
                            "The iterations of every iterative operation of the figures, against the "
                            "paper's \"typically 2-5 iterations\" (Sec. II-B).");
   fig.design_height = t.height;

@@ -11,8 +11,9 @@
 
 namespace riemlab::figures {
 
-BimanualData read_bimanual_data(const json::Value& parameters) {
-  BimanualData data;
+std::shared_ptr<const BimanualData> read_bimanual_data(const json::Value& parameters) {
+  auto out = std::make_shared<BimanualData>();
+  BimanualData& data = *out;
   const json::Value* v = parameters.find("data");
   if (v == nullptr) {
     data.path = bimanual::bundled_pouring_csv_path();
@@ -32,7 +33,7 @@ BimanualData read_bimanual_data(const json::Value& parameters) {
   } catch (const std::exception& e) {
     throw json::TypeError(where + ": " + e.what());
   }
-  return data;
+  return out;
 }
 
 Estimate<bimanual::Bimanual> fit_bimanual_model(const std::vector<bimanual::Demonstration>& demos,

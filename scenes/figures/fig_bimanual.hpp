@@ -3,6 +3,7 @@
 // the boxplot figure itself, which `riemlab crossval --boxplot` draws from its own results.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,9 +11,9 @@
 
 #include "scenes/figures/canvas.hpp"
 #include "scenes/figures/figure.hpp"
+#include "scenes/figures/figure_parameters.hpp"
 #include "engine/bimanual/bimanual.hpp"
 #include "engine/bimanual/crossval.hpp"
-#include "engine/typed/gaussian.hpp"
 #include "engine/typed/gaussian.hpp"
 #include "render/scene.hpp"
 
@@ -25,8 +26,9 @@ struct BimanualData {
 
 // The demonstrations of parameters["data"]: a CSV path (docs/bimanual.md), relative to the source
 // tree's root unless absolute; without it, the bundled assets/bimanual/pouring.csv. Throws
-// json::TypeError naming "parameters.data" and the path for a missing or malformed file.
-BimanualData read_bimanual_data(const json::Value& parameters);
+// json::TypeError naming "parameters.data" and the path for a missing or malformed file. Shared:
+// the figures' parameters hold it (their copies too), so that a rebuild does not read it again.
+std::shared_ptr<const BimanualData> read_bimanual_data(const json::Value& parameters);
 
 // The MLE Gaussian on B = R^3 x S^3 x R^3 x S^3 (eq. 7) of every pose of the demonstrations
 // except the one with id `excluded` (-1: none), with the report of its Gauss-Newton loop. Throws
@@ -39,7 +41,10 @@ inline constexpr const char* kBimanualMleNote =
     "the MLE on ℬ is the fixed-point iteration of the weighted mean (Table II row 1): it converges linearly, "
     "the poses being spread over the locations and along the hands' motion, so 6–7 steps to 10⁻¹⁰, 4–5 to 10⁻⁶";
 
-// Fig. 7 drawn from a cross-validation already run on the data at `data_path`.
+// Fig. 7 drawn from a cross-validation already run on the data at `data_path`; the second reads
+// the header from Fig. 7's configuration (read_header).
+Figure boxplot_figure(const FigureHeader& header, const bimanual::CrossvalResult& result,
+                      const std::string& data_path);
 Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult& result,
                       const std::string& data_path);
 

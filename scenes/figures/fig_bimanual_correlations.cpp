@@ -4,6 +4,7 @@
 // inputs).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -90,14 +91,35 @@ void draw_correlation_bar(Canvas& canvas, const MatrixGrid& g) {
   canvas.text("ρ", 0.5 * (bx0 + bx1), top - 10, kNameSize, ink, 0.5, 1.0);
 }
 
+// Fig. 8b: {"data": CSV path, "show_values": bool (true)}. The Gaussian depends on the data alone:
+// fitted when read.
+struct BimanualCorrelationParameters final : FigureParametersOf<BimanualCorrelationParameters> {
+  FigureHeader header;
+  std::shared_ptr<const BimanualData> data;
+  bool values = true;                  // show_values: each coefficient written in its cell
+  ConvergenceReport mle;               // the fit's report
+  bimanual::PoseModelSummary summary;  // of the Gaussian of every demonstration
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override { v.toggle(parameter_path("show_values"), values); }
+};
+
 }  // namespace
 
-Figure build_fig8b(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig8b(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  const bool values = p.contains("show_values") ? p["show_values"].as_bool() : true;
-  const Estimate<bimanual::Bimanual> fit = fit_bimanual_model(data.demonstrations);
-  const bimanual::PoseModelSummary s = bimanual::summarize_pose_model(fit.gaussian);
+  auto out = std::make_unique<BimanualCorrelationParameters>();
+  out->header = read_header(config);
+  out->data = read_bimanual_data(p);
+  if (p.contains("show_values")) out->values = p["show_values"].as_bool();
+  const Estimate<bimanual::Bimanual> fit = fit_bimanual_model(out->data->demonstrations);
+  out->mle = fit.report;
+  out->summary = bimanual::summarize_pose_model(fit.gaussian);
+  return out;
+}
+
+Figure BimanualCorrelationParameters::build() const {
+  const bimanual::PoseModelSummary& s = summary;
 
   Canvas canvas;
   render::Scene& scene = canvas.scene();
@@ -125,12 +147,12 @@ Figure build_fig8b(const json::Value& config) {
   canvas.text("used by the reproduction P(q_R | x_R, q_L, x_L): ω_R against x_L, ω_L, x_R", left + 60, legend_y,
               22.0f, palette::black);
 
-  Figure fig = make_figure(config, canvas.take(),
+  Figure fig = make_figure(header, canvas.take(),
                            "The correlation matrix of the bimanual pose Gaussian "
                            "(Fig. 8b): manifold blocks, and in gray the blocks the "
                            "reproduction P(q_R | x_R, q_L, x_L) uses.");
-  fig.numbers.set("data", data.path);
-  fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
+  fig.numbers.set("data", data->path);
+  fig.numbers.set("demonstrations", static_cast<int>(data->demonstrations.size()));
   fig.numbers.set("colormap", "diverging: -1 dark blue, 0 white, 1 dark red (figure_style.hpp)");
   json::Value layout;  // cell (r, c) spans [left + c cell, left + (c + 1) cell] x [top + r cell, ...]
   layout.set("left", g.left);
@@ -142,7 +164,7 @@ Figure build_fig8b(const json::Value& config) {
   for (const char* key : {"blocks", "reproduction_blocks", "correlation", "covariance"})
     fig.numbers.set(key, summary[key]);
   fig.numbers.set("left_level_rotations_max_abs_correlation_outside_omega_L", level);
-  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {fit.report},
+  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {mle},
                      kBimanualMleNote);
   return fig;
 }

@@ -4,6 +4,7 @@
 // canvas (fig_bimanual.hpp) by crossval_boxplot.hpp; `riemlab crossval --boxplot` draws it from
 // its own results (boxplot_figure).
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,9 +76,31 @@ void boxplot_numbers(Figure& fig, const bimanual::CrossvalResult& result, const 
   fig.numbers.set("far_outliers", std::move(far_numbers));
 }
 
+// Fig. 7: {"data": CSV path, "demonstrations_per_location": 1-100 (2), "training_size": 1-1000
+// (8), "threads": 0-256 (0: all cores)}.
+struct BimanualCrossvalParameters final : FigureParametersOf<BimanualCrossvalParameters> {
+  FigureHeader header;
+  std::shared_ptr<const BimanualData> data;
+  bimanual::CrossvalOptions options;
+  bool threads_given = false;  // the file gave threads
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.scalar(parameter_path("demonstrations_per_location"),
+             static_cast<double>(options.design.demonstrations_per_location));
+    v.scalar(parameter_path("training_size"), static_cast<double>(options.design.training_size));
+    if (threads_given) v.scalar(parameter_path("threads"), static_cast<double>(options.threads));
+  }
+};
+
 }  // namespace
 
 Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult& result,
+                      const std::string& data_path) {
+  return boxplot_figure(read_header(config), result, data_path);
+}
+
+Figure boxplot_figure(const FigureHeader& header, const bimanual::CrossvalResult& result,
                       const std::string& data_path) {
   Canvas canvas;
   const OutlierCounts counts = count_outliers(result);
@@ -87,7 +110,7 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   json::Value marks = draw_box(canvas, axes, result.box, counts);
   draw_strip(canvas, axes, result);
 
-  Figure fig = make_figure(config, canvas.take(),
+  Figure fig = make_figure(header, canvas.take(),
                            "Cross-validation (Sec. IV): the boxplot of the mean "
                            "rotation error of P(q_R | x_R, q_L, x_L) over every split "
                            "of the demonstrations into training and validation.");
@@ -109,18 +132,23 @@ Figure boxplot_figure(const json::Value& config, const bimanual::CrossvalResult&
   return fig;
 }
 
-Figure build_fig7(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig7(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  bimanual::CrossvalOptions options;
+  auto out = std::make_unique<BimanualCrossvalParameters>();
+  out->header = read_header(config);
+  out->data = read_bimanual_data(p);
+  bimanual::CrossvalOptions& options = out->options;
   if (const json::Value* v = p.find("demonstrations_per_location"))
     options.design.demonstrations_per_location = read_integer_in(*v, 1, 100);
   if (const json::Value* v = p.find("training_size"))
     options.design.training_size = read_integer_in(*v, 1, 1000);
-  if (const json::Value* v = p.find("threads")) options.threads = read_integer_in(*v, 0, 256);
+  if (const json::Value* v = p.find("threads")) {
+    options.threads = read_integer_in(*v, 0, 256);
+    out->threads_given = true;
+  }
   // Every split is fitted and evaluated (about a millisecond each): bounded before any is.
   const int n = static_cast<int>(bimanual::select_crossval_demonstrations(
-                                     data.demonstrations, options.design.demonstrations_per_location)
+                                     out->data->demonstrations, options.design.demonstrations_per_location)
                                      .size());
   const int k = options.design.training_size;
   if (k < n) {
@@ -138,7 +166,11 @@ Figure build_fig7(const json::Value& config) {
                             ", " + std::to_string(k) + ") = " + splits + " splits, at most " +
                             std::to_string(scenes::kMaxFigureSplits));
   }
-  return boxplot_figure(config, bimanual::run_crossval(data.demonstrations, options), data.path);
+  return out;
+}
+
+Figure BimanualCrossvalParameters::build() const {
+  return boxplot_figure(header, bimanual::run_crossval(data->demonstrations, options), data->path);
 }
 
 }  // namespace riemlab::figures

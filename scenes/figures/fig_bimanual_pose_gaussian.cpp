@@ -6,6 +6,7 @@
 // (figure_data.hpp, axis_tip_covariance).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -98,21 +99,49 @@ json::Value hand_numbers(const HandSummary& h, double length, double sigma) {
   return v;
 }
 
+// Fig. 8a: {"data": CSV path, "axis_length": 0.005-1 (0.08), "ellipsoid_sigma": 0.1-5 (1),
+// "show_demonstrations": bool (true)}. The Gaussian depends on the data alone: fitted when read.
+struct BimanualPoseParameters final : FigureParametersOf<BimanualPoseParameters> {
+  FigureHeader header;
+  std::shared_ptr<const BimanualData> data;
+  double length = 0.08;      // axis_length
+  double sigma = 1.0;        // ellipsoid_sigma
+  ConvergenceReport mle;     // the fit's report
+  PoseModelSummary summary;  // of the Gaussian of every demonstration
+  bool show_demonstrations = true;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.scalar(parameter_path("axis_length"), length);
+    v.scalar(parameter_path("ellipsoid_sigma"), sigma);
+    v.toggle(parameter_path("show_demonstrations"), show_demonstrations);
+  }
+};
+
 }  // namespace
 
-Figure build_fig8a(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig8a(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  const double length = number_or(p, "axis_length", 0.08, 0.005, 1.0);
-  const double sigma = number_or(p, "ellipsoid_sigma", 1.0, 0.1, 5.0);
-  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations);
-  const PoseModelSummary s = summarize_pose_model(fit.gaussian);
+  auto out = std::make_unique<BimanualPoseParameters>();
+  out->header = read_header(config);
+  out->data = read_bimanual_data(p);
+  out->length = number_or(p, "axis_length", 0.08, 0.005, 1.0);
+  out->sigma = number_or(p, "ellipsoid_sigma", 1.0, 0.1, 5.0);
+  const Estimate<Bimanual> fit = fit_bimanual_model(out->data->demonstrations);
+  out->mle = fit.report;
+  out->summary = summarize_pose_model(fit.gaussian);
+  if (p.contains("show_demonstrations")) out->show_demonstrations = p["show_demonstrations"].as_bool();
+  return out;
+}
 
-  render::Scene scene = make_panel(config, figure_title(config, "the pose Gaussian on ℬ projected on the two hands"));
+Figure BimanualPoseParameters::build() const {
+  const PoseModelSummary& s = summary;
+
+  render::Scene scene = make_panel(header, figure_title(header, "the pose Gaussian on ℬ projected on the two hands"));
   scene.sphere.visible = false;
-  if (!config.contains("camera")) scene.camera = default_pose_camera(0.5 * (s.left.mean_position + s.right.mean_position));
-  if (p.contains("show_demonstrations") ? p["show_demonstrations"].as_bool() : true) {
-    for (const Demonstration& d : data.demonstrations) {
+  if (!header.camera) scene.camera = default_pose_camera(0.5 * (s.left.mean_position + s.right.mean_position));
+  if (show_demonstrations) {
+    for (const Demonstration& d : data->demonstrations) {
       std::vector<Eigen::Vector3f> l, r;
       for (const Pose& pose : d.poses) {
         l.push_back(to_float(left_position(pose)));
@@ -124,18 +153,18 @@ Figure build_fig8a(const json::Value& config) {
   }
   draw_hand(scene, s.left, length, sigma, "left hand (L)");
   draw_hand(scene, s.right, length, sigma, "right hand (R)");
-  style::add_notes(scene, {"thin gray: the hands' paths in the " + std::to_string(data.demonstrations.size()) +
+  style::add_notes(scene, {"thin gray: the hands' paths in the " + std::to_string(data->demonstrations.size()) +
                                " demonstrations; gray ellipsoids: 1 σ of the positions x_L, x_R about their means",
                            "frames: the mean orientations, x_1 red, x_2 green, x_3 blue; coloured ellipses: 1 σ of "
                            "the axis tips (the left hand's x_2, x_3 tips move along one line: their ellipses are flat)"},
                    2048.0);
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "The pose Gaussian on R3 x S3 x R3 x S3 projected on the two "
                            "end-effectors (Fig. 8a): position ellipsoids, mean "
                            "orientations, covariance ellipses at the axis tips.");
-  fig.numbers.set("data", data.path);
-  fig.numbers.set("demonstrations", static_cast<int>(data.demonstrations.size()));
+  fig.numbers.set("data", data->path);
+  fig.numbers.set("demonstrations", static_cast<int>(data->demonstrations.size()));
   fig.numbers.set("axis_length_m", length);
   fig.numbers.set("ellipsoid_sigma", sigma);
   fig.numbers.set("tip_ellipse_smallest_drawn_semi_axis_m", kMinDrawnSemiAxis);
@@ -146,7 +175,7 @@ Figure build_fig8a(const json::Value& config) {
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
   fig.aspect = 2.0;
   fig.framing = {{0}};
-  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {fit.report},
+  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {mle},
                      kBimanualMleNote);
   return fig;
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -35,12 +36,14 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using namespace riemlab::bimanual;
 using detail::NewLocation;
+using detail::NewLocationPlace;
 using detail::Origins;
 using detail::Snapshot;
 using detail::default_pose_camera;
 using detail::draw_columns;
 using detail::new_location_numbers;
 using detail::number_or;
+using detail::read_new_location;
 using detail::reproduce_at_new_location;
 
 struct Offsets {
@@ -74,19 +77,25 @@ Demonstration moved(const Demonstration& d, const Offsets& o) {
   return out;
 }
 
-const Demonstration& find_demonstration(const std::vector<Demonstration>& demos, const json::Value& v) {
+// The index in `demos` of the demonstration whose id is v.
+std::size_t find_demonstration(const std::vector<Demonstration>& demos, const json::Value& v) {
   const int id = v.integer();
-  for (const Demonstration& d : demos)
-    if (d.id == id) return d;
+  for (std::size_t i = 0; i < demos.size(); ++i)
+    if (demos[i].id == id) return i;
   throw json::TypeError(v.path() + ": no demonstration with id " + std::to_string(id) + " (the data hold " +
                         std::to_string(demos.size()) + ")");
 }
 
-std::vector<std::size_t> snapshot_indices(const json::Value* v, const Demonstration& d) {
+std::vector<double> read_snapshot_times(const json::Value* v) {
   std::vector<double> times = {0.5, 3.0, 4.0, 5.0, 6.0, 7.0, 9.5};
   if (v) times = v->numbers();
   if (times.empty() || times.size() > 12)
     throw json::TypeError((v ? v->path() : std::string("snapshot_times")) + ": expected 1 to 12 snapshot times (s)");
+  return times;
+}
+
+// The samples of d nearest to `times`.
+std::vector<std::size_t> snapshot_indices(const std::vector<double>& times, const Demonstration& d) {
   std::vector<std::size_t> out;
   for (double t : times) {
     std::size_t best = 0;
@@ -187,29 +196,69 @@ float fig6_text(render::Scene& scene, const Demonstration& demo, const NewLocati
   return style::add_notes(scene, notes, 1024.0 * aspect);
 }
 
+// Fig. 6: {"data": CSV path, "demonstration": id, "leave_out": bool (true), "snapshot_times":
+// [s, ...] (1 to 12), "axis_length": 0.005-1 (0.07), "spacing": 0.01-10 (0.3), "left_offset_x/y/z",
+// "right_offset_x/y/z": -1-1 (0), "left_yaw_deg": -180-180 (0), "new_location": [x, y, z] (m),
+// "new_location_seed": 0-2^30 (6)}.
+struct BimanualReproductionParameters final : FigureParametersOf<BimanualReproductionParameters> {
+  FigureHeader header;
+  std::shared_ptr<const BimanualData> data;
+  int demonstration = 0;          // its id
+  std::size_t demo_index = 0;     // and its index in data->demonstrations
+  bool leave_out = true;          // the model fitted without it
+  std::vector<double> snapshot_times;
+  double length = 0.07;           // axis_length
+  double least_spacing = 0.3;     // spacing
+  Offsets offsets;
+  NewLocationPlace new_location;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.scalar(parameter_path("demonstration"), static_cast<double>(demonstration));
+    v.toggle(parameter_path("leave_out"), leave_out);
+    v.scalar(parameter_path("axis_length"), length);
+    v.scalar(parameter_path("spacing"), least_spacing);
+    const char* axes[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) v.scalar(parameter_path("left_offset_" + std::string(axes[i])), offsets.left[i]);
+    v.scalar(parameter_path("left_yaw_deg"), offsets.left_yaw_deg);
+    for (int i = 0; i < 3; ++i) v.scalar(parameter_path("right_offset_" + std::string(axes[i])), offsets.right[i]);
+    if (new_location.seed_given) v.scalar(parameter_path("new_location_seed"), static_cast<double>(new_location.seed));
+  }
+};
+
 }  // namespace
 
-Figure build_fig6(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig6(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const BimanualData data = read_bimanual_data(p);
-  const Demonstration& demo = find_demonstration(data.demonstrations, p["demonstration"]);
-  const bool leave_out = p.contains("leave_out") ? p["leave_out"].as_bool() : true;
-  const double length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
-  const double least_spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
-  double spacing = least_spacing;
-  const Offsets offsets = read_offsets(p);
-  const std::vector<std::size_t> indices = snapshot_indices(p.find("snapshot_times"), demo);
+  auto out = std::make_unique<BimanualReproductionParameters>();
+  out->header = read_header(config);
+  out->data = read_bimanual_data(p);
+  out->demo_index = find_demonstration(out->data->demonstrations, p["demonstration"]);
+  out->demonstration = out->data->demonstrations[out->demo_index].id;
+  if (p.contains("leave_out")) out->leave_out = p["leave_out"].as_bool();
+  out->length = number_or(p, "axis_length", 0.07, 0.005, 1.0);
+  out->least_spacing = number_or(p, "spacing", 0.3, 0.01, 10.0);
+  out->offsets = read_offsets(p);
+  out->snapshot_times = read_snapshot_times(p.find("snapshot_times"));
+  out->new_location = read_new_location(p);
+  return out;
+}
 
-  const Estimate<Bimanual> fit = fit_bimanual_model(data.demonstrations, leave_out ? demo.id : -1);
+Figure BimanualReproductionParameters::build() const {
+  const Demonstration& demo = data->demonstrations[demo_index];
+  double spacing = least_spacing;
+  const std::vector<std::size_t> indices = snapshot_indices(snapshot_times, demo);
+
+  const Estimate<Bimanual> fit = fit_bimanual_model(data->demonstrations, leave_out ? demo.id : -1);
   const RightOrientationModel model(fit.gaussian);
   const Demonstration query = moved(demo, offsets);
   const Reproduction reproduction = reproduce(model, query);
-  const NewLocation outside = reproduce_at_new_location(p, data);
+  const NewLocation outside = reproduce_at_new_location(new_location, *data);
 
-  render::Scene scene = make_panel(config, figure_title(config, "a demonstration, its reproduction, and a "
+  render::Scene scene = make_panel(header, figure_title(header, "a demonstration, its reproduction, and a "
                                                                    "reproduction at a new location"));
   scene.sphere.visible = false;
-  if (!config.contains("camera")) {
+  if (!header.camera) {
     scene.camera = default_pose_camera(Vec3::Zero());
     scene.camera.orthographic = true;
   }
@@ -223,11 +272,11 @@ Figure build_fig6(const json::Value& config) {
   double mean_error = 0.0;
   for (double e : reproduction.rotation_error) mean_error += e / static_cast<double>(reproduction.rotation_error.size());
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "A demonstration (left) beside its reproduction (right): the "
                            "right orientation replaced by the mean of "
                            "P(q_R | x_R, q_L, x_L) (Fig. 6).");
-  fig.numbers.set("data", data.path);
+  fig.numbers.set("data", data->path);
   fig.numbers.set("demonstration_id", demo.id);
   fig.numbers.set("location", demo.location);
   fig.numbers.set("model_excludes_demonstration", leave_out);

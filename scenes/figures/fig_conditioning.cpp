@@ -27,12 +27,30 @@ namespace {
 using TimeSphere = Product<R1, S2>;
 using Vec3 = Eigen::Vector3d;
 
-Gaussian<TimeSphere> read_joint(const json::Value& j) {
-  TimeSphere::Point mean;
-  mean[0] = j["mean"]["t"].number();
-  mean.tail<3>() = read_sphere_point(j["mean"]["x"]);
-  return Gaussian<TimeSphere>(mean, Eigen::Matrix3d(scenes::read_covariance(j["covariance"], 3)));
-}
+// Fig. 9: {"joint": {"mean": {"t": number, "x": point}, "covariance": 3 x 3 in (t, v1, v2)},
+// "t_range": [t_min, t_max], "steps": 3-200}.
+struct JointConditioningParameters final : FigureParametersOf<JointConditioningParameters> {
+  FigureHeader header;
+  double t = 0.0;  // the joint's mean: (t, x)
+  Vec3 x;
+  Eigen::Matrix3d covariance;
+  double t_min = 0.0, t_max = 1.0;
+  int steps = 3;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.point("parameters.joint.mean.x", x);
+    v.scalar(parameter_path("steps"), steps);
+    v.conditioning(joint(), t_min, t_max, steps);
+  }
+
+  Gaussian<TimeSphere> joint() const {
+    TimeSphere::Point mean;
+    mean[0] = t;
+    mean.tail<3>() = x;
+    return Gaussian<TimeSphere>(mean, covariance);
+  }
+};
 
 // Angle from p to the great circle through a and b.
 double distance_to_geodesic(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -120,15 +138,28 @@ std::vector<Eigen::Vector3f> through(const std::vector<Vec3>& points) {
 
 }  // namespace
 
-Figure build_fig9(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig9(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const Gaussian<TimeSphere> joint = read_joint(p["joint"]);
+  auto out = std::make_unique<JointConditioningParameters>();
+  out->header = read_header(config);
+  const json::Value& j = p["joint"];
+  out->t = j["mean"]["t"].number();
+  out->x = read_sphere_point(j["mean"]["x"]);
+  out->covariance = scenes::read_covariance(j["covariance"], 3);
+  static_cast<void>(out->joint());  // its errors, before t_range's
   const std::vector<double> range = p["t_range"].numbers(2);
-  const int steps = read_integer_in(p["steps"], 3, 200);
+  out->steps = read_integer_in(p["steps"], 3, 200);
   if (!(range[1] > range[0]))
     throw json::TypeError(p["t_range"].path() + ": expected [t_min, t_max] with t_min < t_max");
+  out->t_min = range[0];
+  out->t_max = range[1];
+  return out;
+}
+
+Figure JointConditioningParameters::build() const {
+  const Gaussian<TimeSphere> joint = this->joint();
   std::vector<double> times;
-  for (int i = 0; i < steps; ++i) times.push_back(range[0] + (range[1] - range[0]) * i / (steps - 1));
+  for (int i = 0; i < steps; ++i) times.push_back(t_min + (t_max - t_min) * i / (steps - 1));
 
   const Gaussian<S2> marginal_x = marginal<1>(joint);
   const std::vector<ConditionedMean> with = condition_over(joint, times, true);
@@ -139,7 +170,7 @@ Figure build_fig9(const json::Value& config) {
   focus.insert(focus.end(), yellow.means.begin(), yellow.means.end());
   focus.insert(focus.end(), blue.means.begin(), blue.means.end());
   render::Scene scene =
-      make_panel(config, figure_title(config, "conditioning N(x | t), x ∈ S², t ∈ ℝ, with and without transport"), focus);
+      make_panel(header, figure_title(header, "conditioning N(x | t), x ∈ S², t ∈ ℝ, with and without transport"), focus);
   scene.sphere.color = render::rgba(0.93f, 0.93f, 0.95f, 1.0f);
   for (double k : {1.0, 2.0})
     scene.polylines.push_back(polyline(sphere_ellipse(marginal_x, k), palette::gray,
@@ -173,7 +204,7 @@ Figure build_fig9(const json::Value& config) {
     closed_form_error = std::max(closed_form_error, S2::distance(expected, *c.mean));
   }
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Conditioning N(x | t), x on S^2, t in R, with (yellow) and without "
                            "(blue) parallel transport; marginal N(x) in gray.");
   fig.numbers.set("joint", to_json(joint));

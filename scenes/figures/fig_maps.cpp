@@ -15,25 +15,70 @@
 
 namespace riemlab::figures {
 namespace {
+
 using Vec3 = Eigen::Vector3d;
+
+// Fig. 1a: {"g": point, "points": [point, ...], "plane_half_size": 0.1-3 (1)}.
+struct ExpLogParameters final : FigureParametersOf<ExpLogParameters> {
+  FigureHeader header;
+  Vec3 g;
+  std::vector<Vec3> points;
+  double half = 1.0;  // half the side of the drawn tangent plane
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.point(parameter_path("g"), g);
+    for (std::size_t i = 0; i < points.size(); ++i) v.point(parameter_path("points", i), points[i]);
+    v.scalar(parameter_path("plane_half_size"), half);
+  }
+};
+
+// Fig. 1b: {"g", "h", "p_g": points}.
+struct ActionParameters final : FigureParametersOf<ActionParameters> {
+  FigureHeader header;
+  Vec3 g, h, pg;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.point(parameter_path("g"), g);
+    v.point(parameter_path("h"), h);
+    v.point(parameter_path("p_g"), pg);
+  }
+};
+
 }  // namespace
 
-Figure build_fig1a(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig1a(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const Vec3 g = read_sphere_point(p["g"]);
-  const double half = p.contains("plane_half_size") ? read_number_in(p["plane_half_size"], 0.1, 3.0) : 1.0;
+  auto out = std::make_unique<ExpLogParameters>();
+  out->header = read_header(config);
+  out->g = read_sphere_point(p["g"]);
+  if (p.contains("plane_half_size")) out->half = read_number_in(p["plane_half_size"], 0.1, 3.0);
+  for (const json::Value& item : p["points"].as_array()) out->points.push_back(read_sphere_point(item));
+  return out;
+}
 
+std::unique_ptr<FigureParameters> read_fig1b(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  auto out = std::make_unique<ActionParameters>();
+  out->header = read_header(config);
+  out->g = read_sphere_point(p["g"]);
+  out->h = read_sphere_point(p["h"]);
+  out->pg = read_sphere_point(p["p_g"]);
+  return out;
+}
+
+Figure ExpLogParameters::build() const {
   render::Scene scene =
-      make_panel(config, figure_title(config, "Exp and Log between S² and its tangent space at g"), {g});
+      make_panel(header, figure_title(header, "Exp and Log between S² and its tangent space at g"), {g});
   scene.tangent_planes.push_back(tangent_plane(g, half));
   scene.labels.push_back(label("T_gℳ", tangent_point(g, Eigen::Vector2d(0.75 * half, 0.8 * half)), 26.0f));
   scene.markers.push_back(marker(g, palette::black, 16.0f));
   scene.labels.push_back(label("g", g, 28.0f));
 
-  json::Value points;
+  json::Value shown;
   int index = 0;
-  for (const json::Value& item : p["points"].as_array()) {
-    const Vec3 x = read_sphere_point(item);
+  for (const Vec3& x : points) {
     const Eigen::Vector2d v = S2::log(g, x);
     const Vec3 in_plane = tangent_point(g, v);
     const Vec3 back = S2::exp(g, v);
@@ -56,30 +101,26 @@ Figure build_fig1a(const json::Value& config) {
     e.set("geodesic_distance", S2::distance(g, x));
     e.set("exp_g_log_g_p", to_json(back));
     e.set("round_trip_error", (back - x).norm());
-    points.push_back(std::move(e));
+    shown.push_back(std::move(e));
   }
 
   style::add_notes(scene, {"red: the geodesics from g to p_1, p_2 on S²; blue: their images Log_g(p_1), Log_g(p_2) "
                            "in T_gℳ, of the same lengths; dashed: each point to its image (Exp_g and Log_g, " +
                            style::eqs(1, 2) + ")"});
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Exp and Log between S^2 and its tangent space at g "
                            "(red: geodesics on the sphere, blue: their images in T_g).");
   fig.framing = {{0}};
   fig.numbers.set("g", to_json(g));
   fig.numbers.set("tangent_basis_at_g", to_json(S2::tangent_basis(g)));
-  fig.numbers.set("points", std::move(points));
+  fig.numbers.set("points", std::move(shown));
   return fig;
 }
 
-Figure build_fig1b(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const Vec3 g = read_sphere_point(p["g"]);
-  const Vec3 h = read_sphere_point(p["h"]);
-  const Vec3 pg = read_sphere_point(p["p_g"]);
+Figure ActionParameters::build() const {
   const Vec3 ph = S2::action(g, h, pg);
 
-  render::Scene scene = make_panel(config, figure_title(config, "the action A_g^h(p_g)"), {g, h, pg, ph});
+  render::Scene scene = make_panel(header, figure_title(header, "the action A_g^h(p_g)"), {g, h, pg, ph});
   scene.polylines.push_back(polyline(geodesic_arc(g, h), palette::gray, 3.5f, true));
   scene.polylines.push_back(polyline(geodesic_arc(pg, ph), palette::gray, 3.5f, true));
   scene.polylines.push_back(polyline(geodesic_arc(g, pg), palette::black, 5.0f));
@@ -94,7 +135,7 @@ Figure build_fig1b(const json::Value& config) {
   scene.labels.push_back(label("p_h = A_g^h(p_g)", ph, 28.0f, palette::blue));
   style::add_notes(scene, {"dashed: the geodesics along which g and p_g move; black: d(g, p_g) = d(h, p_h)"});
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "The action A_g^h(p_g) moves p_g to p_h along a geodesic "
                            "(dashed) so that d(p_h, h) = d(p_g, g) (black lines).");
   fig.framing = {{0}};

@@ -35,6 +35,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 using detail::ProductFigure;
+using detail::ProductParameters;
 using detail::ascend_true_log_likelihood;
 using detail::compute_product_figure;
 using detail::gauss_newton_options;
@@ -42,15 +43,50 @@ using detail::gauss_newton_path;
 using detail::hessian_eigenvalues;
 using detail::kTrueContour;
 using detail::product_panels;
+using detail::read_product_parameters;
 using detail::stationary_kind;
 using detail::true_contours;
 
+// Fig. 3a: ProductParameters (product_figure.hpp) without "starts".
+struct ProductModeParameters final : FigureParametersOf<ProductModeParameters> {
+  FigureHeader header;
+  ProductParameters product;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override { product.visit(v); }
+};
+
+// Fig. 3b: ProductParameters with "starts": [point, ...], Gauss-Newton's starts.
+struct ProductSaddleParameters final : FigureParametersOf<ProductSaddleParameters> {
+  FigureHeader header;
+  ProductParameters product;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override { product.visit(v); }
+};
+
 }  // namespace
 
-Figure build_fig3a(const json::Value& config) {
-  const ProductFigure f = compute_product_figure(config["parameters"]);
+std::unique_ptr<FigureParameters> read_fig3a(const json::Value& config) {
+  auto out = std::make_unique<ProductModeParameters>();
+  out->header = read_header(config);
+  out->product = read_product_parameters(config["parameters"]);
+  return out;
+}
+
+std::unique_ptr<FigureParameters> read_fig3b(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  auto out = std::make_unique<ProductSaddleParameters>();
+  out->header = read_header(config);
+  out->product = read_product_parameters(p);
+  for (const json::Value& s : p["starts"].as_array()) out->product.starts.push_back(read_sphere_point(s));
+  return out;
+}
+
+Figure ProductModeParameters::build() const {
+  const ProductFigure f = compute_product_figure(product);
   std::vector<std::string> notes;
-  Figure fig = product_panels(config, f, "the product of two Gaussians on S², one mode",
+  Figure fig = product_panels(header, product, f, "the product of two Gaussians on S², one mode",
                               "Log-likelihood of the product of two Gaussians on S^2: true (eq. 12, left) "
                               "and single-Gaussian approximation (right); one mode.", notes);
   notes.insert(notes.begin(), "contours at L(μ̃) − k²/2, k = 1, 2, …: solid the true log-likelihood, "
@@ -66,11 +102,6 @@ Figure build_fig3a(const json::Value& config) {
 
 namespace {
 
-Vec3 vec3_of(const json::Value& v) {
-  const std::vector<double> x = v.numbers(3);
-  return Vec3(x[0], x[1], x[2]);
-}
-
 // What Fig. 3b finds from the starts: where the product's Gauss-Newton ends (a saddle or a mode
 // of eq. 12), and the true modes by gradient ascent on eq. (12).
 struct StartsFound {
@@ -82,7 +113,7 @@ struct StartsFound {
 
 // The product's Gauss-Newton from `start`, drawn on the left panel (its path, the start ring,
 // the end a disc at a mode or a diamond elsewhere); the true mode above the start found.
-void run_from_start(const json::Value& p, const ProductFigure& f, const Vec3& start, render::Scene& left,
+void run_from_start(const ProductParameters& p, const ProductFigure& f, const Vec3& start, render::Scene& left,
                     StartsFound& found) {
   ProductOptions<S2> options;
   options.initial = start;
@@ -157,8 +188,10 @@ json::Value stationary_points(Figure& fig, const ProductFigure& f, const StartsF
     e.set("hessian_eigenvalues", to_json(hessian_eigenvalues(f.gaussians, m)));
     mode_list.push_back(std::move(e));
   }
+  const Vec3* listed = nullptr;  // the saddle listed last
   for (const Vec3& x : found.saddles) {
-    if (!saddle_list.is_null() && S2::distance(x, vec3_of(saddle_list.as_array().back()["point"])) < 1e-6) continue;
+    if (listed && S2::distance(x, *listed) < 1e-6) continue;
+    listed = &x;
     json::Value e;
     e.set("point", to_json(x));
     e.set("log_likelihood", product_log_likelihood<S2>(f.gaussians, x));
@@ -172,16 +205,14 @@ json::Value stationary_points(Figure& fig, const ProductFigure& f, const StartsF
 
 }  // namespace
 
-Figure build_fig3b(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const ProductFigure f = compute_product_figure(p);
+Figure ProductSaddleParameters::build() const {
+  const ProductFigure f = compute_product_figure(product);
   std::vector<std::string> far_side;
-  Figure fig = product_panels(config, f, "the product of two Gaussians on S², two modes and a saddle",
+  Figure fig = product_panels(header, product, f, "the product of two Gaussians on S², two modes and a saddle",
                               "Log-likelihood of the product of two Gaussians on S^2 with several "
                               "modes and a saddle point; Gauss-Newton from several starts.", far_side);
   StartsFound found;
-  for (const json::Value& s : p["starts"].as_array())
-    run_from_start(p, f, read_sphere_point(s), fig.panels[0], found);
+  for (const Vec3& s : product.starts) run_from_start(product, f, s, fig.panels[0], found);
   draw_saddle_contours(fig, f, found);
   fig.numbers.set("gauss_newton_starts", std::move(found.starts));
   fig.numbers.set("true_stationary_points", stationary_points(fig, f, found));

@@ -7,6 +7,7 @@
 // from for reference.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -113,92 +114,88 @@ double largest_axis(const Data& d) {
   return std::sqrt(most);
 }
 
+// spd_gmr: {"profile": {"eigenvalues_from", "eigenvalues_to": [2], "turn_deg"},
+// "demonstrations": {"count", "samples", "noise", "seed"}, "components": 1-12, "steps": 2-60}.
+// The demonstrations and their GMM depend on the file alone: computed when it is read.
+struct SpdGmrParameters final : FigureParametersOf<SpdGmrParameters> {
+  FigureHeader header;
+  Profile profile;
+  std::shared_ptr<const Data> demonstrations;
+  int components = 1;
+  std::shared_ptr<const EmFit<Manifold>> em;
+  int steps = 2;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.scalar(parameter_path("components"), components);
+    v.scalar(parameter_path("steps"), steps);
+  }
+};
+
 }  // namespace
 
-Figure build_spd_gmr(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_spd_gmr(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const Profile profile = read_profile(p["profile"]);
-  const Data data = demonstrate(p["demonstrations"], profile);
+  auto out = std::make_unique<SpdGmrParameters>();
+  out->header = read_header(config);
+  out->profile = read_profile(p["profile"]);
+  out->demonstrations = std::make_shared<const Data>(demonstrate(p["demonstrations"], out->profile));
+  const Eigen::MatrixXd& points = out->demonstrations->points;
   const Manifold& m = Manifold::parse("R1xSPD2");
-  const int k = read_integer_in(p["components"], 1, 12);
-  const EmFit<Manifold> fit = fit_em(data.points, init_time_based(m, data.points, 0, k));
-  const int steps = read_integer_in(p["steps"], 2, 60);
-  const int input[] = {0};
-  const Gmr<Manifold> gmr(fit.gmm, input);
+  out->components = read_integer_in(p["components"], 1, 12);
+  out->em = std::make_shared<const EmFit<Manifold>>(fit_em(points, init_time_based(m, points, 0, out->components)));
+  out->steps = read_integer_in(p["steps"], 2, 60);
+  return out;
+}
 
-  // GMR at the `steps` times, with the profile there and the demonstrations' samples nearest.
-  struct Step {
-    double t;
-    Mat2 mean, truth;
-    std::vector<Mat2> demos;
-  };
-  std::vector<Step> at;
+namespace {
+
+// GMR at one of the drawn times, with the profile there and the demonstrations' samples nearest.
+struct SpdStep {
+  double t;
+  Mat2 mean, truth;
+  std::vector<Mat2> demos;
+};
+
+struct SpdPredictions {
+  std::vector<SpdStep> at;
   std::vector<ConvergenceReport> reports;
-  json::Value predictions;
-  double most_off_profile = 0.0;
+  json::Value numbers;
+  double most_off_profile = 0.0;  // the largest distance from E[S | t] to the profile
+};
+
+// GMR at `steps` times evenly over [0, 1] (eqs. 19-25).
+SpdPredictions predict_spd_steps(const Gmr<Manifold>& gmr, const Profile& profile, const Data& data,
+                                 int steps) {
+  SpdPredictions out;
   const Manifold& spd = Manifold::parse("SPD2");
   for (int i = 0; i < steps; ++i) {
     const double t = static_cast<double>(i) / std::max(steps - 1, 1);
     const GmrResult<Manifold> g = gmr(Eigen::Matrix<double, 1, 1>(t));
-    Step s{t, matrix_of(g.gaussian.mean()), profile_at(profile, t, 1.0, 1.0, 0.0), {}};
+    SpdStep s{t, matrix_of(g.gaussian.mean()), profile_at(profile, t, 1.0, 1.0, 0.0), {}};
     const std::size_t sample = static_cast<std::size_t>(std::lround(t * static_cast<double>(data.times.size() - 1)));
     for (const auto& demo : data.demos) s.demos.push_back(demo[sample]);
     const double off = spd.log(g.gaussian.mean(), Eigen::Map<const Eigen::Vector4d>(s.truth.data())).norm();
-    most_off_profile = std::max(most_off_profile, off);
-    reports.push_back(g.mean_report);
+    out.most_off_profile = std::max(out.most_off_profile, off);
+    out.reports.push_back(g.mean_report);
     json::Value e;
     e.set("t", t);
     e.set("mean", to_json(Eigen::Matrix2d(s.mean)));
     e.set("covariance", to_json(g.gaussian.covariance()));
     e.set("distance_to_profile", off);
     e.set("report", to_json(g.mean_report));
-    predictions.push_back(std::move(e));
-    at.push_back(std::move(s));
+    out.numbers.push_back(std::move(e));
+    out.at.push_back(std::move(s));
   }
+  return out;
+}
 
-  // Two rows of ellipses at those times, the demonstrations over GMR's mean, each with the
-  // profile dashed, a time axis under them; each row as tall as its ellipses reach (the
-  // vertical half-extent of {S^1/2 u} is sqrt(S_22)).
-  constexpr double kWidth = 2048.0, kMaxRadius = 186.0;  // the rows fill the height at 5 steps
-  const double reach = (kWidth - 120.0 - 2.0 * kMaxRadius) / std::max(steps - 1, 1);
-  const double radius = std::min(0.47 * reach, kMaxRadius);
-  const double left = 60.0 + radius, right = kWidth - 60.0 - radius;
-  const double spacing = (right - left) / std::max(steps - 1, 1);
-  const double scale = radius / largest_axis(data);
-  double data_extent = 0.0, gmr_extent = 0.0;
-  for (const Step& s : at) {
-    for (const Mat2& d : s.demos) data_extent = std::max(data_extent, scale * std::sqrt(d(1, 1)));
-    data_extent = std::max(data_extent, scale * std::sqrt(s.truth(1, 1)));
-    gmr_extent = std::max({gmr_extent, scale * std::sqrt(s.mean(1, 1)), scale * std::sqrt(s.truth(1, 1))});
-  }
-  const double data_row = style::kTitleBottom + style::kHeadingPitch + 58.0 + data_extent;
-  const double gmr_row = data_row + data_extent + 58.0 + gmr_extent;
-  Canvas canvas(kWidth, Canvas::kSize);
-  render::Scene& scene = canvas.scene();
-  style::add_title(scene, figure_title(config, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
-  style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
+// The affine-invariant distance from E[S | t] to the profile over t, between chart_top and the
+// time axis at axis_y, from x = left (t = 0) to right (t = 1).
+void draw_spd_distance(Canvas& canvas, const Gmr<Manifold>& gmr, const Profile& profile, double left,
+                       double right, double axis_y, double chart_top) {
+  const Manifold& spd = Manifold::parse("SPD2");
   const auto x_of = [&](double t) { return left + t * (right - left); };
-  canvas.text("the demonstrations", left - radius, data_row - data_extent - 12, style::kLabelSize,
-              style::kSecondaryInk, 0.0, 1.0);
-  canvas.text("GMR's mean E[S | t]", left - radius, gmr_row - gmr_extent - 12, style::kLabelSize,
-              style::kSecondaryInk, 0.0, 1.0);
-  for (const Step& s : at) {
-    for (const Mat2& d : s.demos)
-      canvas.line(ellipse(d, {x_of(s.t), data_row}, scale), palette::gray, 1.5f, 1, false, true);
-    for (double row : {data_row, gmr_row})
-      canvas.line(ellipse(s.truth, {x_of(s.t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
-    canvas.line(ellipse(s.mean, {x_of(s.t), gmr_row}, scale), palette::red, 4.0f, 3, false, true);
-  }
-  // Under the rows, the affine-invariant distance from E[S | t] to the profile over t, on the
-  // time axis above the notes.
-  const double notes_top = style::add_notes(
-      scene, {"gray: the " + std::to_string(data.demos.size()) +
-              " demonstrations at each time; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
-              ") of a GMM with K = " + std::to_string(k) +
-              " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about; below: "
-              "the distance from E[S | t] to the profile, ‖Log_{E[S | t]}(S(t))‖"},
-      kWidth);
-  const double axis_y = notes_top - 72.0, chart_top = gmr_row + gmr_extent + 30.0;
   std::vector<Eigen::Vector2d> distance;
   double most = 1e-12;
   for (int i = 0; i <= 100; ++i) {
@@ -226,8 +223,64 @@ Figure build_spd_gmr(const json::Value& config) {
     canvas.text(style::number(t, 2), x_of(t), axis_y + 16, style::kLabelSize, palette::black, 0.5, 0.0);
   }
   canvas.text("t", right + 24, axis_y, style::kLabelSize, palette::black, 0.0, 0.5);
+}
 
-  Figure fig = make_figure(config, canvas.take(),
+}  // namespace
+
+Figure SpdGmrParameters::build() const {
+  const Data& data = *demonstrations;
+  const EmFit<Manifold>& fit = *em;
+  const int k = components;
+  const int input[] = {0};
+  const Gmr<Manifold> gmr(fit.gmm, input);
+  SpdPredictions predicted = predict_spd_steps(gmr, profile, data, steps);
+  const std::vector<SpdStep>& at = predicted.at;
+
+  // Two rows of ellipses at those times, the demonstrations over GMR's mean, each with the
+  // profile dashed, a time axis under them; each row as tall as its ellipses reach (the
+  // vertical half-extent of {S^1/2 u} is sqrt(S_22)).
+  constexpr double kWidth = 2048.0, kMaxRadius = 186.0;  // the rows fill the height at 5 steps
+  const double reach = (kWidth - 120.0 - 2.0 * kMaxRadius) / std::max(steps - 1, 1);
+  const double radius = std::min(0.47 * reach, kMaxRadius);
+  const double left = 60.0 + radius, right = kWidth - 60.0 - radius;
+  const double spacing = (right - left) / std::max(steps - 1, 1);
+  const double scale = radius / largest_axis(data);
+  double data_extent = 0.0, gmr_extent = 0.0;
+  for (const SpdStep& s : at) {
+    for (const Mat2& d : s.demos) data_extent = std::max(data_extent, scale * std::sqrt(d(1, 1)));
+    data_extent = std::max(data_extent, scale * std::sqrt(s.truth(1, 1)));
+    gmr_extent = std::max({gmr_extent, scale * std::sqrt(s.mean(1, 1)), scale * std::sqrt(s.truth(1, 1))});
+  }
+  const double data_row = style::kTitleBottom + style::kHeadingPitch + 58.0 + data_extent;
+  const double gmr_row = data_row + data_extent + 58.0 + gmr_extent;
+  Canvas canvas(kWidth, Canvas::kSize);
+  render::Scene& scene = canvas.scene();
+  style::add_title(scene, figure_title(header, "GMR on SPD(2): t ↦ N(S | t), S a 2 × 2 SPD matrix"));
+  style::add_heading(scene, "affine-invariant metric; each ellipse {S^{1/2} u : |u| = 1} at its time");
+  const auto x_of = [&](double t) { return left + t * (right - left); };
+  canvas.text("the demonstrations", left - radius, data_row - data_extent - 12, style::kLabelSize,
+              style::kSecondaryInk, 0.0, 1.0);
+  canvas.text("GMR's mean E[S | t]", left - radius, gmr_row - gmr_extent - 12, style::kLabelSize,
+              style::kSecondaryInk, 0.0, 1.0);
+  for (const SpdStep& s : at) {
+    for (const Mat2& d : s.demos)
+      canvas.line(ellipse(d, {x_of(s.t), data_row}, scale), palette::gray, 1.5f, 1, false, true);
+    for (double row : {data_row, gmr_row})
+      canvas.line(ellipse(s.truth, {x_of(s.t), row}, scale), palette::dark_gray, 2.0f, 2, true, true);
+    canvas.line(ellipse(s.mean, {x_of(s.t), gmr_row}, scale), palette::red, 4.0f, 3, false, true);
+  }
+  // Under the rows, the affine-invariant distance from E[S | t] to the profile over t, on the
+  // time axis above the notes.
+  const double notes_top = style::add_notes(
+      scene, {"gray: the " + std::to_string(data.demos.size()) +
+              " demonstrations at each time; red: the GMR mean E[S | t] (" + style::eqs(19, 25) +
+              ") of a GMM with K = " + std::to_string(k) +
+              " on ℝ × SPD(2); dashed: the profile the demonstrations were drawn about; below: "
+              "the distance from E[S | t] to the profile, ‖Log_{E[S | t]}(S(t))‖"},
+      kWidth);
+  draw_spd_distance(canvas, gmr, profile, left, right, notes_top - 72.0, gmr_row + gmr_extent + 30.0);
+
+  Figure fig = make_figure(header, canvas.take(),
                            "Beyond the paper: GMR with an output on SPD(2) (affine-invariant "
                            "metric), t -> N(S | t) drawn as ellipses along time.");
   fig.aspect = kWidth / Canvas::kSize;
@@ -236,14 +289,14 @@ Figure build_spd_gmr(const json::Value& config) {
   em.set("converged", fit.report.converged());
   em.set("summary", fit.report.to_string());
   fig.numbers.set("em", std::move(em));
-  fig.numbers.set("gmr", std::move(predictions));
-  fig.numbers.set("max_distance_gmr_mean_to_profile", most_off_profile);
+  fig.numbers.set("gmr", std::move(predicted.numbers));
+  fig.numbers.set("max_distance_gmr_mean_to_profile", predicted.most_off_profile);
   fig.numbers.set("ellipse_scale_design_pixels", scale);
   fig.numbers.set("ellipse_spacing_design_pixels", spacing);
   ConvergenceRecord em_record{"EM", "EM of the GMM on R x SPD(2) (M steps)", {fit.report.steps}, {},
                               fit.report.converged() ? 1 : 0, "EM steps are not Gauss-Newton iterations"};
   fig.convergence.push_back(std::move(em_record));
-  record_convergence(fig, "GMR", "E[S | t] at every step drawn", reports);
+  record_convergence(fig, "GMR", "E[S | t] at every step drawn", predicted.reports);
   return fig;
 }
 

@@ -25,19 +25,52 @@ namespace riemlab::figures {
 namespace {
 using Vec3 = Eigen::Vector3d;
 
+// What both panels start from: N(mu, Sigma), A and b.
 struct TaskParameterFigure {
   Gaussian<S2> local;
   Eigen::Matrix2d a;
   Vec3 b;
 };
 
-TaskParameterFigure read(const json::Value& p) {
-  const Gaussian<S2> local(read_sphere_point(p["gaussian"]["mean"]),
-                           Eigen::Matrix2d(scenes::read_covariance(p["gaussian"]["covariance"], 2)));
-  const double angle = p["rotation_deg"].number() * std::numbers::pi / 180.0;
-  Eigen::Matrix2d a;
-  a << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-  return {local, a, read_sphere_point(p["b"])};
+// Fig. 4a and 4b: {"gaussian": {"mean": point, "covariance": 2 x 2}, "rotation_deg": A's angle,
+// "b": point}.
+struct TaskFrameParameters final : FigureParametersOf<TaskFrameParameters> {
+  FigureHeader header;
+  bool translate = false;  // Fig. 4b (then the translation b), not 4a
+  Vec3 mean;
+  Eigen::Matrix2d covariance;
+  double rotation_deg = 0.0;
+  Vec3 b;
+
+  Figure build() const override { return translate ? build_translation() : build_rotation(); }
+  void visit(ParameterVisitor& v) override {
+    v.gaussian(parameter_path("gaussian"), mean, covariance);
+    v.point(parameter_path("b"), b);
+    v.scalar(parameter_path("rotation_deg"), rotation_deg);
+  }
+
+  Figure build_rotation() const;     // Fig. 4a
+  Figure build_translation() const;  // Fig. 4b
+  // A = the rotation by rotation_deg.
+  TaskParameterFigure resolved() const {
+    const double angle = rotation_deg * std::numbers::pi / 180.0;
+    Eigen::Matrix2d a;
+    a << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+    return {Gaussian<S2>(mean, covariance), a, b};
+  }
+};
+
+std::unique_ptr<FigureParameters> read_task_frame(const json::Value& config, bool translate) {
+  const json::Value& p = config["parameters"];
+  auto out = std::make_unique<TaskFrameParameters>();
+  out->header = read_header(config);
+  out->translate = translate;
+  out->mean = read_sphere_point(p["gaussian"]["mean"]);
+  out->covariance = scenes::read_covariance(p["gaussian"]["covariance"], 2);
+  static_cast<void>(Gaussian<S2>(out->mean, out->covariance));  // its errors, before rotation_deg's
+  out->rotation_deg = p["rotation_deg"].number();
+  out->b = read_sphere_point(p["b"]);
+  return out;
 }
 
 // A frame at b: its tangent plane, the basis at b (gray) and the basis turned by A (red, green).
@@ -68,11 +101,14 @@ json::Value common_numbers(const TaskParameterFigure& f) {
 
 }  // namespace
 
-Figure build_fig4a(const json::Value& config) {
-  const TaskParameterFigure f = read(config["parameters"]);
+std::unique_ptr<FigureParameters> read_fig4a(const json::Value& config) { return read_task_frame(config, false); }
+std::unique_ptr<FigureParameters> read_fig4b(const json::Value& config) { return read_task_frame(config, true); }
+
+Figure TaskFrameParameters::build_rotation() const {
+  const TaskParameterFigure f = resolved();
   const Gaussian<S2> rotated = TaskParameters<S2>(f.a, S2::origin()).to_global(f.local);
 
-  render::Scene scene = make_panel(config, figure_title(config, "task parameters, the rotation A in T_eℳ"),
+  render::Scene scene = make_panel(header, figure_title(header, "task parameters, the rotation A in T_eℳ"),
                                    {S2::origin(), f.local.mean(), rotated.mean()});
   draw_frame(scene, S2::origin(), f.a, 0.35);
   draw_gaussian(scene, f.local, palette::gray, 4.0f, true);
@@ -83,7 +119,7 @@ Figure build_fig4a(const json::Value& config) {
   style::add_notes(scene, {"gray: the frame at e and N(μ, Σ); red, green: the frame turned by A; blue: "
                            "μ_A = Exp_e(A Log_e(μ)) and AΣAᵀ (" + style::eqs(26, 27) + " with b = e)"});
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Task parameters on S^2: the rotation A in T_e (gray: the "
                            "Gaussian, blue: rotated by A).");
   fig.framing = {{0}};
@@ -93,14 +129,14 @@ Figure build_fig4a(const json::Value& config) {
   return fig;
 }
 
-Figure build_fig4b(const json::Value& config) {
-  const TaskParameterFigure f = read(config["parameters"]);
+Figure TaskFrameParameters::build_translation() const {
+  const TaskParameterFigure f = resolved();
   const Gaussian<S2> rotated = TaskParameters<S2>(f.a, S2::origin()).to_global(f.local);
   const Gaussian<S2> moved = TaskParameters<S2>(f.a, f.b).to_global(f.local);
   // Without transport the covariance would keep its coordinates at mu_A,b (misaligned).
   const Eigen::Matrix2d r = S2::transport(f.b, moved.mean());
 
-  render::Scene scene = make_panel(config, figure_title(config, "task parameters, then the translation b"),
+  render::Scene scene = make_panel(header, figure_title(header, "task parameters, then the translation b"),
                                    {S2::origin(), f.b, moved.mean()});
   draw_frame(scene, S2::origin(), f.a, 0.3);
   draw_frame(scene, f.b, f.a, 0.3);
@@ -122,7 +158,7 @@ Figure build_fig4b(const json::Value& config) {
   style::add_notes(scene, {"blue: the rotated Gaussian of (a); red: moved to b, Σ_{A,b} transported from b to μ_{A,b} (" +
                            style::eqs(26, 27) + "); dashed: without transport, turned by " + turned});
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Task parameters on S^2: the result of (a) moved to b, "
                            "the covariance transported from b to mu_A,b (eqs. 26-27).");
   fig.framing = {{0}};

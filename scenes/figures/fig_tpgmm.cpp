@@ -29,24 +29,82 @@ const render::Color& frame_colour(std::size_t frame) {
   return frame == 0 ? palette::red : palette::blue;
 }
 
-// The configuration's parameters over the toy example's defaults (every member optional).
-toy::ToyExampleOptions read_options(const json::Value& p) {
-  toy::ToyExampleOptions o;
+// Fig. 5a-c: the toy example's options over its defaults (toy_example.hpp), every member optional:
+// {"demonstrations": 1-50, "points_per_demonstration": 10-2000, "components": 1-10, "duration":
+// 1e-3-1e3, "seed": 0-2^30, "nominal_start", "nominal_end": points, "endpoint_spread": 0-1, "bump":
+// -2-2, "timing_variation": 0-0.5, "new_start", "new_end": points, "reproduction_steps": 2-2000},
+// and for Fig. 5c "tube_every": 1-1000 (8), the steps between the tubes' drawn ellipses.
+struct TpGmmToyParameters final : FigureParametersOf<TpGmmToyParameters> {
+  enum class Panel { demonstrations, moved_frames, tubes };  // Fig. 5a, 5b, 5c
+
+  FigureHeader header;
+  Panel panel = Panel::demonstrations;
+  toy::ToyExampleOptions options;
+  // Whether the file gave each point.
+  bool has_nominal_start = false, has_nominal_end = false, has_new_start = false, has_new_end = false;
+  int tube_every = 8;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    if (has_nominal_start) v.point(parameter_path("nominal_start"), options.nominal_start);
+    if (has_nominal_end) v.point(parameter_path("nominal_end"), options.nominal_end);
+    if (has_new_start) v.point(parameter_path("new_start"), options.new_start);
+    if (has_new_end) v.point(parameter_path("new_end"), options.new_end);
+    v.scalar(parameter_path("demonstrations"), options.demonstrations);
+    v.scalar(parameter_path("points_per_demonstration"), options.points_per_demonstration);
+    v.scalar(parameter_path("components"), options.components);
+    v.scalar(parameter_path("duration"), options.duration);
+    v.scalar(parameter_path("seed"), static_cast<double>(options.seed));
+    v.scalar(parameter_path("endpoint_spread"), options.endpoint_spread);
+    v.scalar(parameter_path("bump"), options.bump);
+    v.scalar(parameter_path("timing_variation"), options.timing_variation);
+    v.scalar(parameter_path("reproduction_steps"), options.reproduction_steps);
+    if (panel == Panel::tubes) v.scalar(parameter_path("tube_every"), tube_every);
+  }
+
+ private:
+  Figure build_demonstrations() const;
+  Figure build_moved_frames() const;
+  Figure build_tubes() const;
+};
+
+// The parameters over the toy example's defaults, and which points the file gave.
+void read_options(const json::Value& p, TpGmmToyParameters& out) {
+  toy::ToyExampleOptions& o = out.options;
   if (const json::Value* v = p.find("demonstrations")) o.demonstrations = read_integer_in(*v, 1, 50);
   if (const json::Value* v = p.find("points_per_demonstration"))
     o.points_per_demonstration = read_integer_in(*v, 10, 2000);
   if (const json::Value* v = p.find("components")) o.components = read_integer_in(*v, 1, 10);
   if (const json::Value* v = p.find("duration")) o.duration = read_number_in(*v, 1e-3, 1e3);
   if (const json::Value* v = p.find("seed")) o.seed = static_cast<std::uint32_t>(read_integer_in(*v, 0, 1 << 30));
-  if (const json::Value* v = p.find("nominal_start")) o.nominal_start = read_sphere_point(*v);
-  if (const json::Value* v = p.find("nominal_end")) o.nominal_end = read_sphere_point(*v);
+  if (const json::Value* v = p.find("nominal_start")) {
+    o.nominal_start = read_sphere_point(*v);
+    out.has_nominal_start = true;
+  }
+  if (const json::Value* v = p.find("nominal_end")) {
+    o.nominal_end = read_sphere_point(*v);
+    out.has_nominal_end = true;
+  }
   if (const json::Value* v = p.find("endpoint_spread")) o.endpoint_spread = read_number_in(*v, 0, 1);
   if (const json::Value* v = p.find("bump")) o.bump = read_number_in(*v, -2, 2);
   if (const json::Value* v = p.find("timing_variation")) o.timing_variation = read_number_in(*v, 0, 0.5);
-  if (const json::Value* v = p.find("new_start")) o.new_start = read_sphere_point(*v);
-  if (const json::Value* v = p.find("new_end")) o.new_end = read_sphere_point(*v);
+  if (const json::Value* v = p.find("new_start")) {
+    o.new_start = read_sphere_point(*v);
+    out.has_new_start = true;
+  }
+  if (const json::Value* v = p.find("new_end")) {
+    o.new_end = read_sphere_point(*v);
+    out.has_new_end = true;
+  }
   if (const json::Value* v = p.find("reproduction_steps")) o.reproduction_steps = read_integer_in(*v, 2, 2000);
-  return o;
+}
+
+std::unique_ptr<TpGmmToyParameters> read_toy(const json::Value& config, TpGmmToyParameters::Panel panel) {
+  auto out = std::make_unique<TpGmmToyParameters>();
+  out->header = read_header(config);
+  out->panel = panel;
+  read_options(config["parameters"], *out);
+  return out;
 }
 
 // Whether two option sets learn the same models (every option learn_toy_example reads that the
@@ -63,8 +121,7 @@ bool same_learning(const toy::ToyExampleOptions& a, const toy::ToyExampleOptions
 // The toy example for these options. The explorer rebuilds the figure on every frame of a drag of
 // the new start or end frame; that needs no new EM, so the models learnt last are kept and only
 // the reproduction is redone (the result equals make_toy_example(options)).
-toy::ToyExample toy_example(const json::Value& parameters) {
-  const toy::ToyExampleOptions options = read_options(parameters);
+toy::ToyExample toy_example(const toy::ToyExampleOptions& options) {
   static std::optional<std::pair<toy::ToyExampleOptions, toy::ToyExample>> learnt;
   if (!learnt || !same_learning(learnt->first, options))
     learnt.emplace(options, toy::learn_toy_example(options));
@@ -118,17 +175,38 @@ json::Value frame_numbers(const TaskParameters<TimeSphere>& f) {
   return out;
 }
 
-Figure start(const json::Value& config, const std::string& caption) {
-  Figure fig = make_figure(config, std::vector<render::Scene>{}, caption);
+Figure start(const FigureHeader& header, const std::string& caption) {
+  Figure fig = make_figure(header, std::vector<render::Scene>{}, caption);
   fig.numbers.set("manifold", TimeSphere::name() + " (t, x, y, z); tangent (dt, v1, v2)");
   return fig;
 }
 
 }  // namespace
 
-Figure build_fig5a(const json::Value& config) {
-  const toy::ToyExample toy = toy_example(config["parameters"]);
-  Figure fig = start(config, "TP-GMM toy example: the demonstrations seen from the start frame "
+std::unique_ptr<FigureParameters> read_fig5a(const json::Value& config) {
+  return read_toy(config, TpGmmToyParameters::Panel::demonstrations);
+}
+
+std::unique_ptr<FigureParameters> read_fig5b(const json::Value& config) {
+  return read_toy(config, TpGmmToyParameters::Panel::moved_frames);
+}
+
+std::unique_ptr<FigureParameters> read_fig5c(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  auto out = read_toy(config, TpGmmToyParameters::Panel::tubes);
+  if (p.contains("tube_every")) out->tube_every = read_integer_in(p["tube_every"], 1, 1000);
+  return out;
+}
+
+Figure TpGmmToyParameters::build() const {
+  if (panel == Panel::demonstrations) return build_demonstrations();
+  if (panel == Panel::moved_frames) return build_moved_frames();
+  return build_tubes();
+}
+
+Figure TpGmmToyParameters::build_demonstrations() const {
+  const toy::ToyExample toy = toy_example(options);
+  Figure fig = start(header, "TP-GMM toy example: the demonstrations seen from the start frame "
                              "(left, red) and the end frame (right, blue), with the K = 3 GMM "
                              "learnt in each frame.");
   const std::size_t per_demo = toy.demonstrations.front().size();
@@ -138,7 +216,7 @@ Figure build_fig5a(const json::Value& config) {
     std::vector<Vec3> focus;
     for (std::size_t i = 0; i < data.size(); i += 10) focus.push_back(sphere_part(data[i]));
     render::Scene scene =
-        make_panel(config, j == 0 ? figure_title(config, "TP-GMM on S² × ℝ, demonstrations and a GMM (K = 3) per frame") : "",
+        make_panel(header, j == 0 ? figure_title(header, "TP-GMM on S² × ℝ, demonstrations and a GMM (K = 3) per frame") : "",
                    focus, static_cast<int>(j));
     style::add_heading(scene, j == 0 ? "seen from the start frame (red)" : "seen from the end frame (blue)", 512.0f);
     for (std::size_t d = 0; d * per_demo < data.size(); ++d)
@@ -182,15 +260,15 @@ Figure build_fig5a(const json::Value& config) {
   return fig;
 }
 
-Figure build_fig5b(const json::Value& config) {
-  const toy::ToyExample toy = toy_example(config["parameters"]);
-  Figure fig = start(config, "TP-GMM toy example: the frames moved to a new start and end, each "
+Figure TpGmmToyParameters::build_moved_frames() const {
+  const toy::ToyExample toy = toy_example(options);
+  Figure fig = start(header, "TP-GMM toy example: the frames moved to a new start and end, each "
                              "GMM moved with its frame (eqs. 26-27): start red, end blue.");
   const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
   std::vector<Vec3> focus{s, e};
   for (const Gmm<TimeSphere>& g : toy.reproduction.global_models)
     for (const Gaussian<TimeSphere>& c : g.components()) focus.push_back(sphere_part(c.mean()));
-  render::Scene scene = make_panel(config, figure_title(config, "TP-GMM, the frames and their GMMs moved"), focus);
+  render::Scene scene = make_panel(header, figure_title(header, "TP-GMM, the frames and their GMMs moved"), focus);
   json::Value frames, models;
   for (std::size_t j = 0; j < toy.new_frames.size(); ++j) {
     draw_gmm(scene, toy.reproduction.global_models[j], frame_colour(j));
@@ -209,11 +287,10 @@ Figure build_fig5b(const json::Value& config) {
   return fig;
 }
 
-Figure build_fig5c(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const toy::ToyExample toy = toy_example(p);
-  const int every = p.contains("tube_every") ? read_integer_in(p["tube_every"], 1, 1000) : 8;
-  Figure fig = start(config, "TP-GMM toy example: GMR in each frame gives a tube of Gaussians "
+Figure TpGmmToyParameters::build_tubes() const {
+  const toy::ToyExample toy = toy_example(options);
+  const int every = tube_every;
+  Figure fig = start(header, "TP-GMM toy example: GMR in each frame gives a tube of Gaussians "
                              "P_j(x | t) (start red, end blue); their product at each t is the "
                              "reproduction (yellow).");
   const Vec3 s = sphere_part(toy.new_frames[0].b()), e = sphere_part(toy.new_frames[1].b());
@@ -221,7 +298,7 @@ Figure build_fig5c(const json::Value& config) {
   const auto& product = toy.reproduction.product;
   std::vector<Vec3> focus{s, e};
   for (const Estimate<S2>& step : product) focus.push_back(step.gaussian.mean());
-  render::Scene scene = make_panel(config, figure_title(config, "TP-GMM, GMR per frame and the product"), focus);
+  render::Scene scene = make_panel(header, figure_title(header, "TP-GMM, GMR per frame and the product"), focus);
   for (std::size_t j = 0; j < gmr.size(); ++j) {
     std::vector<Eigen::Vector3f> centre;
     for (std::size_t k = 0; k < gmr[j].size(); ++k) {

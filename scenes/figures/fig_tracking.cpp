@@ -5,6 +5,7 @@
 // once with each precision transported from its mean to the state where it is used (yellow) and
 // once with Sigma_t^-1 taken as it is in the state's tangent space (blue).
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -134,10 +135,10 @@ struct Tracked {
   TrackingResult with, without;
 };
 
-Tracked track_both(const json::Value& p, const TrackingReference& r, const Vec3& start) {
+Tracked track_both(const TrackingReference& r, const Vec3& start, double dt, double control_cost) {
   TrackingOptions o;
-  o.dt = read_number_in(p["dt"], 1e-4, 1.0);
-  o.control_cost = read_number_in(p["control_cost"], 1e-12, 1e6);
+  o.dt = dt;
+  o.control_cost = control_cost;
   Tracked out;
   out.with = track(Manifold::sphere2(), start, r, o);
   o.transport_precisions = false;
@@ -173,26 +174,72 @@ void draw(render::Scene& scene, const Demonstrations& demos, const TrackingRefer
                                style::kLabelSize, palette::blue));
 }
 
+// GMR's reference and the report of each of its steps.
+struct TrackingGmrReference {
+  TrackingReference r;
+  std::vector<ConvergenceReport> reports;
+};
+
+// s2_tracking: {"demonstrations": {"azimuth_deg", "elevation_deg": [2], "bend_deg", "count",
+// "samples", "noise_deg", "seed"}, "components": 1-12, "steps": 3-400, "start": point,
+// "dt": 1e-4-1, "control_cost": 1e-12-1e6}. The demonstrations, the GMM and GMR's reference
+// depend on the file alone: computed when it is read, shared by clones (a drag of the start
+// tracks again, no more).
+struct S2TrackingParameters final : FigureParametersOf<S2TrackingParameters> {
+  FigureHeader header;
+  std::shared_ptr<const Demonstrations> demonstrations;
+  int components = 1;
+  std::shared_ptr<const EmFit<Manifold>> em;
+  int steps = 3;
+  std::shared_ptr<const TrackingGmrReference> reference;
+  Vec3 start;
+  double dt = 0.01, control_cost = 0.01;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    v.point(parameter_path("start"), start);
+    v.scalar(parameter_path("components"), components);
+    v.scalar(parameter_path("steps"), steps);
+    v.scalar(parameter_path("dt"), dt);
+    v.scalar(parameter_path("control_cost"), control_cost);
+  }
+};
+
 }  // namespace
 
-Figure build_s2_tracking(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_s2_tracking(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const Demonstrations demos = demonstrate(p["demonstrations"]);
+  auto out = std::make_unique<S2TrackingParameters>();
+  out->header = read_header(config);
+  out->demonstrations = std::make_shared<const Demonstrations>(demonstrate(p["demonstrations"]));
+  const Eigen::MatrixXd& points = out->demonstrations->points;
   const Manifold& m = Manifold::parse("R1xS2");
-  const int k = read_integer_in(p["components"], 1, 12);
+  out->components = read_integer_in(p["components"], 1, 12);
   EmOptions em_options;
   em_options.max_steps = 500;  // these curve-like data take over 100 steps to converge
-  const EmFit<Manifold> fit = fit_em(demos.points, init_time_based(m, demos.points, 0, k), em_options);
-  const int steps = read_integer_in(p["steps"], 3, 400);
-  std::vector<ConvergenceReport> gmr_reports;
-  const TrackingReference r = regress(fit.gmm, steps, gmr_reports);
-  const Vec3 start = read_sphere_point(p["start"]);
-  const Tracked tracked = track_both(p, r, start);
+  out->em = std::make_shared<const EmFit<Manifold>>(
+      fit_em(points, init_time_based(m, points, 0, out->components), em_options));
+  out->steps = read_integer_in(p["steps"], 3, 400);
+  auto reference = std::make_shared<TrackingGmrReference>();
+  reference->r = regress(out->em->gmm, out->steps, reference->reports);
+  out->reference = std::move(reference);
+  out->start = read_sphere_point(p["start"]);
+  out->dt = read_number_in(p["dt"], 1e-4, 1.0);
+  out->control_cost = read_number_in(p["control_cost"], 1e-12, 1e6);
+  return out;
+}
+
+Figure S2TrackingParameters::build() const {
+  const Demonstrations& demos = *demonstrations;
+  const EmFit<Manifold>& fit = *em;
+  const TrackingReference& r = reference->r;
+  const std::vector<ConvergenceReport>& gmr_reports = reference->reports;
+  const Tracked tracked = track_both(r, start, dt, control_cost);
 
   std::vector<Vec3> focus{start};
   for (const Eigen::VectorXd& x : r.means) focus.push_back(x);
   render::Scene scene = make_panel(
-      config, figure_title(config, "tracking GMR's N(x | t) on S² by a batch LQR"), focus);
+      header, figure_title(header, "tracking GMR's N(x | t) on S² by a batch LQR"), focus);
   const int tube_every = std::max(1, steps / 12);
   draw(scene, demos, r, tracked, start, tube_every);
   style::add_notes(scene, {"light gray: the demonstrations; gray: GMR N(x | t) (" + style::eqs(19, 25) +
@@ -202,7 +249,7 @@ Figure build_s2_tracking(const json::Value& config) {
                            "near the south pole the tangent bases turn quickly from point to point: "
                            "a precision used where it was not computed pulls the wrong way"});
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Beyond the paper: a batch LQR on S^2 tracking GMR's N(x | t), with "
                            "(yellow) and without (blue) transported precisions.");
   json::Value em;

@@ -31,23 +31,69 @@ void draw_basis(render::Scene& scene, const Vec3& g, double length, double plane
 double angle_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
 }
+
+// Fig. 2a: {"points": [point, ...], "basis_length": 0.05-1 (0.3)}.
+struct TransportBasesParameters final : FigureParametersOf<TransportBasesParameters> {
+  FigureHeader header;
+  double length = 0.3;  // of the drawn basis vectors
+  std::vector<Vec3> points;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& v) override {
+    for (std::size_t i = 0; i < points.size(); ++i) v.point(parameter_path("points", i), points[i]);
+    v.scalar(parameter_path("basis_length"), length);
+  }
+};
+
+// Fig. 2b: {"g", "h": points, "vector": [2] (p in T_g's basis), "basis_length": 0.05-1 (0.3)}.
+struct TransportMisalignmentParameters final : FigureParametersOf<TransportMisalignmentParameters> {
+  FigureHeader header;
+  Vec3 g, h;
+  Eigen::Vector2d v;  // p, in the coordinates of T_g
+  double length = 0.3;
+
+  Figure build() const override;
+  void visit(ParameterVisitor& visitor) override {
+    visitor.point(parameter_path("g"), g);
+    visitor.point(parameter_path("h"), h);
+    visitor.scalar(parameter_path("basis_length"), length);
+  }
+};
+
 }  // namespace
 
-Figure build_fig2a(const json::Value& config) {
+std::unique_ptr<FigureParameters> read_fig2a(const json::Value& config) {
   const json::Value& p = config["parameters"];
-  const double length = p.contains("basis_length") ? read_number_in(p["basis_length"], 0.05, 1.0) : 0.3;
+  auto out = std::make_unique<TransportBasesParameters>();
+  out->header = read_header(config);
+  if (p.contains("basis_length")) out->length = read_number_in(p["basis_length"], 0.05, 1.0);
+  for (const json::Value& item : p["points"].as_array()) out->points.push_back(read_sphere_point(item));
+  return out;
+}
+
+std::unique_ptr<FigureParameters> read_fig2b(const json::Value& config) {
+  const json::Value& p = config["parameters"];
+  auto out = std::make_unique<TransportMisalignmentParameters>();
+  out->header = read_header(config);
+  out->g = read_sphere_point(p["g"]);
+  out->h = read_sphere_point(p["h"]);
+  out->v = read_vector(p["vector"], 2);
+  if (p.contains("basis_length")) out->length = read_number_in(p["basis_length"], 0.05, 1.0);
+  return out;
+}
+
+Figure TransportBasesParameters::build() const {
   const double half = 0.75 * length;
   const Vec3 e = S2::origin();
   std::vector<Vec3> focus{e};
-  for (const json::Value& item : p["points"].as_array()) focus.push_back(read_sphere_point(item));
+  focus.insert(focus.end(), points.begin(), points.end());
 
-  render::Scene scene = make_panel(config, figure_title(config, "tangent bases R_e^gB_2 aligned with respect to e"), focus);
+  render::Scene scene = make_panel(header, figure_title(header, "tangent bases R_e^gB_2 aligned with respect to e"), focus);
   draw_basis(scene, e, length, half);
   scene.labels.push_back(label("e", e, 28.0f));
-  json::Value points;
+  json::Value shown;
   int index = 0;
-  for (const json::Value& item : p["points"].as_array()) {
-    const Vec3 g = read_sphere_point(item);
+  for (const Vec3& g : points) {
     scene.polylines.push_back(polyline(geodesic_arc(e, g), palette::gray, 3.0f, true));
     draw_basis(scene, g, length, half);
     scene.labels.push_back(label("g_" + std::to_string(++index), g, 26.0f));
@@ -55,26 +101,21 @@ Figure build_fig2a(const json::Value& config) {
     entry.set("g", to_json(g));
     entry.set("basis", to_json(S2::tangent_basis(g)));
     entry.set("transport_from_e", to_json(S2::transport(e, g)));
-    points.push_back(std::move(entry));
+    shown.push_back(std::move(entry));
   }
   style::add_notes(scene, {"red, green: the first and second vectors of each tangent basis R_e^gB_2, carried from e "
                            "along the dashed geodesics: transport from e to g is the identity in them (" +
                            style::eq(4) + ")"});
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Tangent bases R_e^g B2 (red: first, green: second basis "
                            "vector) aligned with respect to e along geodesics from e.");
   fig.framing = {{0}};
   fig.numbers.set("basis_at_e", to_json(S2::tangent_basis(e)));
-  fig.numbers.set("points", std::move(points));
+  fig.numbers.set("points", std::move(shown));
   return fig;
 }
 
-Figure build_fig2b(const json::Value& config) {
-  const json::Value& p = config["parameters"];
-  const Vec3 g = read_sphere_point(p["g"]);
-  const Vec3 h = read_sphere_point(p["h"]);
-  const Eigen::Vector2d v = read_vector(p["vector"], 2);
-  const double length = p.contains("basis_length") ? read_number_in(p["basis_length"], 0.05, 1.0) : 0.3;
+Figure TransportMisalignmentParameters::build() const {
   const Vec3 e = S2::origin();
 
   const Eigen::Matrix2d r = S2::transport(g, h);
@@ -82,7 +123,7 @@ Figure build_fig2b(const json::Value& config) {
   const Eigen::Vector2d g_to_h = S2::log(g, h), h_from_g = -S2::log(h, g);
 
   render::Scene scene =
-      make_panel(config, figure_title(config, "misalignment of T_gℳ and T_hℳ, and parallel transport"), {e, g, h, g, h});
+      make_panel(header, figure_title(header, "misalignment of T_gℳ and T_hℳ, and parallel transport"), {e, g, h, g, h});
   scene.polylines.push_back(polyline(geodesic_arc(e, g), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(e, h), palette::gray, 3.0f, true));
   scene.polylines.push_back(polyline(geodesic_arc(g, h), palette::black, 4.0f));
@@ -102,7 +143,7 @@ Figure build_fig2b(const json::Value& config) {
   style::add_notes(scene, {"red, green: the tangent bases R_e^gB_2; orange: p at g and its transport A∥_g^h(p) to h (" +
                            style::eq(4) + "); dashed gray: p's coordinates used in T_hℳ unchanged"});
 
-  Figure fig = make_figure(config, std::move(scene),
+  Figure fig = make_figure(header, std::move(scene),
                            "Misalignment of the bases of T_g and T_h (same coordinates "
                            "p in gray) and the parallel transport compensating it "
                            "(orange).");

@@ -1,8 +1,9 @@
 // A figure of the paper, as data: one or more panels (each a render::Scene, drawn side by side
 // into one image), the numbers the picture shows, as JSON, so that a reader can hold the picture
 // against the numbers, and the convergence of every iterative operation run to build it. Each
-// figure is built by one pure function from its configuration (a scene file of kind "figure",
-// assets/figures/NAME.json; docs/scene-format.md).
+// figure is built by one pure function from its typed parameters (figure_parameters.hpp), read
+// from its configuration (a scene file of kind "figure", assets/figures/NAME.json;
+// docs/scene-format.md).
 #pragma once
 
 #include <optional>
@@ -47,10 +48,5 @@ struct Figure {
   };
   std::optional<Framing> framing;
 };
-
-// A figure's configuration: the parsed scene file (already checked to be of kind "figure" for
-// this figure's name). Builders read their parameters from config["parameters"] and the camera
-// from config["camera"].
-using FigureBuilder = Figure (*)(const json::Value& config);
 
 }  // namespace riemlab::figures

@@ -236,23 +236,21 @@ void finish_figure(Figure& figure, Framing framing) {
   figure.numbers.set("cameras", std::move(cameras));
 }
 
-Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source,
-                    Framing framing) {
+std::unique_ptr<FigureParameters> read_figure(const FigureEntry& entry, const json::Value& config,
+                                              const std::string& source) {
   if (const json::Value* p = config.is_object() ? config.find("parameters") : nullptr) {
     check_list_lengths(*p, source);
   }
-  const std::string prefix = source == entry.name ? source : source + ": " + std::string(entry.name);
   KeyLog log;  // not const: the lookups it observes change it
-  Figure figure;
+  std::unique_ptr<FigureParameters> parameters;
   try {
-    figure = entry.build(config);
-    finish_figure(figure, framing);
+    parameters = entry.read(config);
   } catch (const std::exception& e) {
     // "<file>:<line>: <path>: <problem>": the GUI passes the figure's name as the source.
     std::string message = json::located(source, e);
     if (std::string_view(e.what()).find("antipode") != std::string_view::npos)
       message += antipodal_points_as_written(config);  // the points as the user wrote them
-    // A key the builder missed where the file has one it does not know: likely a misspelling.
+    // A key the reader missed where the file has one it does not know: likely a misspelling.
     const json::Value* object = log.last_missing();
     if (object != nullptr && std::string_view(e.what()).find("missing key '" + log.last_missing_key() + "'") !=
                                  std::string_view::npos) {
@@ -267,6 +265,18 @@ Figure build_figure(const FigureEntry& entry, const json::Value& config, const s
     for (const std::string& u : unknown) message += (message.empty() ? "" : "\n") + u;
     throw json::TypeError(message);
   }
+  return parameters;
+}
+
+Figure build_figure(const FigureParameters& parameters, const std::string& source, Framing framing) {
+  Figure figure;
+  try {
+    figure = parameters.build();
+    finish_figure(figure, framing);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(json::located(source, e));
+  }
+  const std::string prefix = source == figure.name ? source : source + ": " + figure.name;
   for (std::size_t i = 0; i < figure.panels.size(); ++i) {
     try {
       scenes::check_drawable(figure.panels[i], "panel " + std::to_string(i) + ": ");
@@ -274,6 +284,29 @@ Figure build_figure(const FigureEntry& entry, const json::Value& config, const s
       throw std::runtime_error(prefix + ": the figure built is beyond what can be drawn: " + e.what());
     }
   }
+  return figure;
+}
+
+void record_configuration(Figure& figure, const json::Value& config) {
+  const json::Value* p = config.is_object() ? config.find("parameters") : nullptr;
+  if (p == nullptr || !figure.numbers.is_object()) return;
+  json::Value::Object& numbers = figure.numbers.as_object();
+  const auto after = std::find_if(numbers.begin(), numbers.end(),
+                                  [](const auto& member) { return member.first == "caption"; });
+  numbers.insert(after == numbers.end() ? numbers.begin() : after + 1, {"configuration", *p});
+}
+
+Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source,
+                    Framing framing) {
+  const std::unique_ptr<FigureParameters> parameters = read_figure(entry, config, source);
+  Figure figure;
+  try {
+    figure = build_figure(*parameters, source, framing);
+  } catch (const std::exception& e) {
+    if (std::string_view(e.what()).find("antipode") == std::string_view::npos) throw;
+    throw std::runtime_error(e.what() + antipodal_points_as_written(config));
+  }
+  record_configuration(figure, config);
   return figure;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "scenes/figures/figures.hpp"
@@ -31,8 +32,22 @@ enum class Framing { frame, skip };
 // skipped) and records their cameras in the numbers ("cameras").
 void finish_figure(Figure& figure, Framing framing = Framing::frame);
 
-// entry.build(config) and finish_figure, with any error's message placed in the source
-// (json::located: "<source>:<line>: <path>: <problem>").
+// entry.read(config): the figure's typed parameters, with any error's message placed in the
+// source (json::located: "<source>:<line>: <path>: <problem>"); a key of the parameters that the
+// reader did not look up is an error (with the likely misspelling named).
+std::unique_ptr<FigureParameters> read_figure(const FigureEntry& entry, const json::Value& config,
+                                              const std::string& source);
+
+// parameters.build() and finish_figure, checked to be drawable (scenes::check_drawable).
+Figure build_figure(const FigureParameters& parameters, const std::string& source,
+                    Framing framing = Framing::frame);
+
+// Sets figure.numbers["configuration"] to config["parameters"] (the parameters as the file
+// wrote them), after the figure's name and caption.
+void record_configuration(Figure& figure, const json::Value& config);
+
+// Both, for a figure built from its file: the numbers also hold "configuration", the parameters
+// as the file wrote them, and a cut-locus error names the points as written.
 Figure build_figure(const FigureEntry& entry, const json::Value& config, const std::string& source,
                     Framing framing = Framing::frame);
 

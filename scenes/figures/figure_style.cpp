@@ -40,8 +40,8 @@ render::Color diverging(double v) {
 
 bool light_text_on(double v) { return std::abs(v) > 0.62; }
 
-std::string title_text(const json::Value& config, const std::string& text) {
-  const std::string name = config["figure"].string();  // "fig3a"; "s2_tracking" is beyond the paper
+std::string title_text(const std::string& name, const std::string& text) {
+  // "fig3a"; "s2_tracking" is beyond the paper
   if (name.rfind("fig", 0) != 0) return "Beyond the paper: " + text;
   return "Fig. " + name.substr(3) + ": " + text;
 }

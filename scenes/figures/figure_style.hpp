@@ -42,8 +42,8 @@ render::Color diverging(double v);
 // Whether text over diverging(v) should be white (else kInk).
 bool light_text_on(double v);
 
-// The title "Fig. 3a: text" (config["figure"] is "fig3a") at the top left of a panel.
-std::string title_text(const json::Value& config, const std::string& text);
+// The title "Fig. 3a: text" of the figure named "fig3a" ("Beyond the paper: text" for others).
+std::string title_text(const std::string& figure, const std::string& text);
 void add_title(render::Scene& panel, const std::string& title);
 
 // A heading of a panel, in gray, on line `line` under the title: left-aligned at the margin, or

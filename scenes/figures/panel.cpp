@@ -23,22 +23,43 @@ render::Camera frame_points(const std::vector<Eigen::Vector3d>& points) {
   return camera;
 }
 
-render::Scene make_panel(const json::Value& config, const std::string& title,
+FigureHeader read_header(const json::Value& config) {
+  FigureHeader header;
+  header.name = config["figure"].string();
+  if (const json::Value* c = config.find("camera")) {
+    header.camera = read_camera(*c);
+  } else if (const json::Value* cs = config.find("cameras")) {
+    for (const json::Value& c : cs->as_array()) header.cameras.push_back(read_camera(c));
+  }
+  return header;
+}
+
+std::string parameter_path(const std::string& name, std::optional<std::size_t> index) {
+  std::string out = "parameters." + name;
+  if (index) out += "[" + std::to_string(*index) + "]";
+  return out;
+}
+
+render::Scene make_panel(const FigureHeader& header, const std::string& title,
                          const std::vector<Eigen::Vector3d>& focus, int panel) {
   render::Scene scene;
   scene.background = palette::white;
-  if (const json::Value* c = config.find("camera"))
-    scene.camera = read_camera(*c);
-  else if (const json::Value* cs = config.find("cameras"))
-    scene.camera = read_camera(cs->at(static_cast<std::size_t>(panel)));
+  const auto k = static_cast<std::size_t>(panel);
+  if (header.camera)
+    scene.camera = *header.camera;
+  else if (!header.cameras.empty() && k >= header.cameras.size())
+    throw json::TypeError("cameras: the figure has a panel " + std::to_string(k + 1) + " but " +
+                          std::to_string(header.cameras.size()) + " cameras");
+  else if (!header.cameras.empty())
+    scene.camera = header.cameras[k];
   else if (!focus.empty())
     scene.camera = frame_points(focus);
   if (!title.empty()) style::add_title(scene, title);
   return scene;
 }
 
-std::string figure_title(const json::Value& config, const std::string& text) {
-  return style::title_text(config, text);
+std::string figure_title(const FigureHeader& header, const std::string& text) {
+  return style::title_text(header.name, text);
 }
 
 void record_convergence(Figure& figure, const std::string& operation, const std::string& what,
@@ -62,27 +83,26 @@ void record_convergence(Figure& figure, const std::string& operation, const std:
   figure.convergence.push_back(std::move(r));
 }
 
-json::Value numbers_header(const json::Value& config, const std::string& caption) {
+json::Value numbers_header(const FigureHeader& header, const std::string& caption) {
   json::Value out;
-  out.set("figure", config["figure"]);
+  out.set("figure", header.name);
   out.set("caption", caption);
-  if (const json::Value* p = config.find("parameters")) out.set("configuration", *p);
   return out;
 }
 
-Figure make_figure(const json::Value& config, std::vector<render::Scene> panels,
+Figure make_figure(const FigureHeader& header, std::vector<render::Scene> panels,
                    const std::string& caption) {
   Figure fig;
-  fig.name = config["figure"].string();
+  fig.name = header.name;
   fig.panels = std::move(panels);
-  fig.numbers = numbers_header(config, caption);
+  fig.numbers = numbers_header(header, caption);
   return fig;
 }
 
-Figure make_figure(const json::Value& config, render::Scene panel, const std::string& caption) {
+Figure make_figure(const FigureHeader& header, render::Scene panel, const std::string& caption) {
   std::vector<render::Scene> panels;
   panels.push_back(std::move(panel));
-  return make_figure(config, std::move(panels), caption);
+  return make_figure(header, std::move(panels), caption);
 }
 
 }  // namespace riemlab::figures

@@ -22,17 +22,19 @@ using Vec3 = Eigen::Vector3d;
 
 const render::Color kApproximationContour = render::rgba(1.0f, 1.0f, 1.0f, 0.95f);
 
-std::vector<Gaussian<S2>> read_gaussians(const json::Value& list) {
-  std::vector<Gaussian<S2>> out;
-  for (const json::Value& g : list.as_array())
-    out.emplace_back(read_sphere_point(g["mean"]), Eigen::Matrix2d(scenes::read_covariance(g["covariance"], 2)));
-  if (out.size() < 2)
+// The Gaussians' means and covariances, at least two and at most as many as one heatmap draws.
+void read_gaussians(const json::Value& list, ProductParameters& out) {
+  for (const json::Value& g : list.as_array()) {
+    out.means.push_back(read_sphere_point(g["mean"]));
+    out.covariances.emplace_back(scenes::read_covariance(g["covariance"], 2));
+  }
+  const std::size_t count = out.means.size();
+  if (count < 2)
     throw json::TypeError(list.path() + ": a product needs at least two Gaussians, got " +
-                          std::to_string(out.size()));
-  if (out.size() > static_cast<std::size_t>(render::kMaxFieldTerms))
+                          std::to_string(count));
+  if (count > static_cast<std::size_t>(render::kMaxFieldTerms))
     throw json::TypeError(list.path() + ": at most " + std::to_string(render::kMaxFieldTerms) +
                           " Gaussians can be drawn as one heatmap");
-  return out;
 }
 
 // The colour range: the lowest true log-likelihood on the Gaussians' 1-sigma ellipses, less 8% of
@@ -154,30 +156,67 @@ Contours true_contours(const SphereGrid& grid, const std::vector<double>& levels
   return grid.contours(std::vector<float>(levels.begin(), levels.end()));
 }
 
-GaussNewtonOptions gauss_newton_options(const json::Value& p) {
+std::vector<Gaussian<S2>> ProductParameters::gaussians() const {
+  std::vector<Gaussian<S2>> out;
+  for (std::size_t i = 0; i < means.size(); ++i) out.emplace_back(means[i], covariances[i]);
+  return out;
+}
+
+Vec3 ProductParameters::effective_initial(const std::vector<Gaussian<S2>>& gs) const {
+  return has_initial ? initial : gs[0].mean();
+}
+
+void ProductParameters::visit(ParameterVisitor& v) {
+  for (std::size_t i = 0; i < means.size(); ++i)
+    v.gaussian(parameter_path("gaussians", i), means[i], covariances[i]);
+  if (has_initial) v.point(parameter_path("initial"), initial);
+  for (std::size_t i = 0; i < starts.size(); ++i) v.point(parameter_path("starts", i), starts[i]);
+  v.scalar(parameter_path("ellipse_sigma"), ellipse_sigma);
+  v.scalar(parameter_path("max_iterations"), max_iterations);
+  v.scalar(parameter_path("contours"), contours);
+  const std::vector<Gaussian<S2>> gs = gaussians();
+  v.product(gs, effective_initial(gs));
+}
+
+ProductParameters read_product_parameters(const json::Value& p) {
+  ProductParameters out;
+  read_gaussians(p["gaussians"], out);
+  if (const json::Value* v = p.find("max_iterations")) out.max_iterations = read_integer_in(*v, 1, 100000);
+  if (p.contains("initial")) {
+    out.initial = read_sphere_point(p["initial"]);
+    out.has_initial = true;
+  }
+  if (p.contains("heatmap_range")) {
+    const Eigen::Vector2d range = read_vector(p["heatmap_range"], 2);
+    if (!(range[0] < range[1]))
+      throw json::TypeError(p["heatmap_range"].path() + ": expected [low, high] with low < high");
+    out.heatmap_range = range;
+  }
+  if (p.contains("contours")) out.contours = read_integer_in(p["contours"], 0, 12);
+  if (p.contains("ellipse_sigma")) out.ellipse_sigma = read_number_in(p["ellipse_sigma"], 0.1, 3.0);
+  return out;
+}
+
+GaussNewtonOptions gauss_newton_options(const ProductParameters& p) {
   GaussNewtonOptions gn;
-  if (const json::Value* v = p.find("max_iterations")) gn.max_iterations = read_integer_in(*v, 1, 100000);
+  gn.max_iterations = p.max_iterations;
   return gn;
 }
 
-ProductFigure compute_product_figure(const json::Value& p) {
-  std::vector<Gaussian<S2>> gs = read_gaussians(p["gaussians"]);
+ProductFigure compute_product_figure(const ProductParameters& p) {
+  std::vector<Gaussian<S2>> gs = p.gaussians();
   ProductOptions<S2> options;
   options.gauss_newton = gauss_newton_options(p);
-  const Vec3 initial = p.contains("initial") ? read_sphere_point(p["initial"]) : gs[0].mean();
+  const Vec3 initial = p.effective_initial(gs);
   options.initial = initial;
   Estimate<S2> est = product<S2>(gs, options);
   const double at_mode = product_log_likelihood<S2>(gs, est.gaussian.mean());
   SphereSamples samples = summarise_samples(sample_points(), true_log_likelihood_at_samples(gs));
   Eigen::Vector2d range = default_range(gs, samples, at_mode);
-  if (p.contains("heatmap_range")) {
-    range = read_vector(p["heatmap_range"], 2);
-    if (!(range[0] < range[1]))
-      throw json::TypeError(p["heatmap_range"].path() + ": expected [low, high] with low < high");
-  }
+  if (p.heatmap_range) range = *p.heatmap_range;
   // Contour levels L(mu~) - k^2 / 2 inside the colour range, whose ellipses stay well inside a
   // hemisphere (k sigma~ < 2 rad).
-  const int count = p.contains("contours") ? read_integer_in(p["contours"], 0, 12) : 6;
+  const int count = p.contours;
   const double widest = std::sqrt(symmetric_eigen<2>(est.gaussian.covariance()).values.maxCoeff());
   std::vector<double> ks;
   for (int k = 1; k <= count; ++k)
@@ -189,14 +228,14 @@ ProductFigure compute_product_figure(const json::Value& p) {
           std::move(truth), std::move(sigma_contours)};
 }
 
-Figure product_panels(const json::Value& config, const ProductFigure& f, const std::string& title,
-                      const std::string& caption, std::vector<std::string>& far_side) {
-  const json::Value& p = config["parameters"];
-  const double sigma = p.contains("ellipse_sigma") ? read_number_in(p["ellipse_sigma"], 0.1, 3.0) : 1.0;
+Figure product_panels(const FigureHeader& header, const ProductParameters& p, const ProductFigure& f,
+                      const std::string& title, const std::string& caption,
+                      std::vector<std::string>& far_side) {
+  const double sigma = p.ellipse_sigma;
   const Gaussian<S2>& mode = f.product.gaussian;
 
   std::vector<Vec3> focus{mode.mean()};
-  render::Scene left = make_panel(config, figure_title(config, title), focus);
+  render::Scene left = make_panel(header, figure_title(header, title), focus);
   style::add_heading(left, "true log-likelihood, " + style::eq(12), 512.0f);
   render::SphereField truth;
   truth.combine = render::FieldCombine::sum;
@@ -207,7 +246,7 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
   far_side = draw_gaussians(left, f.gaussians, sigma);
   left.markers.push_back(marker(mode.mean(), palette::white, 14.0f, render::MarkerShape::cross));
 
-  render::Scene right = make_panel(config, "", focus);
+  render::Scene right = make_panel(header, "", focus);
   style::add_heading(right, "single-Gaussian approximation N(μ̃, Σ̃), " + style::eqs(13, 15), 512.0f);
   render::SphereField approx;
   approx.terms.push_back(field_term(mode, f.log_likelihood_at_product));
@@ -218,7 +257,7 @@ Figure product_panels(const json::Value& config, const ProductFigure& f, const s
   right.labels.push_back(label("μ̃", mode.mean(), style::kLabelSize));
   right.labels.back().halo = palette::white;
 
-  Figure fig = make_figure(config, {std::move(left), std::move(right)}, caption);
+  Figure fig = make_figure(header, {std::move(left), std::move(right)}, caption);
   fig.aspect = 2.0;
   product_numbers(fig, f);
   record_convergence(fig, "product", "the product of the two Gaussians, from the scene's initial point (" +
