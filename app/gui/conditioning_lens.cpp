@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scenes/figures/config_reader.hpp"
-#include "scenes/json_fields.hpp"
 #include "scenes/figures/numbers_json.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
 
@@ -24,27 +22,11 @@ Eigen::Matrix<double, 1, 1> input(double t) { return Eigen::Matrix<double, 1, 1>
 
 }  // namespace
 
-std::optional<ConditioningLens> ConditioningLens::from_parameters(const json::Value& p,
-                                                                  bool parallel_transport, double t) {
-  const json::Value* joint = p.find("joint");
-  const json::Value* range = p.find("t_range");
-  if (joint == nullptr || range == nullptr || !joint->is_object()) return std::nullopt;
-  const json::Value* mean = joint->find("mean");
-  if (mean == nullptr || !mean->is_object() || !mean->contains("t") || !mean->contains("x")) return std::nullopt;
-  TimeSphere::Point mu;
-  mu[0] = (*mean)["t"].number();
-  mu.tail<3>() = figures::read_sphere_point((*mean)["x"]);
-  const Eigen::Matrix3d sigma = scenes::read_covariance((*joint)["covariance"], 3);
-  const std::vector<double> r = range->numbers(2);
-  const int steps = std::clamp(static_cast<int>(p.number_or("steps", 13)), 3, 200);
-  return ConditioningLens(Gaussian<TimeSphere>(mu, sigma), parallel_transport,
-                          std::clamp(t, std::min(r[0], r[1]), std::max(r[0], r[1])),
-                          std::min(r[0], r[1]), std::max(r[0], r[1]), steps);
-}
-
-ConditioningLens::ConditioningLens(Gaussian<TimeSphere> joint, bool transport, double t,
-                                   double t_min, double t_max, int steps)
-    : joint_(std::move(joint)), parallel_transport_(transport), t_(t), t_min_(t_min), t_max_(t_max) {
+ConditioningLens::ConditioningLens(Gaussian<TimeSphere> joint, double t_min, double t_max, int steps,
+                                   bool transport, double t)
+    : joint_(std::move(joint)), parallel_transport_(transport), t_(std::clamp(t, t_min, t_max)),
+      t_min_(t_min), t_max_(t_max) {
+  steps = std::clamp(steps, 3, 200);
   for (int i = 0; i < steps; ++i) curve_.push_back(condition_at(t_min + (t_max - t_min) * i / (steps - 1)));
   at_t_ = condition_at(t_);
   if (at_t_.mean) {

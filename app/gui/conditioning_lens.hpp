@@ -9,6 +9,7 @@
 #include "app/gui/teaching.hpp"
 #include "engine/typed/condition.hpp"
 #include "engine/io/json.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "engine/manifold/euclidean.hpp"
 #include "engine/manifold/product.hpp"
 #include "render/scene.hpp"
@@ -19,10 +20,10 @@ using TimeSphere = Product<R1, S2>;
 
 class ConditioningLens {
  public:
-  // A lens if the parameters hold {"joint": {"mean": {"t", "x"}, "covariance": 3 x 3}} and a
-  // "t_range"; nothing otherwise. Throws for a joint that is there but invalid.
-  static std::optional<ConditioningLens> from_parameters(const json::Value& parameters,
-                                                         bool parallel_transport, double t);
+  // The lens on `joint` conditioned at `steps` inputs over [t_min, t_max] (clamped to 3-200),
+  // and at t (clamped to the range).
+  ConditioningLens(Gaussian<TimeSphere> joint, double t_min, double t_max, int steps,
+                   bool parallel_transport, double t);
 
   bool parallel_transport() const { return parallel_transport_; }
   double t() const { return t_; }

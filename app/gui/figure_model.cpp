@@ -24,39 +24,51 @@ std::string panel_title(const render::Scene& scene, int index) {
 }  // namespace
 
 FigureModel::FigureModel(json::Value config, const figures::FigureEntry& entry)
-    : config_(std::move(config)), entry_(&entry), parameters_(find_parameters(config_)) {}
+    : config_(std::move(config)), entry_(&entry) {}
+
+FigureModel::FigureModel(const FigureModel& other)
+    : SceneModel(other),
+      config_(other.config_),
+      entry_(other.entry_),
+      parameters_(other.parameters_ ? other.parameters_->clone() : nullptr),
+      moved_(other.moved_),
+      ellipses_(other.ellipses_),
+      figure_(other.figure_),
+      view_(other.view_),
+      framed_view_(other.framed_view_),
+      teaching_(other.teaching_),
+      lens_(other.lens_),
+      lens_transport_(other.lens_transport_),
+      lens_t_(other.lens_t_) {}
 
 std::string FigureModel::title() const {
   return std::string(entry_->name) + ": " + std::string(entry_->caption);
 }
 
-EllipseParameters& FigureModel::ellipse(const GaussianSpec& g) {
-  const std::string key = g.covariance.text();
-  auto it = ellipses_.find(key);
-  if (it == ellipses_.end()) {
-    it = ellipses_.emplace(key, ellipse_of(matrix_at(config_, g.covariance))).first;
-  }
-  return it->second;
+EllipseParameters FigureModel::ellipse(const FigureFields::Gaussian& g) const {
+  const auto it = ellipses_.find(g.covariance_path());
+  return it != ellipses_.end() ? it->second : ellipse_of(*g.covariance);
 }
 
-std::string FigureModel::set_ellipse(const GaussianSpec& g, EllipseParameters e) {
+std::string FigureModel::set_ellipse(const FigureFields::Gaussian& g, EllipseParameters e) {
   std::string note;
   if (needs_clamping(e)) {
-    note = g.covariance.text() + ": a standard deviation of " +
+    note = g.covariance_path() + ": a standard deviation of " +
            format(std::min(std::abs(e.sigma1), std::abs(e.sigma2))) +
            " has no Gaussian; clamped to " + format(kMinStdDev);
   }
   e.sigma1 = std::max(std::abs(e.sigma1), kMinStdDev);
   e.sigma2 = std::max(std::abs(e.sigma2), kMinStdDev);
-  ellipses_[g.covariance.text()] = e;
-  set_matrix(config_, g.covariance, covariance_of(e));
+  ellipses_[g.covariance_path()] = e;
+  *g.covariance = covariance_of(e);
+  moved(g.covariance_path());
   return note;
 }
 
 double FigureModel::ellipse_sigma_scale() const {
-  const json::Value* p = config_.find("parameters");
-  const json::Value* s = p ? p->find("ellipse_sigma") : nullptr;
-  return s && s->is_number() ? s->as_number() : 1.0;
+  for (const FigureFields::Scalar& s : fields().scalars)
+    if (s.path == "parameters.ellipse_sigma") return s.value;
+  return 1.0;
 }
 
 std::vector<std::string> FigureModel::view_names() const {
@@ -69,18 +81,24 @@ std::vector<std::string> FigureModel::view_names() const {
 }
 
 render::Scene FigureModel::build() {
+  const std::string source(entry_->name);
+  if (!parameters_) {
+    parameters_ = figures::read_figure(*entry_, config_, source);
+    moved_.clear();
+  }
   // The explorer keeps its own camera and takes the panel's only when it shows another panel, so
   // a rebuild for the panel it shows (every step of a drag) leaves the framing out.
   const bool frame = framed_view_ != view_;
-  figure_ = std::make_shared<const figures::Figure>(figures::build_figure(
-      *entry_, config_, std::string(entry_->name), frame ? figures::Framing::frame : figures::Framing::skip));
-  if (figure_->panels.empty()) throw Error(std::string(entry_->name) + ": the figure has no panel");
-  teaching_ = product_teaching(entry_->name, config_, parameters_);
+  figure_ = std::make_shared<const figures::Figure>(
+      figures::build_figure(*parameters_, source, frame ? figures::Framing::frame : figures::Framing::skip));
+  if (figure_->panels.empty()) throw Error(source + ": the figure has no panel");
+  const FigureFields f = fields();
+  teaching_.reset();
+  if (f.product) teaching_ = product_teaching(*f.product);
   lens_.reset();
-  if (const json::Value* p = config_.find("parameters")) {
-    lens_ = ConditioningLens::from_parameters(*p, lens_transport_, lens_t_.value_or(0.0));
-  }
-  if (lens_) {
+  if (f.conditioning) {
+    const FigureFields::Conditioning& c = *f.conditioning;
+    lens_.emplace(c.joint, c.t_min, c.t_max, c.steps, lens_transport_, lens_t_.value_or(0.0));
     lens_t_ = lens_->t();
     teaching_.emplace(lens_->stepper());
   }
@@ -100,34 +118,35 @@ render::Scene FigureModel::for_view(render::Scene scene, const render::Viewport&
 
 std::vector<Handle> FigureModel::handles() const {
   std::vector<Handle> out;
+  const FigureFields f = fields();
   const double k = ellipse_sigma_scale();
-  for (const GaussianSpec& g : parameters_.gaussians) {
-    const Eigen::Vector3d mu = point_at(config_, g.mean);
-    out.push_back({g.mean.text(), mu, g.mean.text(), std::nullopt});
+  for (const FigureFields::Gaussian& g : f.gaussians) {
+    const Eigen::Vector3d& mu = *g.mean;
+    out.push_back({g.mean_path(), mu, g.mean_path(), std::nullopt});
     // The ends of the ellipse's axes on the tangent plane at mu (drawn there at k sigma).
-    const auto found = ellipses_.find(g.covariance.text());
-    const EllipseParameters e = found != ellipses_.end()
-                                    ? found->second
-                                    : ellipse_of(matrix_at(config_, g.covariance));
+    const EllipseParameters e = ellipse(g);
     const double a = e.angle_deg * std::numbers::pi / 180.0;
     const S2::Basis basis = S2::tangent_basis(mu);
     const Eigen::Vector2d u1(std::cos(a), std::sin(a)), u2(-std::sin(a), std::cos(a));
-    out.push_back({g.covariance.text() + "#axis1", mu + basis * (k * e.sigma1 * u1),
-                   g.covariance.text() + " sigma1", mu});
-    out.push_back({g.covariance.text() + "#axis2", mu + basis * (k * e.sigma2 * u2),
-                   g.covariance.text() + " sigma2", mu});
+    const std::string c = g.covariance_path();
+    out.push_back({c + "#axis1", mu + basis * (k * e.sigma1 * u1), c + " sigma1", mu});
+    out.push_back({c + "#axis2", mu + basis * (k * e.sigma2 * u2), c + " sigma2", mu});
   }
-  for (const JsonPath& p : parameters_.points) out.push_back({p.text(), point_at(config_, p), p.text(), std::nullopt});
+  for (const FigureFields::Point& p : f.points) out.push_back({p.path, *p.x, p.path, std::nullopt});
   return out;
 }
 
 void FigureModel::drag_handle(const std::string& id, const Eigen::Vector3d& to) {
-  for (const GaussianSpec& g : parameters_.gaussians) {
-    if (id == g.mean.text()) return set_point(config_, g.mean, to);
-    const bool first = id == g.covariance.text() + "#axis1";
-    const bool second = id == g.covariance.text() + "#axis2";
+  const FigureFields f = fields();
+  for (const FigureFields::Gaussian& g : f.gaussians) {
+    if (id == g.mean_path()) {
+      *g.mean = to.normalized();
+      return moved(g.mean_path());
+    }
+    const bool first = id == g.covariance_path() + "#axis1";
+    const bool second = id == g.covariance_path() + "#axis2";
     if (!first && !second) continue;
-    const Eigen::Vector3d mu = point_at(config_, g.mean);
+    const Eigen::Vector3d& mu = *g.mean;
     const Eigen::Vector2d v = S2::tangent_basis(mu).transpose() * (to - mu) / ellipse_sigma_scale();
     EllipseParameters e = ellipse(g);
     const double angle = std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
@@ -141,19 +160,21 @@ void FigureModel::drag_handle(const std::string& id, const Eigen::Vector3d& to) 
     set_ellipse(g, e);
     return;
   }
-  for (const JsonPath& p : parameters_.points) {
-    if (id == p.text()) return set_point(config_, p, to);
+  for (const FigureFields::Point& p : f.points) {
+    if (id != p.path) continue;
+    *p.x = to.normalized();
+    return moved(p.path);
   }
 }
 
 std::vector<Toggle> FigureModel::toggles() const {
   std::vector<Toggle> out;
-  for (const JsonPath& p : parameters_.switches) {
-    const std::string& key = std::get<std::string>(p.steps.back());
+  for (const FigureFields::Toggle& t : fields().toggles) {
+    const std::string key = t.key();
     std::string label = key;
     std::replace(label.begin(), label.end(), '_', ' ');
     if (key == "parallel_transport") label += " (T)";
-    out.push_back({key, label, value_at(config_, p).as_bool()});
+    out.push_back({key, label, *t.on});
   }
   if (lens_) out.push_back({"parallel_transport", "parallel transport (T)", lens_transport_});
   return out;
@@ -188,10 +209,10 @@ bool FigureModel::set_toggle(std::string_view name, std::optional<bool> value) {
     view_ = static_cast<int>(figure_->panels.size());
     return true;
   }
-  for (const JsonPath& p : parameters_.switches) {
-    if (std::get<std::string>(p.steps.back()) != name && p.text() != name) continue;
-    json::Value& v = value_at(config_, p);
-    v = value.value_or(!v.as_bool());
+  for (const FigureFields::Toggle& t : fields().toggles) {
+    if (t.key() != name && t.path != name) continue;
+    *t.on = value.value_or(!*t.on);
+    moved(t.path);
     return true;
   }
   return false;
@@ -199,22 +220,44 @@ bool FigureModel::set_toggle(std::string_view name, std::optional<bool> value) {
 
 std::string FigureModel::edit(const std::string& path_text, const json::Value& value) {
   const JsonPath path = parse_json_path(path_text);
-  json::Value& target = value_at(config_, path);  // throws for an unknown path
-  for (const GaussianSpec& g : parameters_.gaussians) {
-    if (g.covariance.text() != path.text()) continue;
-    if (value.is_object()) {
+  const FigureFields f = fields();
+  for (const FigureFields::Gaussian& g : f.gaussians) {
+    if (g.covariance_path() != path.text()) continue;
+    if (value.is_object()) {  // {"sigma1", "sigma2", "angle"}: the ellipse, changed in place
       EllipseParameters e = ellipse(g);
       e.sigma1 = value.number_or("sigma1", e.sigma1);
       e.sigma2 = value.number_or("sigma2", e.sigma2);
       e.angle_deg = value.number_or("angle", e.angle_deg);
       return set_ellipse(g, e);
     }
-    ellipses_.erase(g.covariance.text());  // a raw matrix: the ellipse is read from it again
   }
+  // Anything else goes into the file, which is read again by the next build: checked as a file.
+  config_ = written();
+  const bool declared = std::any_of(f.scalars.begin(), f.scalars.end(),
+                                    [&](const FigureFields::Scalar& s) { return s.path == path.text(); });
+  // (a number the figure declares may be a default the file does not write)
+  json::Value& target = declared ? member_at(config_, path.text()) : value_at(config_, path);
   target = value;
-  parameters_ = find_parameters(config_);
+  ellipses_.erase(path.text());  // a raw covariance: its ellipse is read from it again
+  parameters_.reset();
+  moved_.clear();
   return "";
 }
+
+json::Value FigureModel::written() const {
+  json::Value out = config_;
+  for (const FigureFields::Gaussian& g : fields().gaussians) {
+    if (moved_.count(g.mean_path())) write_point(out, g.mean_path(), *g.mean);
+    if (moved_.count(g.covariance_path())) write_matrix(out, g.covariance_path(), *g.covariance);
+  }
+  for (const FigureFields::Point& p : fields().points)
+    if (moved_.count(p.path)) write_point(out, p.path, *p.x);
+  for (const FigureFields::Toggle& t : fields().toggles)
+    if (moved_.count(t.path)) write_bool(out, t.path, *t.on);
+  return out;
+}
+
+json::Value FigureModel::to_json() const { return written(); }
 
 json::Value FigureModel::numbers() const {
   json::Value out = json::Value::Object{};

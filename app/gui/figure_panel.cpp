@@ -9,6 +9,16 @@
 
 namespace riemlab::gui {
 
+bool FigureModel::edit_point(const char* label, const std::string& path, Eigen::Vector3d& x) {
+  float v[3] = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
+  if (!ImGui::DragFloat3(label, v, 0.005f, -1.0f, 1.0f, "%.3f")) return false;
+  const Eigen::Vector3d y(v[0], v[1], v[2]);
+  if (y.norm() <= 1e-6) return false;  // (no direction: the point stays)
+  x = y.normalized();
+  moved(path);
+  return true;
+}
+
 bool FigureModel::edit_parameters() {
   bool changed = false;
   if (figure_->panels.size() > 1) {
@@ -24,21 +34,13 @@ bool FigureModel::edit_parameters() {
       ImGui::EndCombo();
     }
   }
-  for (const GaussianSpec& g : parameters_.gaussians) {
-    ImGui::PushID(g.mean.text().c_str());
-    std::string name = g.mean.text();
-    name = name.substr(0, name.size() - 5);  // without ".mean"
+  const FigureFields f = fields();
+  for (const FigureFields::Gaussian& g : f.gaussians) {
+    ImGui::PushID(g.path.c_str());
+    std::string name = g.path;
     if (name.rfind("parameters.", 0) == 0) name = name.substr(11);
     ImGui::TextUnformatted(name.c_str());
-    Eigen::Vector3d mu = point_at(config_, g.mean);
-    float m[3] = {static_cast<float>(mu.x()), static_cast<float>(mu.y()), static_cast<float>(mu.z())};
-    if (ImGui::DragFloat3("mean", m, 0.005f, -1.0f, 1.0f, "%.3f")) {
-      const Eigen::Vector3d x(m[0], m[1], m[2]);
-      if (x.norm() > 1e-6) {
-        set_point(config_, g.mean, x);
-        changed = true;
-      }
-    }
+    changed |= edit_point("mean", g.mean_path(), *g.mean);
     EllipseParameters e = ellipse(g);
     float s[2] = {static_cast<float>(e.sigma1), static_cast<float>(e.sigma2)};
     float angle = static_cast<float>(e.angle_deg);
@@ -53,19 +55,11 @@ bool FigureModel::edit_parameters() {
     }
     ImGui::PopID();
   }
-  for (const JsonPath& p : parameters_.points) {
-    ImGui::PushID(p.text().c_str());
-    Eigen::Vector3d x = point_at(config_, p);
-    float v[3] = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
-    std::string label = p.text();
+  for (const FigureFields::Point& p : f.points) {
+    ImGui::PushID(p.path.c_str());
+    std::string label = p.path;
     if (label.rfind("parameters.", 0) == 0) label = label.substr(11);
-    if (ImGui::DragFloat3(label.c_str(), v, 0.005f, -1.0f, 1.0f, "%.3f")) {
-      const Eigen::Vector3d y(v[0], v[1], v[2]);
-      if (y.norm() > 1e-6) {
-        set_point(config_, p, y);
-        changed = true;
-      }
-    }
+    changed |= edit_point(label.c_str(), p.path, *p.x);
     ImGui::PopID();
   }
   if (lens_) {
@@ -76,12 +70,14 @@ bool FigureModel::edit_parameters() {
       changed = true;
     }
   }
-  for (const JsonPath& p : parameters_.scalars) {
-    double x = value_at(config_, p).as_number();
-    const std::string& key = std::get<std::string>(p.steps.back());
+  // A number goes through the file (edit): read again, its bounds are checked as a file's are.
+  for (const FigureFields::Scalar& n : f.scalars) {
+    double x = n.value;
+    const std::string key = n.path.substr(n.path.rfind('.') + 1);
     if (ImGui::InputDouble(key.c_str(), &x, 0.0, 0.0, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue)) {
-      value_at(config_, p) = x;
+      edit(n.path, json::Value(x));  // (the fields are gone: read again by the next build)
       changed = true;
+      break;
     }
   }
   return changed;

@@ -1,41 +1,71 @@
-// What the explorer can edit in a figure's parameters (the "parameters" of its scene file,
-// assets/figures/NAME.json), found by shape: every {"mean": [x, y, z], "covariance": 2 x 2} is a
-// Gaussian on S^2 (its mean, and its ellipse on the tangent plane), 3-vectors named initial, g, h,
-// b, point, start, x, new_start, new_end or starts[i] are points of S^2, booleans are switches,
-// and numbers directly under "parameters" are editable scalars.
+// What the explorer can change in a figure: the fields its typed parameters declare
+// (scenes/figures/figure_parameters.hpp), collected by kind as pointers into the parameters,
+// valid while the parameters live and no other visit runs. The points, Gaussians and switches
+// are changed in place (a drag); a number is changed through the file (FigureModel::edit).
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "app/gui/json_path.hpp"
 #include "engine/io/json.hpp"
+#include "scenes/figures/figure_parameters.hpp"
 
 namespace riemlab::gui {
 
-struct GaussianSpec {
-  JsonPath mean, covariance;
+struct FigureFields {
+  struct Point {
+    std::string path;  // "parameters.g"
+    Eigen::Vector3d* x;
+  };
+  struct Gaussian {
+    std::string path;  // "parameters.gaussians[0]": its mean at path + ".mean"
+    Eigen::Vector3d* mean;
+    Eigen::Matrix2d* covariance;
+    std::string mean_path() const { return path + ".mean"; }
+    std::string covariance_path() const { return path + ".covariance"; }
+  };
+  struct Toggle {
+    std::string path;
+    bool* on;
+    std::string key() const { return path.substr(path.rfind('.') + 1); }  // "leave_out"
+  };
+  struct Scalar {
+    std::string path;
+    double value;
+  };
+  struct ProductOf {
+    std::vector<riemlab::Gaussian<S2>> factors;
+    Eigen::Vector3d initial;
+  };
+  struct Conditioning {
+    riemlab::Gaussian<Product<R1, S2>> joint;
+    double t_min, t_max;
+    int steps;
+  };
+
+  std::vector<Gaussian> gaussians;
+  std::vector<Point> points;
+  std::vector<Toggle> toggles;
+  std::vector<Scalar> scalars;
+  std::optional<ProductOf> product;            // Fig. 3
+  std::optional<Conditioning> conditioning;   // Fig. 9
 };
 
-struct FigureParameters {
-  std::vector<GaussianSpec> gaussians;
-  std::vector<JsonPath> points;    // other points of S^2
-  std::vector<JsonPath> switches;  // booleans
-  std::vector<JsonPath> scalars;   // plain numbers directly under "parameters"
-};
+FigureFields fields_of(figures::FigureParameters& parameters);
 
-// Walks config["parameters"] depth first (nothing if it has none).
-FigureParameters find_parameters(const json::Value& config);
+// The value at `path` ("parameters.initial"), its last member created (null) if its object lacks
+// it; throws json::TypeError for any other step that does not exist.
+json::Value& member_at(json::Value& config, const std::string& path);
 
-// The point of S^2 at `path` (any non-zero 3-vector, normalised: figures::read_sphere_point).
-Eigen::Vector3d point_at(const json::Value& config, const JsonPath& path);
-// Writes x / |x|, rounded to 1e-6 (what a user would type; the figure reads it back normalised).
-void set_point(json::Value& config, const JsonPath& path, const Eigen::Vector3d& x);
-
-// The 2 x 2 matrix at `path` (find_parameters checked its shape).
-Eigen::Matrix2d matrix_at(const json::Value& config, const JsonPath& path);
+// Writes x / |x| at `path` in a scene file, rounded to 1e-6 (what a user would type), creating a
+// missing last member (a default the file did not write).
+void write_point(json::Value& config, const std::string& path, const Eigen::Vector3d& x);
 // Writes m rounded to 1e-12 (a clamped standard deviation of 1e-3 has a variance of 1e-6).
-void set_matrix(json::Value& config, const JsonPath& path, const Eigen::Matrix2d& m);
+void write_matrix(json::Value& config, const std::string& path, const Eigen::Matrix2d& m);
+void write_bool(json::Value& config, const std::string& path, bool on);
 
 }  // namespace riemlab::gui

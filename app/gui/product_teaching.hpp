@@ -3,16 +3,14 @@
 #pragma once
 
 #include <optional>
-#include <string_view>
 
 #include "app/gui/figure_parameters.hpp"
 #include "app/gui/teaching.hpp"
 
 namespace riemlab::gui {
 
-// The stepper of the product of parameters.gaussians[i] from parameters.initial (else the first
-// mean); empty for a figure other than fig3* or fewer than two Gaussians.
-std::optional<TeachingStepper> product_teaching(std::string_view figure, const json::Value& config,
-                                                const FigureParameters& parameters);
+// The stepper of the product the figure declares (FigureFields::product), from its initial point;
+// empty for fewer than two Gaussians.
+std::optional<TeachingStepper> product_teaching(const FigureFields::ProductOf& subject);
 
 }  // namespace riemlab::gui

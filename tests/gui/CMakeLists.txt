@@ -1,12 +1,13 @@
 # The explorer (riemlab gui). Two binaries:
 #   test_gui_parts   its pure parts, no window: input events, camera control, picking on the sphere,
-#                    covariance ellipses, contours, teaching steps, the figure scene model
+#                    covariance ellipses, contours, teaching steps, the figure scene model and
+#                    the figures' typed fields
 #   test_gui_window  the riemlab binary driven under xvfb-run (a virtual X server): screenshots
 #                    against the headless render, replayed drags, the transport switch, bad input.
 #                    These fail (never skip) if xvfb-run is missing: `make test` installs xvfb.
 riemlab_add_test(test_gui_parts
   UNITY test_input_events.cpp test_camera_and_picking.cpp test_covariance_and_contours.cpp
-        test_figure_model.cpp
+        test_figure_model.cpp test_figure_fields.cpp
   LIBS riemlab_gui)
 
 # Under the sanitizers: Mesa's GLX driver (swrast_dri.so, from libgl1-mesa-dri) is dlclose'd when

@@ -1,5 +1,5 @@
-// The figure scene model, without a window: what it finds to drag in a figure's scene file, what
-// dragging and editing write back into that file, the views (true / approximate / difference),
+// The figure scene model, without a window: what a figure declares to drag, what dragging and
+// editing write back into its scene file, the views (true / approximate / difference),
 // and the conditioning scene's transport switch.
 #include <catch2/catch.hpp>
 
@@ -163,14 +163,15 @@ TEST_CASE("the conditioning figure's joint mean on S^2 can be dragged", "[gui][m
   CHECK((written - target).norm() < 1e-5);
   CHECK(model.to_json()["parameters"]["joint"]["mean"]["t"].number() == 0.0);  // t is kept
   model.build();
-  // The conditioned means follow: at t = 0 (the input's mean) the conditional mean is x itself.
+  // The conditioned means follow: at t = 0 (the input's mean) the conditional mean is x itself,
+  // as dragged (the figure is built from the field; the file has it rounded to 1e-6).
   const json::Value after = model.numbers()["with_transport"]["means"];
   REQUIRE(after.size() == before.size());
   bool found_t0 = false;
   for (std::size_t i = 0; i < after.size(); ++i) {
     if (std::abs(after.at(i)["t"].number()) > 1e-9) continue;
     found_t0 = true;
-    CHECK((test::vec<3>(after.at(i)["mean"]) - written.normalized()).norm() < 1e-9);
+    CHECK((test::vec<3>(after.at(i)["mean"]) - target).norm() < 1e-9);
   }
   CHECK(found_t0);
   CHECK(test::largest_mean_gap(before, after) > 0.1);
