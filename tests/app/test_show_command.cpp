@@ -5,7 +5,6 @@
 // message naming the file or the value.
 #include <catch2/catch.hpp>
 
-#include <stb_image.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -20,6 +19,7 @@
 #include "engine/io/json.hpp"
 #include "engine/learn/model_file.hpp"
 #include "engine/learn/reproduce.hpp"
+#include "tests/support/picture.hpp"
 #include "tests/support/process.hpp"
 
 namespace {
@@ -73,21 +73,8 @@ void write_sphere_demos(const fs::path& path) {
   }
 }
 
-struct Picture {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-  const unsigned char* at(int x, int y) const { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
-};
-
-Picture read_png(const fs::path& path) {
-  Picture p;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.string().c_str(), &p.width, &p.height, &channels, 3);
-  if (data == nullptr) FAIL("cannot read " << path << ": " << stbi_failure_reason());
-  p.rgb.assign(data, data + static_cast<std::size_t>(p.width) * p.height * 3);
-  stbi_image_free(data);
-  return p;
-}
+using test::Picture;
+using test::read_png;
 
 // The fraction of a rectangle's pixels that are not the white background.
 double inked_fraction(const Picture& p, int x0, int y0, int x1, int y1) {

@@ -2,8 +2,6 @@
 // exception a call throws, the message of a parse, a double's bits, a temporary folder.
 #pragma once
 
-#include <unistd.h>
-
 #include <bit>
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +9,7 @@
 #include <string_view>
 
 #include "engine/io/json.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace riemlab::json_test {
 
@@ -33,15 +32,9 @@ inline std::string parse_error(std::string_view text, std::string source = "<str
 
 inline std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-// A fresh folder under the system's temporary folder, removed at the end of the test.
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("riemlab_test_json_" + std::to_string(::getpid()));
-  TempDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// A temporary folder for the files the tests write.
+struct TempDir : test::TempDir {
+  TempDir() : test::TempDir("json") {}
 };
 
 }  // namespace riemlab::json_test

@@ -19,6 +19,7 @@
 #include "engine/io/assets.hpp"
 #include "engine/io/input_file.hpp"
 #include "engine/io/output_file.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using riemlab::FileError;
 namespace io = riemlab::io;
@@ -36,17 +37,8 @@ std::string error_of(F f) {
   return "(no FileError)";
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("riemlab_test_files_" + std::to_string(::getpid()));
-  TempDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::size_t entries() const {
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), fs::directory_iterator()));
-  }
+struct TempDir : riemlab::test::TempDir {
+  TempDir() : riemlab::test::TempDir("files") {}
 };
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

@@ -5,8 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <stb_image.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +17,7 @@
 #include "scenes/figures/figures.hpp"
 #include "engine/io/json.hpp"
 #include "render/camera.hpp"
+#include "tests/support/picture.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/reference.hpp"
 
@@ -75,21 +74,8 @@ inline void write_file(const fs::path& path, const std::string& text) {
   out << text;
 }
 
-struct Picture {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;
-  const unsigned char* at(int x, int y) const { return rgb.data() + (static_cast<std::size_t>(y) * width + x) * 3; }
-};
-
-inline Picture read_png(const fs::path& path) {
-  Picture p;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.string().c_str(), &p.width, &p.height, &channels, 3);
-  if (data == nullptr) FAIL("cannot read " << path << ": " << stbi_failure_reason());
-  p.rgb.assign(data, data + static_cast<std::size_t>(p.width) * p.height * 3);
-  stbi_image_free(data);
-  return p;
-}
+using test::Picture;
+using test::read_png;
 
 // Fraction of pixels that differ from the background colour (the top-left pixel).
 inline double non_background_fraction(const Picture& p) {
