@@ -232,10 +232,8 @@ class Session {
   std::uint64_t draw_panel(const ViewRect& view, int width, int height, std::uint64_t panel_print) {
     ImDrawData& draw_data = *ImGui::GetDrawData();
     if (inside_panel(draw_data, static_cast<float>(view.width))) {
-      const auto now = Clock::now();
-      const bool keep = explorer_.interacting() && panel_.holds && now - panel_drawn_at_ < kDragPanelInterval;
-      const std::uint64_t print = keep ? *panel_.holds : panel_print;
-      if (panel_.holds != print) panel_drawn_at_ = now;
+      const std::uint64_t print =
+          panel_throttle_.choose(panel_.holds, panel_print, explorer_.interacting(), Clock::now());
       panel_.draw_and_copy(gl_, draw_data, print, view.width, width - view.width, height);
       return print;
     }
@@ -286,7 +284,7 @@ class Session {
   int shown_width_ = -1, shown_height_ = -1;
   int settle_ = kSettleFrames;
   Clock::time_point previous_ = Clock::now();
-  Clock::time_point panel_drawn_at_;  // when the panel's framebuffer was last drawn
+  PanelThrottle panel_throttle_{kDragPanelInterval};
   int exit_code_ = 0;
 };
 

@@ -4,6 +4,7 @@
 // draw_data_fingerprint for the panel).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -40,6 +41,28 @@ struct QualityView {
   // Draws (if changed) and resolves `scene`; `print` is its fingerprint.
   void draw(render::Renderer& renderer, const render::Scene& scene, std::uint64_t print,
             const render::Viewport& viewport);
+};
+
+// How often the panel is drawn while the view is dragged: the panel held is shown again until
+// `interval` has passed since it was drawn (docs/gui.md: the panel follows a drag at ten frames a
+// second), so that the rebuilds of a drag are not each also a panel drawn.
+class PanelThrottle {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit PanelThrottle(Clock::duration interval) : interval_(interval) {}
+
+  // The fingerprint of the panel to show at `now`: `wanted`, or the one `held` while `dragging`
+  // if it was drawn less than the interval before.
+  std::uint64_t choose(std::optional<std::uint64_t> held, std::uint64_t wanted, bool dragging,
+                       Clock::time_point now) {
+    if (dragging && held && now - drawn_at_ < interval_) return *held;
+    if (held != wanted) drawn_at_ = now;
+    return wanted;
+  }
+
+ private:
+  Clock::duration interval_;
+  Clock::time_point drawn_at_;
 };
 
 // The panel drawn by ImGui into a framebuffer of its own (single-sample), with the fingerprint of

@@ -7,7 +7,7 @@
 #                    These fail (never skip) if xvfb-run is missing: `make test` installs xvfb.
 riemlab_add_test(test_gui_parts
   UNITY test_input_events.cpp test_camera_and_picking.cpp test_covariance_and_contours.cpp
-        test_figure_model.cpp test_figure_fields.cpp
+        test_figure_model.cpp test_figure_fields.cpp test_panel_throttle.cpp
   LIBS riemlab_gui)
 
 # Under the sanitizers: Mesa's GLX driver (swrast_dri.so, from libgl1-mesa-dri) is dlclose'd when
