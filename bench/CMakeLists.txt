@@ -10,7 +10,8 @@ set_source_files_properties(kernel_floor.cpp PROPERTIES
 target_include_directories(riemlab_bench PRIVATE ${PROJECT_SOURCE_DIR})
 # The allocation counter replaces malloc: no precompiled header (it must see nothing of Eigen).
 set_source_files_properties(allocation_counter.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-target_link_libraries(riemlab_bench PRIVATE riemlab_engine benchmark::benchmark_main riemlab_warnings)
+target_link_libraries(riemlab_bench PRIVATE riemlab_engine riemlab_figures benchmark::benchmark_main
+                      riemlab_warnings)
 riemlab_use_pch(riemlab_bench engine)
 # bench_io.cpp parses the largest JSON file of the tree, tests/reference/statistics.json.
 set_source_files_properties(bench_io.cpp PROPERTIES
