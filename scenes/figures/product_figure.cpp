@@ -88,37 +88,38 @@ void draw_contours(render::Scene& scene, const ProductFigure& f) {
   }
 }
 
-// How far the true contour at each level is from the approximation's ellipse there: for every
-// point of the true contour within 2 rad of mu~, the angle to the nearest point of the ellipse
-// (the one of largest dot product with it).
-json::Value contour_departures(const ProductFigure& f) {
-  json::Value out;
-  for (std::size_t i = 0; i < f.sigma_levels.size(); ++i) {
-    const double k = f.sigma_levels[i];
-    const double level = f.log_likelihood_at_product - 0.5 * k * k;
-    const std::vector<Eigen::Vector3f> samples = sphere_ellipse(f.product.gaussian, k, 720);
-    Eigen::Matrix3Xd ellipse(3, static_cast<Eigen::Index>(samples.size()));
-    for (Eigen::Index j = 0; j < ellipse.cols(); ++j)
-      ellipse.col(j) = samples[static_cast<std::size_t>(j)].cast<double>().normalized();
-    double largest = 0.0;
-    Eigen::Index nearest = 0;  // for the previous point of the contour
-    for (const std::vector<Eigen::Vector3f>& line : f.sigma_contours[i])
-      for (const Eigen::Vector3f& x : line) {
-        const Vec3 p = x.cast<double>().normalized();
-        if (S2::distance(p, f.product.gaussian.mean()) > 2.0) continue;
-        // A point as close to the ellipse point nearest to its neighbour as the largest so far
-        // cannot raise it: most of the contour is skipped without searching the whole ellipse.
-        if (S2::distance(p, ellipse.col(nearest)) <= largest) continue;
-        (p.transpose() * ellipse).maxCoeff(&nearest);
-        largest = std::max(largest, S2::distance(p, ellipse.col(nearest)));
-      }
-    json::Value e;
-    e.set("k", k);
-    e.set("level", level);
-    e.set("largest_distance_rad", largest);
-    out.push_back(std::move(e));
+// Whether the angle between unit vectors a and b is at most `angle` (whose cosine is
+// cos_angle), as S2::distance(a, b) <= angle decides: by the dot product where it is clear by far
+// more than rounding, by the distance itself where it is not (the same answer, bit for bit, at a
+// fraction of the cost: contour_departures asks it for every point of every contour).
+bool within_angle(const Vec3& a, const Vec3& b, double angle, double cos_angle) {
+  constexpr double kMargin = 1e-12;
+  const double c = a.dot(b);
+  if (c > cos_angle + kMargin) return true;
+  if (c < cos_angle - kMargin) return false;
+  return S2::distance(a, b) <= angle;
+}
+
+// From ellipse point j, along the closed ellipse towards points of larger dot product with p, up to
+// a local maximum: a point of the ellipse near p, in a few steps from where the contour's previous
+// point left off.
+Eigen::Index climb(const Eigen::Matrix3Xd& ellipse, const Vec3& p, Eigen::Index j) {
+  const Eigen::Index n = ellipse.cols();
+  double here = p.dot(ellipse.col(j));
+  for (Eigen::Index step = 0; step < n; ++step) {
+    const Eigen::Index next = (j + 1) % n, previous = (j + n - 1) % n;
+    const double ahead = p.dot(ellipse.col(next)), behind = p.dot(ellipse.col(previous));
+    if (ahead > here && ahead >= behind) {
+      j = next;
+      here = ahead;
+    } else if (behind > here) {
+      j = previous;
+      here = behind;
+    } else {
+      break;
+    }
   }
-  return out;
+  return j;
 }
 
 // The figure's numbers: the Gaussians, the product and its stationary point, the true
@@ -151,6 +152,47 @@ void product_numbers(Figure& fig, const ProductFigure& f) {
 }
 
 }  // namespace
+
+// How far the true contour at each level is from the approximation's ellipse there: for every
+// point of the true contour within 2 rad of mu~, the angle to the nearest point of the ellipse
+// (the one of largest dot product with it).
+json::Value contour_departures(const ProductFigure& f) {
+  json::Value out;
+  const Vec3 mode = f.product.gaussian.mean();
+  const double cos_reach = std::cos(2.0);
+  for (std::size_t i = 0; i < f.sigma_levels.size(); ++i) {
+    const double k = f.sigma_levels[i];
+    const double level = f.log_likelihood_at_product - 0.5 * k * k;
+    const std::vector<Eigen::Vector3f> samples = sphere_ellipse(f.product.gaussian, k, 720);
+    Eigen::Matrix3Xd ellipse(3, static_cast<Eigen::Index>(samples.size()));
+    for (Eigen::Index j = 0; j < ellipse.cols(); ++j)
+      ellipse.col(j) = samples[static_cast<std::size_t>(j)].cast<double>().normalized();
+    double largest = 0.0, cos_largest = 1.0;
+    Eigen::Index nearest = 0;  // for the previous point of the contour
+    for (const std::vector<Eigen::Vector3f>& line : f.sigma_contours[i])
+      for (const Eigen::Vector3f& x : line) {
+        const Vec3 p = x.cast<double>().normalized();
+        if (!within_angle(p, mode, 2.0, cos_reach)) continue;
+        // A point as close to some point of the ellipse as the largest so far cannot raise it:
+        // most of the contour is skipped without searching the whole ellipse, by a point found
+        // near the one nearest to its neighbour. The others are searched in full.
+        nearest = climb(ellipse, p, nearest);
+        if (within_angle(p, ellipse.col(nearest), largest, cos_largest)) continue;
+        (p.transpose() * ellipse).maxCoeff(&nearest);
+        const double d = S2::distance(p, ellipse.col(nearest));
+        if (d > largest) {
+          largest = d;
+          cos_largest = std::cos(largest);
+        }
+      }
+    json::Value e;
+    e.set("k", k);
+    e.set("level", level);
+    e.set("largest_distance_rad", largest);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
 
 Contours true_contours(const SphereGrid& grid, const std::vector<double>& levels) {
   return grid.contours(std::vector<float>(levels.begin(), levels.end()));

@@ -68,6 +68,11 @@ struct ProductFigure {
 // The true log-likelihood's contours at `levels`.
 Contours true_contours(const SphereGrid& grid, const std::vector<double>& levels);
 
+// How far the true contour at each sigma level is from the approximation's ellipse there:
+// [{"k", "level", "largest_distance_rad"}], the largest over the contour's points within 2 rad of
+// mu~ of the angle to the nearest of 720 points of the ellipse.
+json::Value contour_departures(const ProductFigure& f);
+
 // The product's Gauss-Newton options: p.max_iterations.
 GaussNewtonOptions gauss_newton_options(const ProductParameters& p);
 
