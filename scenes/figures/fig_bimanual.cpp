@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <span>
+#include <string>
 
 #include "scenes/figures/figure_config.hpp"
 #include "scenes/figures/sphere_drawing.hpp"
@@ -34,6 +35,24 @@ std::shared_ptr<const BimanualData> read_bimanual_data(const json::Value& parame
     throw json::TypeError(where + ": " + e.what());
   }
   return out;
+}
+
+std::string fitted_demonstrations(const BimanualData& data, bool one_left_out) {
+  const std::size_t n = data.demonstrations.size();
+  return one_left_out ? "the Gaussian on ℬ of the other " + std::to_string(n - 1) + " demonstrations"
+                      : "the Gaussian on ℬ of all " + std::to_string(n) + " demonstrations";
+}
+
+std::string fitted_poses(const BimanualData& data) {
+  std::size_t poses = 0;
+  for (const bimanual::Demonstration& d : data.demonstrations) poses += d.poses.size();
+  const std::string digits = std::to_string(poses);
+  std::string grouped;  // by thousands: 1,800 (appended: GCC 12 warns -Wstringop-overflow on insert)
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) grouped += ',';
+    grouped += digits[i];
+  }
+  return "the Gaussian on ℬ of all " + grouped + " poses";
 }
 
 Estimate<bimanual::Bimanual> fit_bimanual_model(const std::vector<bimanual::Demonstration>& demos,

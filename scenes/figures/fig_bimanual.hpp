@@ -36,6 +36,11 @@ std::shared_ptr<const BimanualData> read_bimanual_data(const json::Value& parame
 Estimate<bimanual::Bimanual> fit_bimanual_model(const std::vector<bimanual::Demonstration>& demos,
                                                 int excluded = -1);
 
+// What a fit on B was of, for the convergence table: "the Gaussian on ℬ of the other 17
+// demonstrations" (one left out) or "... of all 18 demonstrations"; "... of all 1,800 poses".
+std::string fitted_demonstrations(const BimanualData& data, bool one_left_out);
+std::string fitted_poses(const BimanualData& data);
+
 // Why the MLE on B takes more than 2-5 Gauss-Newton iterations (the convergence table's note).
 inline constexpr const char* kBimanualMleNote =
     "the MLE on ℬ is the fixed-point iteration of the weighted mean (Table II row 1): it converges linearly, "

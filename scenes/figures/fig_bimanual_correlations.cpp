@@ -164,7 +164,7 @@ Figure BimanualCorrelationParameters::build() const {
   for (const char* key : {"blocks", "reproduction_blocks", "correlation", "covariance"})
     fig.numbers.set(key, summary[key]);
   fig.numbers.set("left_level_rotations_max_abs_correlation_outside_omega_L", level);
-  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {mle},
+  record_convergence(fig, "MLE", fitted_poses(*data), {mle},
                      kBimanualMleNote);
   return fig;
 }

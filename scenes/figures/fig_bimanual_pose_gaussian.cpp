@@ -175,7 +175,7 @@ Figure BimanualPoseParameters::build() const {
   fig.numbers.set("right_drawn", hand_numbers(s.right, length, sigma));
   fig.aspect = 2.0;
   fig.framing = {{0}};
-  record_convergence(fig, "MLE", "the Gaussian on ℬ of all 1,800 poses", {mle},
+  record_convergence(fig, "MLE", fitted_poses(*data), {mle},
                      kBimanualMleNote);
   return fig;
 }

@@ -291,7 +291,7 @@ Figure BimanualReproductionParameters::build() const {
   fig.numbers.set("mean_rotation_error_rad", mean_error);
   fig.numbers.set("new_location", new_location_numbers(outside));
   fig.aspect = kAspect;
-  record_convergence(fig, "MLE", "the Gaussian on ℬ of the other 17 demonstrations", {fit.report},
+  record_convergence(fig, "MLE", fitted_demonstrations(*data, leave_out), {fit.report},
                      kBimanualMleNote);
   record_convergence(fig, "conditioning", "P(q_R | x_R, q_L, x_L) at every sample of the reproduction",
                      reproduction.condition_reports);

@@ -307,3 +307,10 @@ TEST_CASE("fig6: the hands are labelled, and a reproduction outside the demonstr
     said = said || label.text.find("outside the demonstrated area") != std::string::npos;
   CHECK(said);
 }
+
+TEST_CASE("fig6, fig8: the convergence table says what the pose Gaussian was fitted to", "[figures][bimanual]") {
+  const auto what = [](const Figure& f) { return f.convergence.front().what; };
+  CHECK(what(build_with("fig6", {})) == "the Gaussian on ℬ of the other 17 demonstrations");
+  CHECK(what(build_with("fig6", {{"leave_out", json::Value(false)}})) == "the Gaussian on ℬ of all 18 demonstrations");
+  CHECK(what(rendered("fig8a").figure) == "the Gaussian on ℬ of all 1,800 poses");
+}
