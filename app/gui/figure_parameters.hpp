@@ -12,6 +12,10 @@
 
 #include "app/gui/json_path.hpp"
 #include "engine/io/json.hpp"
+#include "engine/manifold/euclidean.hpp"
+#include "engine/manifold/product.hpp"
+#include "engine/manifold/sphere2.hpp"
+#include "engine/typed/gaussian.hpp"
 #include "scenes/figures/figure_parameters.hpp"
 
 namespace riemlab::gui {

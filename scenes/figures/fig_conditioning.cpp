@@ -41,7 +41,7 @@ struct JointConditioningParameters final : FigureParametersOf<JointConditioningP
   void visit(ParameterVisitor& v) override {
     v.point("parameters.joint.mean.x", x);
     v.scalar(parameter_path("steps"), steps);
-    v.conditioning(joint(), t_min, t_max, steps);
+    v.conditioning(t, x, covariance, t_min, t_max, steps);
   }
 
   Gaussian<TimeSphere> joint() const {

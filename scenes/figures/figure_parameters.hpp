@@ -13,10 +13,6 @@
 #include <Eigen/Core>
 
 #include "engine/io/json.hpp"
-#include "engine/manifold/euclidean.hpp"
-#include "engine/manifold/product.hpp"
-#include "engine/manifold/sphere2.hpp"
-#include "engine/typed/gaussian.hpp"
 #include "render/camera.hpp"
 #include "scenes/figures/figure.hpp"
 
@@ -47,12 +43,18 @@ class ParameterVisitor {
   // parameters again, so that its bounds are checked as when the file is opened).
   virtual void scalar(const std::string& path, double value) = 0;
 
-  // A product of Gaussians on S^2 from `initial` (Fig. 3: the explorer steps its Gauss-Newton).
-  virtual void product(const std::vector<Gaussian<S2>>& /*factors*/, const Eigen::Vector3d& /*initial*/) {}
-  // A joint Gaussian on R x S^2 conditioned on t over [t_min, t_max] at `steps` inputs (Fig. 9:
-  // the explorer's conditioning lens).
-  virtual void conditioning(const Gaussian<Product<R1, S2>>& /*joint*/, double /*t_min*/,
-                            double /*t_max*/, int /*steps*/) {}
+  // (What the figure is about, as plain numbers: this header is every figure's, and the engine's
+  // Gaussians are not needed to declare them.)
+  // A product of the Gaussians N(means[i], covariances[i]) on S^2 from `initial` (Fig. 3: the
+  // explorer steps its Gauss-Newton, eqs. 13-15).
+  virtual void product(const std::vector<Eigen::Vector3d>& /*means*/,
+                       const std::vector<Eigen::Matrix2d>& /*covariances*/,
+                       const Eigen::Vector3d& /*initial*/) {}
+  // A joint Gaussian on R x S^2 of mean (t, x) and covariance (3 x 3, in the tangent coordinates
+  // (t, v1, v2) at the mean) conditioned on t over [t_min, t_max] at `steps` inputs (Fig. 9: the
+  // explorer's conditioning lens, eqs. 16-18).
+  virtual void conditioning(double /*t*/, const Eigen::Vector3d& /*x*/, const Eigen::Matrix3d& /*covariance*/,
+                            double /*t_min*/, double /*t_max*/, int /*steps*/) {}
 
  protected:
   ~ParameterVisitor() = default;

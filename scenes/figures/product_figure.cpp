@@ -217,7 +217,7 @@ void ProductParameters::visit(ParameterVisitor& v) {
   v.scalar(parameter_path("max_iterations"), max_iterations);
   v.scalar(parameter_path("contours"), contours);
   const std::vector<Gaussian<S2>> gs = gaussians();
-  v.product(gs, effective_initial(gs));
+  v.product(means, covariances, effective_initial(gs));
 }
 
 ProductParameters read_product_parameters(const json::Value& p) {
