@@ -20,12 +20,12 @@ namespace {
 // Set when libFuzzer runs the target (LLVMFuzzerInitialize), not when inputs are replayed.
 bool fuzzing = false;
 
-// While fuzzing, every input must finish within libFuzzer's 1 s under the sanitizers, and the
-// figures' own limits allow more work than that: fig7 runs its whole cross-validation (495 fits),
-// and a toy example (fig5) of 50 demonstrations of 2,000 points is 100,000 points for EM. So the
-// fuzzer builds a figure only when the work its parameters ask for is within a budget, the sizes
-// below (a member left out means the figure's default); the fig5 seeds in
-// tests/fuzz/corpus/figure_config are the shipped configurations with 30 points per
+// While fuzzing, every input must finish within libFuzzer's 3 s (tests/fuzz/run.sh) under the
+// sanitizers, and the figures' own limits allow more work than that: fig7 runs its whole
+// cross-validation (495 fits), and a toy example (fig5) of 50 demonstrations of 2,000 points is
+// 100,000 points for EM. So the fuzzer builds a figure only when the work its parameters ask for
+// is within a budget, the sizes below (a member left out means the figure's default); the fig5
+// seeds in tests/fuzz/corpus/figure_config are the shipped configurations with 30 points per
 // demonstration. Every other value, and the structure of the file, is fuzzed in full; a
 // configuration over the budget is still checked (check_figure_config) but not built. The replay
 // (ctest) builds every committed input whatever its size.

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `make fuzz`: builds the libFuzzer targets with clang (address + undefined sanitizers, coverage on
 # every library) in $BUILD (build-fuzz/) and runs each for $FUZZ_SECONDS seconds (default 60),
-# with no input allowed above 1 GB or slower than 1 s. Installs clang and its runtime
+# with no input allowed above 1 GB or slower than 1 s (3 s for figure_config, which builds, frames
+# and draws a whole figure: the shipped fig3b takes 1.2 s of it under the sanitizers, most of it
+# framing). Installs clang and its runtime
 # (libclang-rt-14-dev) if they are missing: fuzzing is a developer's tool, not part of the build.
 #
 #   FUZZ_TARGETS="scene_file json" FUZZ_SECONDS=600 make fuzz
@@ -47,11 +49,13 @@ for t in $TARGETS; do
   mkdir -p "$work" "$artifacts" "$(dirname "$log")"
   dict=()
   case $t in json|scene_file|figure_config|gui_events) dict=(-dict=tests/fuzz/json.dict) ;; esac
+  timeout=1
+  [ "$t" = figure_config ] && timeout=3
   echo "== fuzz_$t for ${SECONDS_EACH} s (log: $log)"
   status=0
   # shellcheck disable=SC2086
   "$BUILD/tests/fuzz/fuzz_$t" "${dict[@]}" -max_total_time="$SECONDS_EACH" -rss_limit_mb=1024 \
-    -timeout=1 -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_ARGS:-} "$work" \
+    -timeout="$timeout" -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_ARGS:-} "$work" \
     "tests/fuzz/corpus/$t" > "$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   # With -fork, the final stats are the last job's; the parent's progress lines ("#N: cov: ...")
@@ -69,7 +73,7 @@ for t in $TARGETS; do
   summary+=("$line")
   if [ "${FUZZ_MERGE:-0}" = 1 ] && [ "$status" -eq 0 ]; then
     merged=$(mktemp -d)
-    "$BUILD/tests/fuzz/fuzz_$t" "${dict[@]}" -merge=1 -rss_limit_mb=1024 -timeout=1 "$merged" \
+    "$BUILD/tests/fuzz/fuzz_$t" "${dict[@]}" -merge=1 -rss_limit_mb=1024 -timeout="$timeout" "$merged" \
       "tests/fuzz/corpus/$t" "$work" >> "$log" 2>&1
     rm -f "tests/fuzz/corpus/$t"/*
     cp "$merged"/* "tests/fuzz/corpus/$t"/
