@@ -137,6 +137,7 @@ std::vector<Handle> FigureModel::handles() const {
 }
 
 void FigureModel::drag_handle(const std::string& id, const Eigen::Vector3d& to) {
+  if (!(to.allFinite() && to.norm() > 1e-12)) return;  // (no direction: nothing moves)
   const FigureFields f = fields();
   for (const FigureFields::Gaussian& g : f.gaussians) {
     if (id == g.mean_path()) {

@@ -3,6 +3,7 @@
 // field and not the file until it is written, and a number goes through the file.
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <set>
 
 #include "app/gui/figure_model.hpp"
@@ -104,4 +105,16 @@ TEST_CASE("a number is edited through the file and checked as the file is", "[gu
          Eigen::Vector3d(0.1, 0.2, 0.97).normalized()).norm() < 1e-6);
   model.edit("parameters.ellipse_sigma", json::Value(10.0));
   CHECK_THROWS_WITH(model.build(), Catch::Contains("parameters.ellipse_sigma") && Catch::Contains("outside [0.1, 3]"));
+}
+
+TEST_CASE("a drag to no direction moves nothing", "[gui][fields]") {
+  FigureModel model(figure_file("fig3a"), *figures::find_figure("fig3a"));
+  model.build();
+  const json::Value before = model.numbers()["gaussians"];
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  model.drag_handle("parameters.gaussians[0].mean", Eigen::Vector3d::Zero());
+  model.drag_handle("parameters.gaussians[0].mean", Eigen::Vector3d(nan, 0.0, 1.0));
+  model.drag_handle("parameters.gaussians[0].covariance#axis1", Eigen::Vector3d(0.0, nan, 1.0));
+  CHECK_NOTHROW(model.build());
+  CHECK(json::dump(model.numbers()["gaussians"]) == json::dump(before));
 }
