@@ -65,8 +65,8 @@ std::string FigureModel::set_ellipse(const FigureFields::Gaussian& g, EllipsePar
   return note;
 }
 
-double FigureModel::ellipse_sigma_scale() const {
-  for (const FigureFields::Scalar& s : fields().scalars)
+double FigureModel::ellipse_sigma_scale(const FigureFields& f) {
+  for (const FigureFields::Scalar& s : f.scalars)
     if (s.path == "parameters.ellipse_sigma") return s.value;
   return 1.0;
 }
@@ -98,7 +98,11 @@ render::Scene FigureModel::build() {
   lens_.reset();
   if (f.conditioning) {
     const FigureFields::Conditioning& c = *f.conditioning;
-    lens_.emplace(c.joint, c.t_min, c.t_max, c.steps, lens_transport_, lens_t_.value_or(0.0));
+    TimeSphere::Point mean;
+    mean[0] = c.t;
+    mean.tail<3>() = c.x;
+    lens_.emplace(Gaussian<TimeSphere>(mean, c.covariance), c.t_min, c.t_max, c.steps, lens_transport_,
+                  lens_t_.value_or(0.0));
     lens_t_ = lens_->t();
     teaching_.emplace(lens_->stepper());
   }
@@ -119,7 +123,7 @@ render::Scene FigureModel::for_view(render::Scene scene, const render::Viewport&
 std::vector<Handle> FigureModel::handles() const {
   std::vector<Handle> out;
   const FigureFields f = fields();
-  const double k = ellipse_sigma_scale();
+  const double k = ellipse_sigma_scale(f);
   for (const FigureFields::Gaussian& g : f.gaussians) {
     const Eigen::Vector3d& mu = *g.mean;
     out.push_back({g.mean_path(), mu, g.mean_path(), std::nullopt});
@@ -148,7 +152,7 @@ void FigureModel::drag_handle(const std::string& id, const Eigen::Vector3d& to) 
     const bool second = id == g.covariance_path() + "#axis2";
     if (!first && !second) continue;
     const Eigen::Vector3d& mu = *g.mean;
-    const Eigen::Vector2d v = S2::tangent_basis(mu).transpose() * (to - mu) / ellipse_sigma_scale();
+    const Eigen::Vector2d v = S2::tangent_basis(mu).transpose() * (to - mu) / ellipse_sigma_scale(f);
     EllipseParameters e = ellipse(g);
     const double angle = std::atan2(v.y(), v.x()) * 180.0 / std::numbers::pi;
     if (first) {
@@ -247,13 +251,14 @@ std::string FigureModel::edit(const std::string& path_text, const json::Value& v
 
 json::Value FigureModel::written() const {
   json::Value out = config_;
-  for (const FigureFields::Gaussian& g : fields().gaussians) {
+  const FigureFields f = fields();
+  for (const FigureFields::Gaussian& g : f.gaussians) {
     if (moved_.count(g.mean_path())) write_point(out, g.mean_path(), *g.mean);
     if (moved_.count(g.covariance_path())) write_matrix(out, g.covariance_path(), *g.covariance);
   }
-  for (const FigureFields::Point& p : fields().points)
+  for (const FigureFields::Point& p : f.points)
     if (moved_.count(p.path)) write_point(out, p.path, *p.x);
-  for (const FigureFields::Toggle& t : fields().toggles)
+  for (const FigureFields::Toggle& t : f.toggles)
     if (moved_.count(t.path)) write_bool(out, t.path, *t.on);
   return out;
 }

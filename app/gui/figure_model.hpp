@@ -55,7 +55,8 @@ class FigureModel final : public SceneModel {
   FigureFields fields() const { return parameters_ ? fields_of(*parameters_) : FigureFields{}; }
   EllipseParameters ellipse(const FigureFields::Gaussian& g) const;
   std::string set_ellipse(const FigureFields::Gaussian& g, EllipseParameters e);
-  double ellipse_sigma_scale() const;
+  // parameters.ellipse_sigma: the handles sit at the ends of the ellipses as drawn.
+  static double ellipse_sigma_scale(const FigureFields& f);
   void moved(const std::string& path) { moved_.insert(path); }
   // A point's three coordinates as an ImGui widget (figure_panel.cpp); true if changed.
   bool edit_point(const char* label, const std::string& path, Eigen::Vector3d& x);

@@ -18,18 +18,11 @@ class Collector final : public figures::ParameterVisitor {
   void scalar(const std::string& path, double value) override { out_.scalars.push_back({path, value}); }
   void product(const std::vector<Eigen::Vector3d>& means, const std::vector<Eigen::Matrix2d>& covariances,
                const Eigen::Vector3d& initial) override {
-    FigureFields::ProductOf p{{}, initial};
-    for (std::size_t i = 0; i < means.size() && i < covariances.size(); ++i)
-      p.factors.emplace_back(means[i], covariances[i]);
-    out_.product = std::move(p);
+    out_.product = FigureFields::ProductOf{means, covariances, initial};
   }
   void conditioning(double t, const Eigen::Vector3d& x, const Eigen::Matrix3d& covariance, double t_min,
                     double t_max, int steps) override {
-    Product<R1, S2>::Point mean;
-    mean[0] = t;
-    mean.tail<3>() = x;
-    out_.conditioning =
-        FigureFields::Conditioning{Gaussian<Product<R1, S2>>(mean, covariance), t_min, t_max, steps};
+    out_.conditioning = FigureFields::Conditioning{t, x, covariance, t_min, t_max, steps};
   }
 
  private:

@@ -12,10 +12,6 @@
 
 #include "app/gui/json_path.hpp"
 #include "engine/io/json.hpp"
-#include "engine/manifold/euclidean.hpp"
-#include "engine/manifold/product.hpp"
-#include "engine/manifold/sphere2.hpp"
-#include "engine/typed/gaussian.hpp"
 #include "scenes/figures/figure_parameters.hpp"
 
 namespace riemlab::gui {
@@ -41,12 +37,17 @@ struct FigureFields {
     std::string path;
     double value;
   };
+  // What the figure is about, as it declares it (plain numbers: collecting the fields, which
+  // handles() does every frame, makes no Gaussian).
   struct ProductOf {
-    std::vector<riemlab::Gaussian<S2>> factors;
+    std::vector<Eigen::Vector3d> means;
+    std::vector<Eigen::Matrix2d> covariances;
     Eigen::Vector3d initial;
   };
   struct Conditioning {
-    riemlab::Gaussian<Product<R1, S2>> joint;
+    double t;            // the joint's mean (t, x)
+    Eigen::Vector3d x;
+    Eigen::Matrix3d covariance;
     double t_min, t_max;
     int steps;
   };

@@ -71,31 +71,26 @@ struct TpGmmToyParameters final : FigureParametersOf<TpGmmToyParameters> {
 // The parameters over the toy example's defaults, and which points the file gave.
 void read_options(const json::Value& p, TpGmmToyParameters& out) {
   toy::ToyExampleOptions& o = out.options;
+  // A point of S^2 the file may give; `given` says whether it did (only then is it a handle).
+  const auto read_point = [&p](const char* key, Eigen::Vector3d& x, bool& given) {
+    if (const json::Value* v = p.find(key)) {
+      x = read_sphere_point(*v);
+      given = true;
+    }
+  };
   if (const json::Value* v = p.find("demonstrations")) o.demonstrations = read_integer_in(*v, 1, 50);
   if (const json::Value* v = p.find("points_per_demonstration"))
     o.points_per_demonstration = read_integer_in(*v, 10, 2000);
   if (const json::Value* v = p.find("components")) o.components = read_integer_in(*v, 1, 10);
   if (const json::Value* v = p.find("duration")) o.duration = read_number_in(*v, 1e-3, 1e3);
   if (const json::Value* v = p.find("seed")) o.seed = static_cast<std::uint32_t>(read_integer_in(*v, 0, 1 << 30));
-  if (const json::Value* v = p.find("nominal_start")) {
-    o.nominal_start = read_sphere_point(*v);
-    out.has_nominal_start = true;
-  }
-  if (const json::Value* v = p.find("nominal_end")) {
-    o.nominal_end = read_sphere_point(*v);
-    out.has_nominal_end = true;
-  }
+  read_point("nominal_start", o.nominal_start, out.has_nominal_start);
+  read_point("nominal_end", o.nominal_end, out.has_nominal_end);
   if (const json::Value* v = p.find("endpoint_spread")) o.endpoint_spread = read_number_in(*v, 0, 1);
   if (const json::Value* v = p.find("bump")) o.bump = read_number_in(*v, -2, 2);
   if (const json::Value* v = p.find("timing_variation")) o.timing_variation = read_number_in(*v, 0, 0.5);
-  if (const json::Value* v = p.find("new_start")) {
-    o.new_start = read_sphere_point(*v);
-    out.has_new_start = true;
-  }
-  if (const json::Value* v = p.find("new_end")) {
-    o.new_end = read_sphere_point(*v);
-    out.has_new_end = true;
-  }
+  read_point("new_start", o.new_start, out.has_new_start);
+  read_point("new_end", o.new_end, out.has_new_end);
   if (const json::Value* v = p.find("reproduction_steps")) o.reproduction_steps = read_integer_in(*v, 2, 2000);
 }
 
