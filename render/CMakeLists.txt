@@ -79,6 +79,7 @@ target_link_libraries(riemlab_imgui_gl3 PUBLIC PkgConfig::IMGUI)
 
 add_library(riemlab_render STATIC
   camera.cpp
+  chart_layout.cpp
   chart_lines.cpp
   chart_overlay.cpp
   colorbar_layout.cpp

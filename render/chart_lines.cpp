@@ -15,32 +15,6 @@ namespace {
 
 using detail::to_u32;
 
-// The part of segment a-b inside the rectangle [lo, hi] (Liang-Barsky), in double, so that data
-// far outside a chart's axes never reach the float draw lists. False if none of it is inside.
-bool clip_segment(Eigen::Vector2d& a, Eigen::Vector2d& b, const Eigen::Vector2d& lo,
-                  const Eigen::Vector2d& hi) {
-  double t0 = 0.0, t1 = 1.0;
-  const Eigen::Vector2d d = b - a;
-  for (int axis = 0; axis < 2; ++axis) {
-    const double p[2] = {-d[axis], d[axis]};
-    const double q[2] = {a[axis] - lo[axis], hi[axis] - a[axis]};
-    for (int k = 0; k < 2; ++k) {
-      if (p[k] == 0.0) {
-        if (q[k] < 0.0) return false;
-        continue;
-      }
-      const double t = q[k] / p[k];
-      if (p[k] < 0.0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    }
-  }
-  if (!(t0 <= t1)) return false;
-  const Eigen::Vector2d start = a + t0 * d, end = a + t1 * d;
-  a = start;
-  b = end;
-  return true;
-}
-
 // A run of a chart line that never moves leftward (a time series) covers, within one pixel
 // column, the pixels between its lowest and highest point there: it is drawn through its first,
 // lowest, highest and last points in each column, in their order, so that the cost of a line
@@ -101,12 +75,7 @@ void draw_chart_lines(ImDrawList& list, const Chart& chart, const PlotArea& a) {
   constexpr double kMinStep = 0.02;
   const double margin = 4.0;
   const Eigen::Vector2d lo(a.left - margin, a.top - margin), hi(a.right + margin, a.bottom + margin);
-  const double sx = (a.right - a.left) / (static_cast<double>(a.xr1) - a.xr0);
-  const double sy = (a.bottom - a.top) / (static_cast<double>(a.yr1) - a.yr0);
-  const auto pixel = [&](const Eigen::Vector2f& p) {
-    return Eigen::Vector2d(a.left + (p.x() - static_cast<double>(a.xr0)) * sx,
-                           a.bottom - (p.y() - static_cast<double>(a.yr0)) * sy);
-  };
+  const auto pixel = [&](const Eigen::Vector2f& p) { return a.pixel(p.cast<double>()); };
   const auto near = [&](const ImVec2& p, const ImVec2& q) {
     return std::abs(p.x - q.x) < kMinStep && std::abs(p.y - q.y) < kMinStep;
   };

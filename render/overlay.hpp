@@ -16,9 +16,7 @@ struct ImDrawData;
 
 namespace riemlab::render {
 
-namespace detail {
-struct PlotArea;  // overlay_detail.hpp
-}
+struct ChartMark;  // chart_layout.hpp
 
 class Overlay {
  public:
@@ -48,11 +46,9 @@ class Overlay {
   float text_width(float size, const char* text) const;
   void draw_label(ImDrawList& list, const Label& label, const PlacedLabel& placed) const;
   void draw_colorbar(ImDrawList& list, const Scene& scene, const Viewport& viewport) const;
-  // A chart (chart_overlay.cpp): its frame and title, then a matrix, or axes (chart_axes) with
-  // boxes and lines in the plot area (the plot rectangle and the data -> pixel map).
+  // A chart (chart_overlay.cpp): its layout's marks, then its boxes and lines clipped to the plot.
   void draw_chart(ImDrawList& list, const Chart& chart) const;
-  bool chart_axes(ImDrawList& list, const Chart& chart, float font, detail::PlotArea& area) const;
-  void draw_matrix(ImDrawList& list, const Chart& chart, const ChartMatrix& matrix) const;
+  void paint(ImDrawList& list, const ChartMark& mark) const;
   void text(ImDrawList& list, float size, float x, float y, const Color& color,
             const char* text, float align_x = 0.0f, float align_y = 0.0f) const;
 

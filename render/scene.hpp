@@ -241,8 +241,11 @@ struct Chart {
   std::string title, x_label, y_label;
   Eigen::Vector2f x_range = Eigen::Vector2f(0.0f, 1.0f);
   Eigen::Vector2f y_range = Eigen::Vector2f(0.0f, 1.0f);
-  int x_ticks = 5, y_ticks = 5;
+  int x_ticks = 5, y_ticks = 5;            // at most so many ticks, at round values (ticks.hpp)
   std::vector<std::string> x_tick_labels;  // if set: categorical ticks at x = 1, 2, ...
+  bool x_grid = false;                     // vertical grid lines at the x ticks
+  bool x_axis_ticks = true;  // the x ticks' marks and values under the axis (a chart stacked
+                             // above another may leave them to it)
   std::vector<ChartLine> lines;
   std::vector<ChartBox> boxes;
   std::optional<ChartMatrix> matrix;  // if set, the chart is the matrix (axes are not drawn)

@@ -202,6 +202,8 @@ void for_each_field(const Chart& x, F&& f) {
   f("x_ticks", x.x_ticks, within(0, kMaxChartTicks));
   f("y_ticks", x.y_ticks, within(0, kMaxChartTicks));
   f("x_tick_labels", x.x_tick_labels, at_most(kMaxChartCategories));
+  f("x_grid", x.x_grid, kFree);
+  f("x_axis_ticks", x.x_axis_ticks, kFree);
   f("lines", x.lines, kFree);
   f("boxes", x.boxes, at_most(kMaxChartBoxes));
   f("matrix", x.matrix, kFree);

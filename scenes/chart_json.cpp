@@ -111,8 +111,8 @@ render::ChartMatrix read_matrix(const json::Value& v) {
 
 render::Chart chart_from_json(const json::Value& c) {
   check_members(c, {"origin", "size", "title", "x_label", "y_label", "x_range", "y_range",
-                    "x_ticks", "y_ticks", "x_tick_labels", "lines", "boxes", "matrix",
-                    "font_size", "background"});
+                    "x_ticks", "y_ticks", "x_tick_labels", "x_grid", "x_axis_ticks", "lines",
+                    "boxes", "matrix", "font_size", "background"});
   render::Chart out;
   if (const auto* v = c.find("origin")) out.origin = read_pixel(*v).cast<float>();
   if (const auto* v = c.find("size")) {
@@ -127,6 +127,8 @@ render::Chart chart_from_json(const json::Value& c) {
   if (const auto* v = c.find("x_ticks")) out.x_ticks = read_integer_in(*v, 0, render::kMaxChartTicks);
   if (const auto* v = c.find("y_ticks")) out.y_ticks = read_integer_in(*v, 0, render::kMaxChartTicks);
   if (const auto* v = c.find("x_tick_labels")) out.x_tick_labels = read_texts(*v, render::kMaxChartCategories);
+  out.x_grid = c.bool_or("x_grid", false);
+  out.x_axis_ticks = c.bool_or("x_axis_ticks", true);
   if (const auto* v = c.find("font_size")) {
     out.font_size = static_cast<float>(read_positive_at_most(*v, render::kMaxFontSize));
   }

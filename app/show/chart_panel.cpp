@@ -96,22 +96,20 @@ Range y_range(const Drawn& d, int factor, const Chart& c) {
   return r;
 }
 
+// The chart's axes and grid (a render::Chart laid out as a scene file's, render/chart_layout.hpp);
+// only the last of the stacked charts writes the input's tick values and name.
 void draw_grid(Canvas& canvas, const Chart& c, bool last, const std::string& axis_name) {
-  const render::Ticks yt = render::round_ticks(c.y.low, c.y.high, c.bottom - c.top < 170.0 ? 4 : 6);
-  for (double v : yt.values) {
-    canvas.line({{c.x.from, c.y(v)}, {c.x.to, c.y(v)}}, figures::palette::light_gray, 1.0f, kGrid);
-    canvas.line({{c.x.from - 7, c.y(v)}, {c.x.from, c.y(v)}}, style::kInk, 2.0f, kAxes);
-    canvas.text(style::number(v, yt.decimals), c.x.from - 12, c.y(v), kTickSize, style::kInk, 1.0, 0.5);
-  }
-  const render::Ticks xt = render::round_ticks(c.x.low, c.x.high, 7);
-  for (double v : xt.values) {
-    canvas.line({{c.x(v), c.top}, {c.x(v), c.bottom}}, figures::palette::light_gray, 1.0f, kGrid);
-    if (!last) continue;
-    canvas.line({{c.x(v), c.bottom}, {c.x(v), c.bottom + 7}}, style::kInk, 2.0f, kAxes);
-    canvas.text(style::number(v, xt.decimals), c.x(v), c.bottom + 10, kTickSize, style::kInk, 0.5, 0.0);
-  }
-  canvas.line({{c.x.from, c.top}, {c.x.from, c.bottom}, {c.x.to, c.bottom}}, style::kInk, 2.0f, kAxes);
-  if (last) canvas.text(axis_name, 0.5 * (c.x.from + c.x.to), c.bottom + 36, kNameSize, style::kInk, 0.5, 0.0);
+  render::Chart chart;
+  chart.x_range = {static_cast<float>(c.x.low), static_cast<float>(c.x.high)};
+  chart.y_range = {static_cast<float>(c.y.low), static_cast<float>(c.y.high)};
+  chart.x_ticks = 7;
+  chart.y_ticks = c.bottom - c.top < 170.0 ? 4 : 6;
+  chart.x_grid = true;
+  chart.x_axis_ticks = last;
+  if (last) chart.x_label = axis_name;
+  chart.axis_color = style::kInk;
+  chart.font_size = kTickSize;
+  canvas.chart(chart, c.x.from, c.top, c.x.to, c.bottom, {.background = kGrid - 1, .grid = kGrid, .data = kData, .ink = kAxes});
 }
 
 void draw_data(Canvas& canvas, const Chart& c, const Drawn& d) {

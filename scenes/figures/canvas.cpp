@@ -63,6 +63,50 @@ void Canvas::text(const std::string& s, double x, double y, float size, const re
   scene_.labels.push_back(std::move(l));
 }
 
+std::optional<render::PlotArea> Canvas::chart(const render::Chart& chart, double left, double top,
+                                              double right, double bottom, const ChartLayers& layers) {
+  const render::ChartLayout layout =
+      render::layout_chart(chart, static_cast<float>(left), static_cast<float>(top), static_cast<float>(right),
+                           static_cast<float>(bottom));
+  for (const render::ChartMark& m : layout.marks) paint(m, layers);
+  if (!layout.plot) return std::nullopt;
+  const render::PlotArea& plot = *layout.plot;
+  for (const render::ChartMark& m : layout.plot_marks)
+    if (const std::optional<render::ChartMark> inside = render::clip_to_plot(m, plot)) paint(*inside, layers);
+  const Eigen::Vector2d lo(plot.left, plot.top), hi(plot.right, plot.bottom);
+  for (const render::ChartLine& l : chart.lines) {
+    std::vector<Eigen::Vector2d> run;  // the visible points since the line last left the plot
+    for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+      Eigen::Vector2d a = plot.pixel(l.points[i].cast<double>()), b = plot.pixel(l.points[i + 1].cast<double>());
+      const bool inside = a.allFinite() && b.allFinite() && render::clip_segment(a, b, lo, hi);
+      if (inside && (run.empty() || run.back() != a)) {
+        if (run.size() >= 2) line(run, l.color, l.width, layers.data);
+        run = {a};
+      }
+      if (inside) run.push_back(b);
+    }
+    if (run.size() >= 2) line(run, l.color, l.width, layers.data);
+  }
+  return plot;
+}
+
+void Canvas::paint(const render::ChartMark& m, const ChartLayers& layers) {
+  using Stratum = render::ChartMark::Stratum;
+  const int layer = m.stratum == Stratum::background ? layers.background
+                    : m.stratum == Stratum::grid     ? layers.grid
+                    : m.stratum == Stratum::data     ? layers.data
+                                                     : layers.ink;
+  const Eigen::Vector2d a = m.a.cast<double>(), b = m.b.cast<double>();
+  switch (m.kind) {
+    case render::ChartMark::Kind::segment: line({a, b}, m.colour, m.width, layer); break;
+    case render::ChartMark::Kind::rectangle: rectangle(a.x(), a.y(), b.x(), b.y(), m.colour, layer); break;
+    case render::ChartMark::Kind::ring:
+      marker(a.x(), a.y(), m.colour, 2.0f * m.radius, render::MarkerShape::ring, layer);
+      break;
+    case render::ChartMark::Kind::text: text(m.text, a.x(), a.y(), m.size, m.colour, m.align_x, m.align_y); break;
+  }
+}
+
 double text_width(const std::string& s, double size) {
   return render::layout_text(s, static_cast<float>(size)).width;
 }

@@ -117,16 +117,17 @@ BoxplotAxes boxplot_axes(const bimanual::BoxStatistics& box, double legend_top) 
 }
 
 void draw_boxplot_axes(Canvas& canvas, const BoxplotAxes& a) {
-  const render::Color ink = palette::black;
-  for (double v = a.lo; v <= a.hi + 1e-9 * a.step; v += a.step) {
-    canvas.line({{a.L, a.py(v)}, {a.R, a.py(v)}}, palette::light_gray, 1.0f, 1);
-    canvas.line({{a.L - 8, a.py(v)}, {a.L, a.py(v)}}, ink, 2.0f, 2);
-    canvas.text(fixed(v, a.decimals), a.L - 14, a.py(v), kChartText, ink, 1.0, 0.5);
-  }
-  canvas.line({{a.L, a.T}, {a.L, a.B}, {a.R, a.B}}, ink, 2.0f, 2);
-  canvas.text("rotation error (rad)", a.L, a.T - 18, kChartText, ink, 0.5, 1.0);
-  canvas.text("boxplot", a.box_x, a.B + 14, kChartText, ink, 0.5, 0.0);
-  canvas.text("every split", a.strip_x, a.B + 14, kChartText, ink, 0.5, 0.0);
+  // The two columns as categories at x = 1 (the box, at box_x) and x = 2 (the strip, at strip_x).
+  const double per_category = a.strip_x - a.box_x, x0 = 1.0 - (a.box_x - a.L) / per_category;
+  render::Chart chart;
+  chart.x_range = {static_cast<float>(x0), static_cast<float>(x0 + (a.R - a.L) / per_category)};
+  chart.y_range = {static_cast<float>(a.lo), static_cast<float>(a.hi)};
+  chart.y_ticks = static_cast<int>(std::lround((a.hi - a.lo) / a.step)) + 1;  // every multiple of step
+  chart.x_tick_labels = {"boxplot", "every split"};
+  chart.y_label = "rotation error (rad)";
+  chart.axis_color = palette::black;
+  chart.font_size = kChartText;
+  canvas.chart(chart, a.L, a.T, a.R, a.B, {.background = 0, .grid = 1, .data = 2, .ink = 2});
 }
 
 json::Value draw_box(Canvas& canvas, const BoxplotAxes& a, const bimanual::BoxStatistics& box,

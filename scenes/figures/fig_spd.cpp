@@ -190,39 +190,35 @@ SpdPredictions predict_spd_steps(const Gmr<Manifold>& gmr, const Profile& profil
   return out;
 }
 
-// The affine-invariant distance from E[S | t] to the profile over t, between chart_top and the
-// time axis at axis_y, from x = left (t = 0) to right (t = 1).
+// The affine-invariant distance from E[S | t] to the profile over t, a chart (render::Chart, as a
+// scene file's) whose plot spans chart_top to the time axis at axis_y, from x = left (t = 0) to
+// right (t = 1), under the ellipses of the same times.
 void draw_spd_distance(Canvas& canvas, const Gmr<Manifold>& gmr, const Profile& profile, double left,
                        double right, double axis_y, double chart_top) {
   const Manifold& spd = Manifold::parse("SPD2");
-  const auto x_of = [&](double t) { return left + t * (right - left); };
-  std::vector<Eigen::Vector2d> distance;
+  render::ChartLine distance;
+  distance.color = palette::red;
+  distance.width = 3.0f;
   double most = 1e-12;
   for (int i = 0; i <= 100; ++i) {
     const double t = 0.01 * i;
     const Eigen::VectorXd mean = gmr(Eigen::Matrix<double, 1, 1>(t)).gaussian.mean();
     const Mat2 truth = profile_at(profile, t, 1.0, 1.0, 0.0);
     const double d = spd.log(mean, Eigen::Map<const Eigen::Vector4d>(truth.data())).norm();
-    distance.emplace_back(t, d);
+    distance.points.emplace_back(static_cast<float>(t), static_cast<float>(d));
     most = std::max(most, d);
   }
   const render::Ticks ticks = render::round_ticks(0.0, most, 3);
-  const double top_value = std::max(ticks.values.empty() ? most : ticks.values.back(), most);
-  const auto y_of = [&](double d) { return axis_y - 8.0 - d / top_value * (axis_y - 8.0 - chart_top); };
-  std::vector<Eigen::Vector2d> line;
-  for (const Eigen::Vector2d& p : distance) line.emplace_back(x_of(p.x()), y_of(p.y()));
-  canvas.line(line, palette::red, 3.0f, 2);
-  for (double v : ticks.values) {
-    canvas.line({{left - 12, y_of(v)}, {right, y_of(v)}}, palette::light_gray, 1.0f, 1);
-    canvas.text(style::number(v, ticks.decimals), left - 18, y_of(v), style::kSmallestText, palette::black, 1.0, 0.5);
-  }
-  canvas.line({{left, axis_y}, {right, axis_y}}, palette::black, 2.0f, 2);
-  for (int i = 0; i <= 4; ++i) {
-    const double t = 0.25 * i;
-    canvas.line({{x_of(t), axis_y}, {x_of(t), axis_y + 10}}, palette::black, 2.0f, 2);
-    canvas.text(style::number(t, 2), x_of(t), axis_y + 16, style::kLabelSize, palette::black, 0.5, 0.0);
-  }
-  canvas.text("t", right + 24, axis_y, style::kLabelSize, palette::black, 0.0, 0.5);
+  render::Chart chart;
+  chart.x_range = {0.0f, 1.0f};
+  chart.y_range = {0.0f, static_cast<float>(std::max(ticks.values.empty() ? most : ticks.values.back(), most))};
+  chart.x_ticks = 6;
+  chart.y_ticks = 3;
+  chart.x_label = "t";
+  chart.axis_color = palette::black;
+  chart.font_size = style::kSmallestText;
+  chart.lines.push_back(std::move(distance));
+  canvas.chart(chart, left, chart_top, right, axis_y);
 }
 
 }  // namespace

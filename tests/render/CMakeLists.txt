@@ -37,7 +37,9 @@ riemlab_add_test(render_geometry_test test_camera_mesh_png.cpp LIBS riemlab_rend
 riemlab_add_test(render_command_test test_render_command.cpp LIBS riemlab_commands LABELS render)
 riemlab_add_test(render_field_grid_test test_field_grid.cpp LIBS riemlab_scenes LABELS render)
 riemlab_add_test(render_png_test test_png_encoder.cpp LIBS riemlab_render LABELS render)
-riemlab_add_test(render_ticks_test test_ticks.cpp LIBS riemlab_render LABELS render)
+# The ticks and the chart layout that uses them (render/chart_layout.hpp).
+riemlab_add_test(render_ticks_test SANITIZE UNITY test_ticks.cpp test_chart_layout.cpp LIBS riemlab_render
+                 LABELS render)
 riemlab_add_test(render_scene_limits_test SANITIZE test_scene_limits.cpp LIBS riemlab_scenes LABELS render)
 # The scene's field list (render/scene_fields.hpp) against the structs themselves, and the limits
 # check that walks it.

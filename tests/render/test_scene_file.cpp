@@ -130,3 +130,14 @@ TEST_CASE("the camera is written to and read from JSON text") {
   CHECK_THROWS_AS(scenes::camera_from_json(json::parse(R"({"elevation_deg": 91})")),
                   scenes::SceneFileError);
 }
+
+TEST_CASE("a chart's grid and tick switches are read, a wrong type named by its path") {
+  const scenes::SceneFile file = scenes::parse_scene(
+      R"({"charts": [{"x_grid": true, "x_axis_ticks": false}, {}]})", "chart.json");
+  REQUIRE(file.scene.charts.size() == 2);
+  CHECK(file.scene.charts[0].x_grid);
+  CHECK_FALSE(file.scene.charts[0].x_axis_ticks);
+  CHECK_FALSE(file.scene.charts[1].x_grid);  // the defaults: no vertical grid, ticks written
+  CHECK(file.scene.charts[1].x_axis_ticks);
+  CHECK_THAT(error_of(R"({"charts": [{"x_grid": 3}]})"), Contains("charts[0].x_grid"));
+}
