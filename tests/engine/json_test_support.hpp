@@ -9,22 +9,14 @@
 #include <string_view>
 
 #include "engine/io/json.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace riemlab::json_test {
 
 namespace fs = std::filesystem;
 
-// The what() of the exception of type E thrown by f, or a note that none was thrown.
-template <class E, class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using test::error_of;
 
 inline std::string parse_error(std::string_view text, std::string source = "<string>") {
   return error_of<json::ParseError>([&] { json::parse(text, source); });

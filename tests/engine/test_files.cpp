@@ -19,6 +19,7 @@
 #include "engine/io/assets.hpp"
 #include "engine/io/input_file.hpp"
 #include "engine/io/output_file.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using riemlab::FileError;
@@ -27,14 +28,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The message of the FileError f throws.
 template <class F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const FileError& e) {
-    return e.what();
-  }
-  return "(no FileError)";
+  return riemlab::test::error_of<FileError>(f);
 }
 
 struct TempDir : riemlab::test::TempDir {
