@@ -168,7 +168,9 @@ render::Scene DataModel::build() {
 }
 
 render::Scene DataModel::for_view(render::Scene scene, const render::Viewport& view) const {
-  return figures::fitted_for(scene, view, view.height);
+  // One panel at the view's height, whole in its width (figures::fitted_for).
+  return figures::fitted_for(scene, view, view.height, figure_.design_height / figures::grid_rows(figure_),
+                             figures::panel_aspect(figure_));
 }
 
 }  // namespace riemlab::gui

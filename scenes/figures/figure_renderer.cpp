@@ -36,33 +36,43 @@ PanelRect panel_rect(const Figure& figure, int index, int width, int height) {
   return {x0, y0, {x1 - x0, y1 - y0}};
 }
 
+double panel_aspect(const Figure& figure) {
+  return figure.aspect * grid_rows(figure) / grid_columns(figure);
+}
+
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height, double design_height) {
-  const float s = static_cast<float>(image_height / design_height);
+                         int image_height, double design_height, double aspect) {
+  // 1 where the panel's width fits, to within the pixel a picture's width is rounded to.
+  const bool fits = viewport.width >= aspect * viewport.height - 1.0;
+  const double narrower = fits ? 1.0 : viewport.aspect() / aspect;
+  const float s = static_cast<float>(image_height / design_height * narrower);
   render::Scene out = scene;
-  const double aspect = viewport.aspect();
-  if (aspect < 1.0) {
+  if (narrower < 1.0) {
     render::Camera& c = out.camera;
     const double half = c.fov_deg * std::numbers::pi / 360.0;
-    c.fov_deg = 2.0 * std::atan(std::tan(half) / aspect) * 180.0 / std::numbers::pi;
-    c.ortho_height /= aspect;
+    c.fov_deg = 2.0 * std::atan(std::tan(half) / narrower) * 180.0 / std::numbers::pi;
+    c.ortho_height /= narrower;
   }
   for (render::Polyline& l : out.polylines)
     if (l.width_unit == render::WidthUnit::pixels) l.width *= s;
   for (render::Marker& m : out.markers) m.size *= s;
   for (render::TangentPlane& p : out.tangent_planes) p.border_width *= s;
   for (render::Frame& f : out.frames) f.width *= s;
+  // The drawing, narrower, is centred in the viewport's height: so are labels placed in pixels.
+  const float margin = static_cast<float>(0.5 * viewport.height * (1.0 - narrower));
   for (render::Label& l : out.labels) {
     l.size *= s;
     l.offset *= s;
     l.pixel *= s;
+    if (!l.anchor_world) l.pixel.y() += margin;
   }
   return out;
 }
 
 render::Scene fitted_panel(const Figure& figure, int panel, int width, int height) {
   const PanelRect rect = panel_rect(figure, panel, width, height);
-  return fitted_for(figure.panels.at(static_cast<std::size_t>(panel)), rect.viewport, height, figure.design_height);
+  return fitted_for(figure.panels.at(static_cast<std::size_t>(panel)), rect.viewport, height, figure.design_height,
+                    panel_aspect(figure));
 }
 
 FigureRenderer::FigureRenderer() : context_(render::make_headless_context()), renderer_(context_->gl()) {}

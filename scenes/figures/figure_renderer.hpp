@@ -32,13 +32,17 @@ PanelRect panel_rect(const Figure& figure, int index, int width, int height);
 int grid_columns(const Figure& figure);
 int grid_rows(const Figure& figure);
 
+// The width / height a panel of the figure is designed for (Figure::aspect over its grid).
+double panel_aspect(const Figure& figure);
+
 // The scene as drawn in `viewport`, part of a picture `image_height` pixels high whose panels are
-// designed for `design_height` (Figure::design_height): every pixel size multiplied by
-// image_height / design_height, and, for a panel narrower than it is high, the camera's field of
-// view widened so that the panel shows horizontally what a square one would (scene files describe
-// square views).
+// designed for `design_height` (Figure::design_height) and `aspect` (panel_aspect): every pixel
+// size multiplied by image_height / design_height; and in a viewport narrower than `aspect`, the
+// camera's field of view widened so that the viewport shows the panel's whole width, with the
+// pixel sizes shrunk as the drawing is (the explorer's view of Fig. 6; scene files describe square
+// views).
 render::Scene fitted_for(const render::Scene& scene, const render::Viewport& viewport,
-                         int image_height, double design_height = 1024.0);
+                         int image_height, double design_height = 1024.0, double aspect = 1.0);
 
 // Panel `panel` of the figure as drawn in a width x height picture (fitted_for its viewport).
 render::Scene fitted_panel(const Figure& figure, int panel, int width, int height);

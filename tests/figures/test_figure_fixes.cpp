@@ -349,3 +349,36 @@ TEST_CASE("figs 1a, 2a, 5a, 6: the notes say what the colours and marks mean", "
     CHECK(found == 1);
   }
 }
+
+TEST_CASE("fig6 in a view narrower than its panel is drawn whole, its text with it", "[figures][fixes]") {
+  const Figure f = build("fig6");
+  REQUIRE(panel_aspect(f) > 1.2);  // 1.5: wider than the explorer's view beside its panel
+  const render::Viewport view{880, 800};
+  // The markers (the hands' positions), as fitted_for draws them for the panel's aspect, or for a
+  // square panel as before: then the third column falls off the right edge.
+  const auto widest = [&](double aspect) {
+    const render::Scene s = fitted_for(f.panels.at(0), view, view.height, f.design_height, aspect);
+    double most = 0.0;
+    for (const render::Marker& m : s.markers) {
+      const std::optional<Eigen::Vector2d> q = s.camera.project(m.position.cast<double>(), view);
+      REQUIRE(q);
+      most = std::max(most, q->x());
+    }
+    return most;
+  };
+  CHECK(widest(panel_aspect(f)) < view.width);
+  CHECK(widest(1.0) > view.width);
+  // The labels placed in pixels (title, headings, notes) shrink with the drawing, and stay in it.
+  const render::Scene s = fitted_for(f.panels.at(0), view, view.height, f.design_height, panel_aspect(f));
+  const double band = view.height * view.aspect() / panel_aspect(f);  // the drawing's height
+  int placed = 0;
+  for (const render::Label& l : s.labels) {
+    if (l.anchor_world) continue;
+    CAPTURE(l.text);
+    ++placed;
+    CHECK(l.pixel.x() + text_width(l.text, l.size) <= view.width);
+    CHECK(l.pixel.y() >= 0.5 * (view.height - band) - 1.0);
+    CHECK(l.pixel.y() <= 0.5 * (view.height + band) + 1.0);
+  }
+  CHECK(placed >= 3);
+}
