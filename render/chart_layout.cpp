@@ -129,26 +129,29 @@ void add_boxes(ChartLayout& out, const Chart& chart, const PlotArea& a) {
   }
 }
 
-std::string format_value(double v) {
+std::string value_text(const ChartMatrix& m, double v) {
+  if (m.value_decimals >= 0) return tick_label(v, std::min(m.value_decimals, kMaxValueDecimals));
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", v);
   return buffer;
 }
 
-// The matrix's cells (row 0 at the top), their values if asked, the frame, the row and column
-// labels.
-void add_matrix(ChartLayout& out, const Chart& chart, const ChartMatrix& m) {
-  if (m.rows <= 0 || m.cols <= 0 || m.rows > kMaxMatrixSide || m.cols > kMaxMatrixSide ||
-      m.values.size() != static_cast<std::size_t>(m.rows) * m.cols || !drawable_range(m.low, m.high)) {
-    return;
-  }
+// White text on a dark cell, black on a light one (luma, Rec. 709 weights, below 0.55).
+Color ink_on(const Eigen::Vector3f& cell) {
+  const float luma = 0.2126f * cell[0] + 0.7152f * cell[1] + 0.0722f * cell[2];
+  return luma < 0.55f ? rgba(1.0f, 1.0f, 1.0f) : rgba(0.0f, 0.0f, 0.0f);
+}
+
+bool drawable_matrix(const ChartMatrix& m) {
+  return m.rows > 0 && m.cols > 0 && m.rows <= kMaxMatrixSide && m.cols <= kMaxMatrixSide &&
+         m.values.size() == static_cast<std::size_t>(m.rows) * m.cols && drawable_range(m.low, m.high);
+}
+
+// The matrix's cells tiling [left, right] x [top, bottom] (row 0 at the top), their values if
+// asked, the frame, the row labels at its left and the column labels above it.
+void add_matrix(ChartLayout& out, const Chart& chart, float left, float top, float right, float bottom) {
+  const ChartMatrix& m = *chart.matrix;
   const float fs = font_of(chart);
-  const float label_w = m.row_labels.empty() ? 4.0f : fs * 3.0f;
-  const float label_h = m.col_labels.empty() ? 4.0f : fs * 1.6f;
-  const float left = chart.origin.x() + label_w;
-  const float top = chart.origin.y() + (chart.title.empty() ? 4.0f : fs * 2.0f) + label_h;
-  const float right = chart.origin.x() + chart.size.x() - 4.0f;
-  const float bottom = chart.origin.y() + chart.size.y() - 4.0f;
   const float cw = (right - left) / m.cols, ch = (bottom - top) / m.rows;
   for (int r = 0; r < m.rows; ++r) {
     for (int c = 0; c < m.cols; ++c) {
@@ -157,8 +160,8 @@ void add_matrix(ChartLayout& out, const Chart& chart, const ChartMatrix& m) {
       const float x0 = left + c * cw, y0 = top + r * ch, x1 = x0 + cw, y1 = y0 + ch;
       out.marks.push_back(rectangle(x0, y0, x1, y1, rgba(rgb[0], rgb[1], rgb[2]), Stratum::grid));
       if (m.show_values)
-        out.marks.push_back(text(format_value(v), std::min(fs, 0.45f * ch), 0.5f * (x0 + x1), 0.5f * (y0 + y1),
-                                 rgba(0.0f, 0.0f, 0.0f), 0.5f, 0.5f));
+        out.marks.push_back(text(value_text(m, v), std::min(fs, 0.45f * ch), 0.5f * (x0 + x1), 0.5f * (y0 + y1),
+                                 ink_on(rgb), 0.5f, 0.5f));
     }
   }
   const Color& ink = chart.axis_color;
@@ -171,6 +174,17 @@ void add_matrix(ChartLayout& out, const Chart& chart, const ChartMatrix& m) {
     out.marks.push_back(text(m.row_labels[r], fs, left - 4.0f, top + (r + 0.5f) * ch, ink, 1.0f, 0.5f));
   for (std::size_t c = 0; c < m.col_labels.size() && c < static_cast<std::size_t>(m.cols); ++c)
     out.marks.push_back(text(m.col_labels[c], fs, left + (c + 0.5f) * cw, top - 4.0f, ink, 0.5f, 1.0f));
+}
+
+// The matrix inside the chart's rectangle, with room for its labels and the title.
+void add_inner_matrix(ChartLayout& out, const Chart& chart) {
+  const ChartMatrix& m = *chart.matrix;
+  const float fs = font_of(chart);
+  const float label_w = m.row_labels.empty() ? 4.0f : fs * 3.0f;
+  const float label_h = m.col_labels.empty() ? 4.0f : fs * 1.6f;
+  add_matrix(out, chart, chart.origin.x() + label_w,
+             chart.origin.y() + (chart.title.empty() ? 4.0f : fs * 2.0f) + label_h,
+             chart.origin.x() + chart.size.x() - 4.0f, chart.origin.y() + chart.size.y() - 4.0f);
 }
 
 // The plot inside the chart's rectangle: room at the left for the widest y value, at the right
@@ -230,7 +244,7 @@ ChartLayout layout_chart(const Chart& chart) {
   if (!chart.title.empty())
     out.marks.push_back(text(chart.title, fs * 1.1f, 0.5f * (c0.x() + c1.x()), c0.y() + 4.0f, chart.axis_color, 0.5f, 0.0f));
   if (chart.matrix) {
-    add_matrix(out, chart, *chart.matrix);
+    if (drawable_matrix(*chart.matrix)) add_inner_matrix(out, chart);
     return out;
   }
   add_plot(out, chart, inner_plot(chart));
@@ -239,6 +253,11 @@ ChartLayout layout_chart(const Chart& chart) {
 
 ChartLayout layout_chart(const Chart& chart, float left, float top, float right, float bottom) {
   ChartLayout out;
+  if (chart.matrix) {
+    if (drawable_frame(chart) && drawable_matrix(*chart.matrix) && right > left && bottom > top)
+      add_matrix(out, chart, left, top, right, bottom);
+    return out;
+  }
   PlotArea a;
   a.left = left, a.top = top, a.right = right, a.bottom = bottom;
   a.xr0 = chart.x_range.x(), a.xr1 = chart.x_range.y(), a.yr0 = chart.y_range.x(), a.yr1 = chart.y_range.y();

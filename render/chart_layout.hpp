@@ -56,8 +56,8 @@ struct ChartLayout {
 ChartLayout layout_chart(const Chart& chart);
 
 // The chart's axes, boxes and lines on a given plot rectangle (in pixels; its data ranges are
-// the chart's), for a figure that places its plot itself. The chart's origin, size, title and
-// background are not used.
+// the chart's), or its matrix's cells tiling it (labels outside), for a figure that places its
+// plot itself. The chart's origin, size, title and background are not used.
 ChartLayout layout_chart(const Chart& chart, float left, float top, float right, float bottom);
 
 // The part of segment a-b inside the rectangle [lo, hi] (Liang-Barsky), in double, so that data

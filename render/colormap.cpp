@@ -36,16 +36,42 @@ Eigen::Vector3f viridis(float t) {
   return {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
 }
 
+// Blue-white-red: five stops at t = 0, 1/4, 1/2, 3/4, 1, linear between them.
+constexpr std::array<std::array<float, 3>, 5> kDiverging = {{{0.13f, 0.27f, 0.62f},
+                                                             {0.53f, 0.68f, 0.89f},
+                                                             {0.97f, 0.97f, 0.97f},
+                                                             {0.94f, 0.60f, 0.50f},
+                                                             {0.66f, 0.09f, 0.13f}}};
+
+Eigen::Vector3f diverging(float t) {
+  const float x = t * 4.0f;
+  const int i = std::min(static_cast<int>(x), 3);
+  const float f = x - static_cast<float>(i);
+  const auto& a = kDiverging[static_cast<std::size_t>(i)];
+  const auto& b = kDiverging[static_cast<std::size_t>(i + 1)];
+  return {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
+}
+
 }  // namespace
 
 Eigen::Vector3f colormap(Colormap map, float t) {
   if (std::isnan(t)) t = 0.0f;
   t = std::clamp(t, 0.0f, 1.0f);
-  return map == Colormap::viridis ? viridis(t) : paper(t);
+  switch (map) {
+    case Colormap::viridis: return viridis(t);
+    case Colormap::diverging: return diverging(t);
+    case Colormap::paper: break;
+  }
+  return paper(t);
 }
 
 std::string_view colormap_name(Colormap map) {
-  return map == Colormap::viridis ? "viridis" : "paper";
+  switch (map) {
+    case Colormap::viridis: return "viridis";
+    case Colormap::diverging: return "diverging";
+    case Colormap::paper: break;
+  }
+  return "paper";
 }
 
 }  // namespace riemlab::render

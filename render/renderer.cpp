@@ -351,6 +351,10 @@ void Renderer::draw_sphere(const SphereSurface& sphere, const Camera& camera,
                                 " field terms, got " +
                                 std::to_string(sphere.heatmap->field.terms.size()));
   }
+  if (sphere.heatmap && sphere.heatmap->colormap == Colormap::diverging) {
+    throw std::invalid_argument("heatmap: colour map 'diverging' is for a chart's matrix; a heatmap takes "
+                                "'paper' or 'viridis'");
+  }
   // Bake (or find) the field before the program is bound: the bake's upload binds a texture.
   const FieldTexture* field = sphere.heatmap ? &field_texture(sphere.heatmap->field) : nullptr;
   SphereVariant variant = SphereVariant::plain;

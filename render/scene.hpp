@@ -62,6 +62,7 @@ inline constexpr int kMaxChartCategories = 100;      // x_tick_labels
 inline constexpr long long kMaxChartPoints = 1'000'000;  // points over all chart lines
 inline constexpr int kMaxChartBoxes = 1'000;
 inline constexpr int kMaxChartOutliers = 10'000;     // over all boxes
+inline constexpr int kMaxValueDecimals = 6;          // a matrix's value_decimals
 inline constexpr int kMaxMatrixSide = 100;           // rows, columns of a chart's matrix
 // A value range [low, high] (chart axes, colour ranges): in float, |low|, |high| at most
 // kMaxRangeMagnitude and high - low at least kMinRangeSpan and at least kMinRelativeSpan of the
@@ -231,7 +232,8 @@ struct ChartMatrix {
   Colormap colormap = Colormap::paper;
   float low = -1.0f, high = 1.0f;
   std::vector<std::string> row_labels, col_labels;
-  bool show_values = false;
+  bool show_values = false;  // each cell's value written in it, white on a dark cell
+  int value_decimals = -1;   // the values' decimals (ticks.hpp's tick_label), -1: 3 significant digits
 };
 
 // A plain 2-D chart in a pixel rectangle: axes with ticks, lines, boxes, or a coloured matrix.

@@ -188,6 +188,7 @@ void for_each_field(const ChartMatrix& x, F&& f) {
   f("row_labels", x.row_labels, at_most(kMaxMatrixSide));
   f("col_labels", x.col_labels, at_most(kMaxMatrixSide));
   f("show_values", x.show_values, kFree);
+  f("value_decimals", x.value_decimals, within(-1, kMaxValueDecimals));
 }
 
 template <class F>

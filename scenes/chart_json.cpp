@@ -83,7 +83,7 @@ std::vector<std::string> read_texts(const json::Value& v, int at_most) {
 }
 
 render::ChartMatrix read_matrix(const json::Value& v) {
-  check_members(v, {"values", "colormap", "range", "row_labels", "col_labels", "show_values"});
+  check_members(v, {"values", "colormap", "range", "row_labels", "col_labels", "show_values", "value_decimals"});
   render::ChartMatrix m;
   const json::Value& values = v["values"];
   for (const auto& row : read_array(values, render::kMaxMatrixSide)) read_array(row, render::kMaxMatrixSide);
@@ -93,8 +93,9 @@ render::ChartMatrix read_matrix(const json::Value& v) {
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (std::size_t k = 0; k < rows[r].size(); ++k) m.values.push_back(value(values.at(r).at(k)));
   if (const auto* x = v.find("colormap")) {
-    m.colormap = read_choice(*x, {"paper", "viridis"}) == 1 ? render::Colormap::viridis
-                                                            : render::Colormap::paper;
+    constexpr render::Colormap kMaps[] = {render::Colormap::paper, render::Colormap::viridis,
+                                          render::Colormap::diverging};
+    m.colormap = kMaps[read_choice(*x, {"paper", "viridis", "diverging"})];
   }
   if (const auto* x = v.find("range")) {
     const Eigen::Vector2f r = range(*x);
@@ -104,6 +105,7 @@ render::ChartMatrix read_matrix(const json::Value& v) {
   if (const auto* x = v.find("row_labels")) m.row_labels = read_texts(*x, render::kMaxMatrixSide);
   if (const auto* x = v.find("col_labels")) m.col_labels = read_texts(*x, render::kMaxMatrixSide);
   m.show_values = v.bool_or("show_values", false);
+  if (const auto* x = v.find("value_decimals")) m.value_decimals = read_integer_in(*x, -1, render::kMaxValueDecimals);
   return m;
 }
 

@@ -34,23 +34,25 @@ struct MatrixGrid {
 constexpr float kNameSize = 24.0f;
 const render::Color kOutline = render::rgba(0.3f, 0.3f, 0.32f);
 
-// The 12 x 12 correlations in the diverging map, their values written if asked; the manifold
-// blocks (black lines between them, their names and indices at the left and on top); the
-// correlations the reproduction uses, outlined (the paper's gray rectangles).
+// The 12 x 12 correlations in the diverging map, their values written if asked (a chart's matrix,
+// render/chart_layout.hpp, as a scene file's); the manifold blocks (black lines between them,
+// their names and indices at the left and on top); the correlations the reproduction uses,
+// outlined (the paper's gray rectangles).
 void draw_correlations(Canvas& canvas, const MatrixGrid& g, const bimanual::PoseModelSummary& s, bool values) {
   const render::Color ink = palette::black, index_ink = palette::dark_gray;
-  constexpr float kValueSize = style::kSmallestText, kIndexSize = style::kSmallestText;
-  for (int r = 0; r < 12; ++r) {
-    for (int c = 0; c < 12; ++c) {
-      const double v = s.correlation(r, c);
-      canvas.rectangle(g.cx(c), g.cy(r), g.cx(c + 1), g.cy(r + 1), style::diverging(v));
-      if (values)
-        canvas.text(fixed(v, 2), g.cx(c) + g.cell / 2, g.cy(r) + g.cell / 2, kValueSize,
-                    style::light_text_on(v) ? palette::white : ink, 0.5, 0.5);
-    }
-  }
+  constexpr float kIndexSize = style::kSmallestText;
+  render::Chart chart;
+  render::ChartMatrix& m = chart.matrix.emplace();
+  m.rows = m.cols = 12;
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c) m.values.push_back(static_cast<float>(s.correlation(r, c)));
+  m.colormap = render::Colormap::diverging;
+  m.show_values = values;
+  m.value_decimals = 2;
+  chart.axis_color = ink;
+  chart.font_size = style::kSmallestText;
   const double left = g.left, top = g.top, right = g.cx(12), bottom = g.cy(12);
-  canvas.line({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, ink, 2.0f, 1, false, true);
+  canvas.chart(chart, left, top, right, bottom, {.background = -1, .grid = 0, .data = 1, .ink = 1});
   for (const bimanual::MatrixBlock& b : s.blocks) {
     if (b.offset > 0) {
       canvas.line({{g.cx(b.offset), top}, {g.cx(b.offset), bottom}}, ink, 3.0f, 1);
@@ -153,7 +155,7 @@ Figure BimanualCorrelationParameters::build() const {
                            "reproduction P(q_R | x_R, q_L, x_L) uses.");
   fig.numbers.set("data", data->path);
   fig.numbers.set("demonstrations", static_cast<int>(data->demonstrations.size()));
-  fig.numbers.set("colormap", "diverging: -1 dark blue, 0 white, 1 dark red (figure_style.hpp)");
+  fig.numbers.set("colormap", "diverging: -1 dark blue, 0 white, 1 dark red (render/colormap.hpp)");
   json::Value layout;  // cell (r, c) spans [left + c cell, left + (c + 1) cell] x [top + r cell, ...]
   layout.set("left", g.left);
   layout.set("top", g.top);

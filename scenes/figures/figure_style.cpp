@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scenes/figures/canvas.hpp"
+#include "render/colormap.hpp"
 #include "render/ticks.hpp"
 
 namespace riemlab::figures::style {
@@ -24,21 +25,10 @@ render::Label fixed_text(const std::string& text, float x, float y, float size, 
 }  // namespace
 
 render::Color diverging(double v) {
-  // Five stops at -1, -0.5, 0, 0.5, 1 (a blue-white-red map), linear between them.
-  static constexpr float kStops[5][3] = {{0.13f, 0.27f, 0.62f},
-                                         {0.53f, 0.68f, 0.89f},
-                                         {0.97f, 0.97f, 0.97f},
-                                         {0.94f, 0.60f, 0.50f},
-                                         {0.66f, 0.09f, 0.13f}};
-  const double x = (std::clamp(std::isfinite(v) ? v : 0.0, -1.0, 1.0) + 1.0) * 2.0;
-  const int i = std::min(static_cast<int>(x), 3);
-  const float f = static_cast<float>(x - i);
-  return render::rgba(kStops[i][0] + f * (kStops[i + 1][0] - kStops[i][0]),
-                      kStops[i][1] + f * (kStops[i + 1][1] - kStops[i][1]),
-                      kStops[i][2] + f * (kStops[i + 1][2] - kStops[i][2]));
+  const double t = (std::clamp(std::isfinite(v) ? v : 0.0, -1.0, 1.0) + 1.0) / 2.0;
+  const Eigen::Vector3f c = render::colormap(render::Colormap::diverging, static_cast<float>(t));
+  return render::rgba(c[0], c[1], c[2]);
 }
-
-bool light_text_on(double v) { return std::abs(v) > 0.62; }
 
 std::string title_text(const std::string& name, const std::string& text) {
   // "fig3a"; "s2_tracking" is beyond the paper

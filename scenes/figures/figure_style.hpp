@@ -37,10 +37,9 @@ inline const render::Color kSecondaryInk = render::rgba(0.3f, 0.3f, 0.32f);  // 
 inline const render::Color kYellowOutline = render::rgba(0.35f, 0.27f, 0.0f);
 
 // A diverging colour map for a signed quantity v in [-1, 1] (a correlation, Fig. 8b): blue below
-// 0, white at 0, red above, darker the larger |v| (clamped outside [-1, 1]).
+// 0, white at 0, red above, darker the larger |v| (clamped outside [-1, 1]): render::Colormap::
+// diverging at (v + 1) / 2.
 render::Color diverging(double v);
-// Whether text over diverging(v) should be white (else kInk).
-bool light_text_on(double v);
 
 // The title "Fig. 3a: text" of the figure named "fig3a" ("Beyond the paper: text" for others).
 std::string title_text(const std::string& figure, const std::string& text);

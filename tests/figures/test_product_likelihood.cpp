@@ -78,7 +78,7 @@ TEST_CASE("Fig. 3's contour departures equal a search of the whole ellipse at ev
           const Eigen::Vector3d q = x.cast<double>().normalized();
           if (S2::distance(q, f.product.gaussian.mean()) > 2.0) continue;
           double best = -2.0;
-          Eigen::Vector3d nearest;
+          Eigen::Vector3d nearest = Eigen::Vector3d::Zero();
           for (const Eigen::Vector3f& e : samples) {
             const Eigen::Vector3d u = e.cast<double>().normalized();
             if (q.dot(u) > best) {

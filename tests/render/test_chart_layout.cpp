@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/chart_layout.hpp"
+#include "render/colormap.hpp"
 #include "render/text_metrics.hpp"
 #include "render/ticks.hpp"
 
@@ -234,4 +235,37 @@ TEST_CASE("a matrix's cells tile its rectangle, row 0 at the top", "[render][cha
   const std::vector<ChartMark> values = texts(l);
   REQUIRE(values.size() == 6);
   CHECK(values.front().text == "-1");
+}
+
+TEST_CASE("a correlation matrix: the diverging map, white text on dark cells, fixed decimals", "[render][chart]") {
+  Chart c = plain_chart();
+  ChartMatrix m;
+  m.rows = 1, m.cols = 3;
+  m.values = {-1.0f, 0.0f, 0.5f};
+  m.colormap = Colormap::diverging;
+  m.show_values = true;
+  m.value_decimals = 2;
+  c.matrix = m;
+  // On a rectangle the figure chose: the cells tile it exactly.
+  const ChartLayout l = layout_chart(c, 100.0f, 50.0f, 400.0f, 150.0f);
+  std::vector<ChartMark> cells;
+  for (const ChartMark& k : l.marks)
+    if (k.kind == Kind::rectangle) cells.push_back(k);
+  REQUIRE(cells.size() == 3);
+  CHECK(cells.front().a.isApprox(Eigen::Vector2f(100.0f, 50.0f)));
+  CHECK(cells.back().b.isApprox(Eigen::Vector2f(400.0f, 150.0f)));
+  CHECK(cells[0].colour.z() > cells[0].colour.x() + 0.3f);       // -1: blue
+  CHECK(cells[1].colour.head<3>().minCoeff() > 0.95f);             // 0: white
+  CHECK(cells[2].colour.x() > cells[2].colour.z() + 0.2f);       // 0.5: red
+  const std::vector<ChartMark> values = texts(l);
+  REQUIRE(values.size() == 3);
+  CHECK(values[0].text == "\u22121.00");  // a true minus sign, two decimals
+  CHECK(values[1].text == "0.00");
+  CHECK(values[0].colour.head<3>().minCoeff() == 1.0f);  // white on dark blue
+  CHECK(values[1].colour.head<3>().maxCoeff() == 0.0f);  // black on white
+  // The map itself: blue to white to red, symmetric in lightness.
+  CHECK(colormap(Colormap::diverging, 0.5f).minCoeff() > 0.95f);
+  CHECK(colormap(Colormap::diverging, 0.0f).z() > colormap(Colormap::diverging, 0.0f).x());
+  CHECK(colormap(Colormap::diverging, 1.0f).x() > colormap(Colormap::diverging, 1.0f).z());
+  CHECK(colormap_name(Colormap::diverging) == "diverging");
 }

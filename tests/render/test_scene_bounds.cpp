@@ -48,7 +48,7 @@ Scene one_of_each() {
 
 
 // Walks a scene over the field list and counts what it can break: every number with a bound
-// (set to NaN), every colour (a channel set to 2), every list with a length limit (grown past
+// (set to NaN; an integer below its bound), every colour (a channel set to 2), every list with a length limit (grown past
 // it). With `target` set, breaks the target-th of them and keeps its path.
 class Breaker {
  public:
@@ -67,7 +67,9 @@ class Breaker {
     } else if constexpr (std::is_floating_point_v<T>) {
       if (bounded && here(path)) x = std::nanf("");
     } else if constexpr (std::is_integral_v<T>) {
-      if (bounded && here(path)) x = -1;
+      // Below its bound's lowest value (-1 where that is 0 or the bound is not an interval).
+      if (bounded && here(path))
+        x = bound.kind == FieldBound::Kind::within ? static_cast<T>(std::floor(bound.low)) - 1 : -1;
     } else if constexpr (std::is_base_of_v<Eigen::DenseBase<T>, T>) {
       if (bounded && here(path)) x(0, 0) = std::nanf("");
     } else if constexpr (IsFieldList<T>::value) {

@@ -141,3 +141,17 @@ TEST_CASE("a chart's grid and tick switches are read, a wrong type named by its 
   CHECK(file.scene.charts[1].x_axis_ticks);
   CHECK_THAT(error_of(R"({"charts": [{"x_grid": 3}]})"), Contains("charts[0].x_grid"));
 }
+
+TEST_CASE("a chart's matrix takes the diverging map and fixed decimals, a heatmap does not") {
+  const scenes::SceneFile file = scenes::parse_scene(
+      R"({"charts": [{"matrix": {"values": [[1, -0.5]], "colormap": "diverging", "value_decimals": 2}}]})",
+      "matrix.json");
+  REQUIRE(file.scene.charts.at(0).matrix);
+  CHECK(file.scene.charts[0].matrix->colormap == render::Colormap::diverging);
+  CHECK(file.scene.charts[0].matrix->value_decimals == 2);
+  CHECK_THAT(error_of(R"({"charts": [{"matrix": {"values": [[1]], "value_decimals": 9}}]})"),
+             Contains("charts[0].matrix.value_decimals"));
+  CHECK_THAT(error_of(R"({"gaussians": [)" + kGaussian +
+                      R"(], "sphere": {"heatmap": {"field": "product", "gaussians": ["g"], "colormap": "diverging"}}})"),
+             Contains("sphere.heatmap.colormap"));
+}
