@@ -27,12 +27,14 @@ constexpr std::array<std::array<float, 3>, 9> kViridis = {{{0.267f, 0.005f, 0.32
                                                             {0.678f, 0.864f, 0.190f},
                                                             {0.993f, 0.906f, 0.144f}}};
 
-Eigen::Vector3f viridis(float t) {
-  const float x = t * 8.0f;
-  const int i = std::min(static_cast<int>(x), 7);
+// The colour at t in [0, 1] of stops at t = 0, 1 / (N - 1), ..., 1, linear between them.
+template <std::size_t N>
+Eigen::Vector3f piecewise(const std::array<std::array<float, 3>, N>& stops, float t) {
+  const float x = t * static_cast<float>(N - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(x), N - 2);
   const float f = x - static_cast<float>(i);
-  const auto& a = kViridis[static_cast<std::size_t>(i)];
-  const auto& b = kViridis[static_cast<std::size_t>(i + 1)];
+  const auto& a = stops[i];
+  const auto& b = stops[i + 1];
   return {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
 }
 
@@ -43,23 +45,14 @@ constexpr std::array<std::array<float, 3>, 5> kDiverging = {{{0.13f, 0.27f, 0.62
                                                              {0.94f, 0.60f, 0.50f},
                                                              {0.66f, 0.09f, 0.13f}}};
 
-Eigen::Vector3f diverging(float t) {
-  const float x = t * 4.0f;
-  const int i = std::min(static_cast<int>(x), 3);
-  const float f = x - static_cast<float>(i);
-  const auto& a = kDiverging[static_cast<std::size_t>(i)];
-  const auto& b = kDiverging[static_cast<std::size_t>(i + 1)];
-  return {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
-}
-
 }  // namespace
 
 Eigen::Vector3f colormap(Colormap map, float t) {
   if (std::isnan(t)) t = 0.0f;
   t = std::clamp(t, 0.0f, 1.0f);
   switch (map) {
-    case Colormap::viridis: return viridis(t);
-    case Colormap::diverging: return diverging(t);
+    case Colormap::viridis: return piecewise(kViridis, t);
+    case Colormap::diverging: return piecewise(kDiverging, t);
     case Colormap::paper: break;
   }
   return paper(t);
