@@ -40,7 +40,8 @@ ChartMark text(std::string s, float size, float x, float y, const Color& c, floa
   return m;
 }
 
-float width_of(const std::string& s, float size) { return TextMetrics::overlay().width(s, size); }
+// A text's width as both painters set it: with its sub- and superscripts (text_metrics.hpp).
+float width_of(const std::string& s, float size) { return layout_text(s, size).width; }
 
 // The ticks of one axis: at round values (ticks.hpp), at most `most` of them, or none.
 Ticks axis_ticks(float low, float high, int most) {

@@ -4,8 +4,11 @@
 
 #include <imgui.h>
 
+#include <cmath>
+
 #include "render/chart_layout.hpp"
 #include "render/overlay_detail.hpp"
+#include "render/text_metrics.hpp"
 
 namespace riemlab::render {
 
@@ -15,8 +18,15 @@ void Overlay::paint(ImDrawList& list, const ChartMark& m) const {
     case ChartMark::Kind::segment: list.AddLine(a, b, detail::to_u32(m.colour), m.width); break;
     case ChartMark::Kind::rectangle: list.AddRectFilled(a, b, detail::to_u32(m.colour)); break;
     case ChartMark::Kind::ring: list.AddCircle(a, m.radius, detail::to_u32(m.colour), 12, m.width); break;
-    case ChartMark::Kind::text: text(list, m.size, a.x, a.y, m.colour, m.text.c_str(), m.align_x, m.align_y); break;
+    case ChartMark::Kind::text: paint_text(list, m); break;
   }
+}
+
+// A text with its sub- and superscripts (render/text_metrics.hpp), as the canvas's labels set it.
+void Overlay::paint_text(ImDrawList& list, const ChartMark& m) const {
+  const TextLayout t = layout_text(m.text, m.size);
+  const float x0 = std::round(m.a.x() - m.align_x * t.width), y0 = std::round(m.a.y() - m.align_y * m.size);
+  for (const PlacedRun& run : t.runs) text(list, run.size, x0 + run.x, y0 + run.y, m.colour, run.text.c_str());
 }
 
 void Overlay::draw_chart(ImDrawList& list, const Chart& chart) const {

@@ -49,6 +49,7 @@ class Overlay {
   // A chart (chart_overlay.cpp): its layout's marks, then its boxes and lines clipped to the plot.
   void draw_chart(ImDrawList& list, const Chart& chart) const;
   void paint(ImDrawList& list, const ChartMark& mark) const;
+  void paint_text(ImDrawList& list, const ChartMark& mark) const;
   void text(ImDrawList& list, float size, float x, float y, const Color& color,
             const char* text, float align_x = 0.0f, float align_y = 0.0f) const;
 

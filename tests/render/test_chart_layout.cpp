@@ -41,7 +41,7 @@ struct Box {
   float x0, y0, x1, y1;
 };
 Box box_of(const ChartMark& m) {
-  const float w = TextMetrics::overlay().width(m.text, m.size);
+  const float w = layout_text(m.text, m.size).width;
   const float x0 = m.a.x() - m.align_x * w, y0 = m.a.y() - m.align_y * m.size;
   return {x0, y0, x0 + w, y0 + m.size};
 }
