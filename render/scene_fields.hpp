@@ -1,8 +1,9 @@
 // The fields of every struct of a render::Scene (scene.hpp), listed once with what values each may
 // hold: for_each_field(x, f) calls f(name, field, bound) for each field of x in declaration order.
 // What walks a whole scene uses it: the explorer's change detection (app/gui/scene_fingerprint.cpp)
-// and the check that a scene is within its limits (scenes/scene_limits.cpp), so that a field added
-// to a struct is hashed and checked once it is listed here; tests/render/test_scene_fields.cpp
+// and the check that a scene is within its limits (scenes/scene_limits.cpp), and the reading of a
+// scene file's charts (scenes/field_reader.hpp), so that a field added to a struct is hashed and
+// checked (and a chart's read) once it is listed here; tests/render/test_scene_fields.cpp
 // fails until it is (it counts each struct's fields as an aggregate and compares with this list).
 #pragma once
 

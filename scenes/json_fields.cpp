@@ -13,7 +13,8 @@
 
 namespace riemlab::scenes {
 namespace {
-std::string list(std::initializer_list<std::string_view> names) {
+template <class Names>
+std::string list(const Names& names) {
   std::string out;
   for (std::string_view n : names) {
     if (!out.empty()) out += ", ";
@@ -35,6 +36,10 @@ void fail(const json::Value& at, const std::string& message) {
 }
 
 void check_members(const json::Value& object, std::initializer_list<std::string_view> allowed) {
+  check_members(object, std::vector<std::string_view>(allowed));
+}
+
+void check_members(const json::Value& object, const std::vector<std::string_view>& allowed) {
   if (!object.is_object()) fail(object, "expected an object");
   for (const auto& [name, value] : object.as_object()) {
     bool known = false;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -24,6 +25,7 @@ struct SceneFileError : std::runtime_error {
 
 // `object` must be a JSON object whose member names are all in `allowed`.
 void check_members(const json::Value& object, std::initializer_list<std::string_view> allowed);
+void check_members(const json::Value& object, const std::vector<std::string_view>& allowed);
 
 Eigen::Vector3d read_vec3(const json::Value& v);
 Eigen::Vector2d read_vec2(const json::Value& v);

@@ -155,3 +155,33 @@ TEST_CASE("a chart's matrix takes the diverging map and fixed decimals, a heatma
                       R"(], "sphere": {"heatmap": {"field": "product", "gaussians": ["g"], "colormap": "diverging"}}})"),
              Contains("sphere.heatmap.colormap"));
 }
+
+TEST_CASE("a chart is read by walking its field list: every listed field, nothing else") {
+  // axis_color and a box's stroke are listed in render/scene_fields.hpp and so read, with no
+  // reading code of their own.
+  const scenes::SceneFile file = scenes::parse_scene(R"({"charts": [{
+      "axis_color": [0.5, 0, 0], "font_size": 20, "title": "e_{rot}",
+      "boxes": [{"x": 1, "whisker_low": 0, "q1": 1, "median": 2, "q3": 3, "whisker_high": 4,
+                 "stroke": [0, 0, 1], "outliers": [5, 6]}],
+      "lines": [{"points": [[0, 1], [2, 3]], "width": 4}]}]})", "walk.json");
+  const render::Chart& c = file.scene.charts.at(0);
+  CHECK(c.axis_color.isApprox(render::rgba(0.5f, 0.0f, 0.0f)));
+  CHECK(c.font_size == 20.0f);
+  CHECK(c.title == "e_{rot}");
+  REQUIRE(c.boxes.size() == 1);
+  CHECK(c.boxes[0].stroke.isApprox(render::rgba(0.0f, 0.0f, 1.0f)));
+  CHECK(c.boxes[0].outliers == std::vector<float>{5.0f, 6.0f});
+  REQUIRE(c.lines.size() == 1);
+  CHECK(c.lines[0].points.at(1).isApprox(Eigen::Vector2f(2.0f, 3.0f)));
+  CHECK(c.lines[0].width == 4.0f);
+  // A member the list does not name, a field a file does not write, a required one missing, a
+  // value beyond its listed bound: each named by its path.
+  CHECK_THAT(error_of(R"({"charts": [{"colour": [0, 0, 0]}]})"), Contains("unknown field 'colour'"));
+  CHECK_THAT(error_of(R"({"charts": [{"matrix": {"values": [[1]], "rows": 1}}]})"),
+             Contains("unknown field 'rows'"));
+  CHECK_THAT(error_of(R"({"charts": [{"boxes": [{"x": 1, "q1": 0, "median": 0, "q3": 0, "whisker_high": 0}]}]})"),
+             Contains("whisker_low"));
+  CHECK_THAT(error_of(R"({"charts": [{"font_size": 1000}]})"), Contains("charts[0].font_size"));
+  CHECK_THAT(error_of(R"({"charts": [{"lines": [{"width": -1}]}]})"), Contains("charts[0].lines[0].width"));
+  CHECK_THAT(error_of(R"({"charts": [{"x_tick_labels": [3]}]})"), Contains("charts[0].x_tick_labels[0]"));
+}
