@@ -106,7 +106,6 @@ BoxplotAxes boxplot_axes(const bimanual::BoxStatistics& box, double legend_top) 
   BoxplotAxes a;
   const render::Ticks ticks = render::round_ticks(box.minimum, box.maximum, 7);
   a.step = ticks.step > 0.0 ? ticks.step : 0.1;
-  a.decimals = std::max(ticks.decimals, 1);
   a.lo = std::floor((box.minimum - 0.3 * a.step) / a.step) * a.step;
   a.hi = std::ceil((box.maximum + 0.3 * a.step) / a.step) * a.step;
   a.T = style::kTitleBottom + 2 * style::kHeadingPitch + 70;

@@ -26,7 +26,6 @@ struct OutlierCounts {
 // The plot's place and its y axis: a round range holding every error.
 struct BoxplotAxes {
   double lo = 0, hi = 1, step = 0.1;
-  int decimals = 1;
   double L = 150, R = 990, T = 0, B = 0;
   double box_x = 0, strip_x = 0, half = 95;
   double py(double v) const { return B - (v - lo) / (hi - lo) * (B - T); }
